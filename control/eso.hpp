@@ -1,0 +1,207 @@
+#pragma once
+// Linear extended state observer (ESO, paper (3.1)-(3.4)) for a plant of order n = Order,
+//   y^(n) = f + b0 u,
+// with the total disturbance f appended as state n+1:
+//   z = (y, y', ..., y^(n-1), f),  z' = A z + B u,  y = C z,
+// A the shift matrix (ones on the superdiagonal), B = b0 e_{n-1} (0-based), C = e_0^T.
+// All observer poles sit at -w0, i.e. the continuous gains are the binomial coefficients of
+// (s + w0)^(n+1), paper (3.3)-(3.4): n = 1: (2 w0, w0^2); n = 2: (3 w0, 3 w0^2, w0^3).
+//
+// Two discretisations (EsoDiscretisation), both with the same per-step protocol:
+//   step(state, y(k))   reads u(k-1) = state.u_prev, leaves in state.z the estimate zhat(k)
+//                       from which u(k) is computed;
+//   record_input(state, u(k))  stores the input actually applied over [k Ts, (k+1) Ts) (after
+//                       clamping: what the observer must see, which is its anti-windup).
+//
+// kZeroOrderHold (default): exact ZOH discretisation in current-estimator form (Miklosovic,
+// Radke, Gao, ACC 2006). With Phi = e^{A Ts} (entries Ts^j/j!) and Gamma = int_0^Ts e^{A t}
+// dt B:
+//   predict  zbar(k) = Phi zhat(k-1) + Gamma u(k-1)
+//   correct  zhat(k) = zbar(k) + L (y(k) - C zbar(k))
+// The estimation error obeys e(k) = (I - L C) Phi e(k-1) exactly on a ZOH-sampled plant with
+// constant f, and L places all n+1 eigenvalues of (I - L C) Phi at beta = exp(-w0 Ts):
+//   n = 1: L = (1 - beta^2, (1 - beta)^2 / Ts)
+//   n = 2: L = (1 - beta^3, 3/(2 Ts) (1 - beta)^2 (1 + beta), (1 - beta)^3 / Ts^2)
+// (tests/eso_test.cpp checks the characteristic polynomial against (lambda - beta)^(n+1)).
+// Stable for every w0 Ts > 0; the current measurement y(k) enters the estimate used at k.
+//
+// kEuler: forward Euler of (3.2),
+//   zhat(k) = zhat(k-1) + Ts (A zhat(k-1) + B u(k-1) + L_c (y(k-1) - zhat_1(k-1))),
+// so the estimate used to compute u(k) was propagated from k-1 with y(k-1) and u(k-1); y(k)
+// only enters at the next step (the state keeps it in y_prev). Error matrix I + Ts (A - L_c C),
+// eigenvalues 1 - w0 Ts: the observer alone diverges for w0 Ts > 2, and joined to a sampled
+// plant the loop loses stability far earlier (DESIGN.md section 3: w0 Ts ~ 0.86 at wc = 15).
+//
+// Header-only, standard library only, no allocation, no exceptions: firmware compiles it.
+
+#include <array>
+#include <cmath>
+
+#include "control/ladrc_gains.hpp"
+
+namespace ladrc::control {
+
+// Everything an ESO remembers between periods; plain and copyable.
+template <class T, int Order>
+struct EsoState {
+  std::array<T, Order + 1> z{};  // estimate: z[0] = y, ..., z[Order] = total disturbance f
+  T u_prev{};                    // u(k-1): input applied over the last period, after clamping
+  T y_prev{};                    // y(k-1): last accepted measurement (used by kEuler only)
+};
+
+template <class T, int Order>
+class Eso {
+  static_assert(Order == 1 || Order == 2, "the ESO is implemented for plant orders 1 and 2");
+
+ public:
+  static constexpr int kStates = Order + 1;
+  using State = EsoState<T, Order>;
+  using Vector = std::array<T, kStates>;
+  using Matrix = std::array<std::array<T, kStates>, kStates>;
+
+  // Precomputes the discrete observer. b0 > 0 [y^(n) per unit u], w0 > 0 [rad/s], Ts > 0 [s],
+  // all finite; otherwise returns false and keeps the previous configuration.
+  bool configure(T b0, T w0, T sample_time,
+                 EsoDiscretisation discretisation = EsoDiscretisation::kZeroOrderHold) {
+    if (!positive_finite(b0) || !positive_finite(w0) || !positive_finite(sample_time)) {
+      return false;
+    }
+    Vector l{};
+    const T ts = sample_time;
+    if (discretisation == EsoDiscretisation::kZeroOrderHold) {
+      const T beta = std::exp(-w0 * ts);
+      const T one_minus = T(1) - beta;
+      if constexpr (Order == 1) {
+        l = {T(1) - beta * beta, one_minus * one_minus / ts};
+      } else {
+        l = {T(1) - beta * beta * beta, T(1.5) / ts * one_minus * one_minus * (T(1) + beta),
+             one_minus * one_minus * one_minus / (ts * ts)};
+      }
+    } else {
+      // Ts L_c with L_c the binomial gains of (s + w0)^(n+1).
+      if constexpr (Order == 1) {
+        l = {ts * T(2) * w0, ts * w0 * w0};
+      } else {
+        l = {ts * T(3) * w0, ts * T(3) * w0 * w0, ts * w0 * w0 * w0};
+      }
+    }
+    for (const T v : l) {
+      if (!std::isfinite(v)) return false;
+    }
+    b0_ = b0;
+    w0_ = w0;
+    ts_ = ts;
+    discretisation_ = discretisation;
+    l_ = l;
+    configured_ = true;
+    return true;
+  }
+
+  bool configured() const { return configured_; }
+  T b0() const { return b0_; }
+  T w0() const { return w0_; }
+  T sample_time() const { return ts_; }
+  EsoDiscretisation discretisation() const { return discretisation_; }
+  // Discrete correction gains: L for kZeroOrderHold, Ts L_c for kEuler.
+  const Vector& correction_gains() const { return l_; }
+
+  // A state consistent with an equilibrium at output y0, rate dy0 (used for Order 2 only;
+  // for Order 1 the rate is not a state) and constant input u_eq: the disturbance estimate is
+  // the f that balances u_eq, f = -b0 u_eq (the vz loop in hover: -b0 m g = -g for nominal
+  // b0 = 1/m, DESIGN.md section 3).
+  State initial_state(T y0, T dy0, T u_eq) const {
+    State s{};
+    s.z[0] = y0;
+    if constexpr (Order == 2) s.z[1] = dy0;
+    else (void)dy0;
+    s.z[Order] = -b0_ * u_eq;
+    s.u_prev = u_eq;
+    s.y_prev = y0;
+    return s;
+  }
+
+  // One period: consumes y(k) and s.u_prev = u(k-1); afterwards s.z = zhat(k). The caller
+  // checks y for finiteness (Ladrc refuses non-finite input before calling this).
+  void step(State& s, T y) const {
+    const T u = s.u_prev;
+    auto& z = s.z;
+    if (discretisation_ == EsoDiscretisation::kZeroOrderHold) {
+      // Phi z + Gamma u in nested form: at an equilibrium (z_{n+1} = -b0 u) the bracket is
+      // exactly zero, so a hovering observer does not drift by rounding.
+      Vector zbar;
+      if constexpr (Order == 1) {
+        zbar[0] = z[0] + ts_ * (z[1] + b0_ * u);
+        zbar[1] = z[1];
+      } else {
+        const T accel = z[2] + b0_ * u;
+        zbar[0] = z[0] + ts_ * (z[1] + T(0.5) * ts_ * accel);
+        zbar[1] = z[1] + ts_ * accel;
+        zbar[2] = z[2];
+      }
+      const T innovation = y - zbar[0];
+      for (int i = 0; i < kStates; ++i) z[i] = zbar[i] + l_[i] * innovation;
+    } else {
+      const T innovation = s.y_prev - z[0];
+      if constexpr (Order == 1) {
+        const T z0 = z[0] + ts_ * (z[1] + b0_ * u) + l_[0] * innovation;
+        z[1] = z[1] + l_[1] * innovation;
+        z[0] = z0;
+      } else {
+        const T z0 = z[0] + ts_ * z[1] + l_[0] * innovation;
+        const T z1 = z[1] + ts_ * (z[2] + b0_ * u) + l_[1] * innovation;
+        z[2] = z[2] + l_[2] * innovation;
+        z[0] = z0;
+        z[1] = z1;
+      }
+    }
+    s.y_prev = y;
+  }
+
+  // Same period with u(k-1) given explicitly (for observer-only use).
+  void step(State& s, T y, T u_prev) const {
+    s.u_prev = u_prev;
+    step(s, y);
+  }
+
+  // Stores u(k), the input applied over the coming period.
+  static void record_input(State& s, T u) { s.u_prev = u; }
+
+  // The estimation-error map e(k) = M e(k-1) (e = true extended state - estimate):
+  // (I - L C) Phi for kZeroOrderHold, I + Ts (A - L_c C) for kEuler (with respect to the
+  // Euler model of the plant). Not for the hot path; for tests and analysis.
+  Matrix error_dynamics() const {
+    // Phi = e^{A Ts} (entries Ts^(j-i)/(j-i)!) for ZOH, its first-order truncation for Euler.
+    const bool euler = discretisation_ == EsoDiscretisation::kEuler;
+    Matrix phi{};
+    for (int i = 0; i < kStates; ++i) {
+      T term = T(1);
+      for (int j = i; j < kStates && !(euler && j > i + 1); ++j) {
+        phi[i][j] = term;
+        term = term * ts_ / T(j - i + 1);
+      }
+    }
+    Matrix m{};
+    for (int i = 0; i < kStates; ++i) {
+      for (int j = 0; j < kStates; ++j) {
+        if (!euler) {
+          m[i][j] = phi[i][j] - l_[i] * phi[0][j];
+        } else {
+          m[i][j] = phi[i][j] - (j == 0 ? l_[i] : T(0));
+        }
+      }
+    }
+    return m;
+  }
+
+ private:
+  static bool positive_finite(T v) { return std::isfinite(v) && v > T(0); }
+
+  T b0_{};
+  T w0_{};
+  T ts_{};
+  EsoDiscretisation discretisation_ = EsoDiscretisation::kZeroOrderHold;
+  Vector l_{};
+  bool configured_ = false;
+};
+
+}  // namespace ladrc::control

@@ -1,0 +1,181 @@
+#pragma once
+// The LADRC flight cascade of DESIGN.md section 3 (paper figure 3): nine LADRC loops.
+//
+//   loop             order  measures        reference        output (clamp)
+//   x, y, z          1      position [m]    Setpoint x,y,z   v_ref [m/s] (+-horizontal /
+//                                                            +-vertical_speed_max)
+//   vx, vy           1      dx, dy [m/s]    vx_ref, vy_ref   tilt u_x, u_y [rad] (+-tilt_max)
+//   vz               1      dz [m/s]        vz_ref           U1 [N] ([0, thrust_max])
+//   theta, phi, psi  2      angle [rad]     theta_ref,       U3, U2, U4 [N m]
+//                                           phi_ref, psi     (+-pitch/roll/yaw_torque_max)
+//
+// Nominal b0 (the tuner's starting point, not enforced here): 1 for x, y, z; g for vx, vy;
+// 1/m for vz; 1/Jy, 1/Jx, 1/Jz for theta, phi, psi. The tilt commands become attitude
+// setpoints through the measured yaw (control/tilt_to_attitude.hpp). The yaw reference is
+// not wrapped: psi is treated as a continuous angle, as the plant integrates it.
+//
+// Per period: Measurement y(k) (DESIGN.md section 2 order) and Setpoint r(k) -> commands U(k)
+// for the inverse mixer, plus the inner setpoints for traces. Every loop refuses non-finite
+// inputs at its door (returns its previous output, keeps its state); a non-finite measured
+// yaw falls back to the psi observer's yaw estimate for the rotation.
+//
+// Header-only, standard library only, no allocation, no exceptions, no virtual calls.
+
+#include <array>
+#include <cmath>
+
+#include "control/cascade_limits.hpp"
+#include "control/ladrc.hpp"
+#include "control/ladrc_gains.hpp"
+#include "control/loops.hpp"
+#include "control/measurement.hpp"
+#include "control/tilt_to_attitude.hpp"
+
+namespace ladrc::control {
+
+template <class T>
+struct CascadeConfig {
+  std::array<LadrcGains<T>, kLoopCount> gains{};  // indexed by loop_index(Loop)
+  CascadeLimits<T> limits{};
+  T sample_time{};   // Ts [s], paper Table 1: 0.01
+  T hover_thrust{};  // m g of the nominal model [N]: the vz loop's equilibrium input
+  EsoDiscretisation discretisation = EsoDiscretisation::kZeroOrderHold;
+};
+
+template <class T>
+class LadrcCascade {
+ public:
+  using FirstOrder = Ladrc<T, 1>;
+  using SecondOrder = Ladrc<T, 2>;
+  static constexpr int kFirstOrderLoops = 6;   // x, y, z, vx, vy, vz
+  static constexpr int kSecondOrderLoops = 3;  // theta, phi, psi
+
+  // Copyable per-loop observer states. translation[loop_index(l)] for l in x..vz,
+  // attitude[loop_index(l) - loop_index(Loop::kTheta)] for theta, phi, psi; z[Order] of each
+  // is that loop's total-disturbance estimate (see disturbance_estimate).
+  struct State {
+    std::array<typename FirstOrder::State, kFirstOrderLoops> translation{};
+    std::array<typename SecondOrder::State, kSecondOrderLoops> attitude{};
+  };
+
+  // Configures all nine loops or none: false (previous configuration kept) when a gain,
+  // sample_time, a limit or hover_thrust is invalid (hover_thrust must be finite, in
+  // [0, thrust_max]).
+  bool configure(const CascadeConfig<T>& config) {
+    const CascadeLimits<T>& lim = config.limits;
+    if (!lim.valid()) return false;
+    if (!(std::isfinite(config.hover_thrust) && config.hover_thrust >= T(0) &&
+          config.hover_thrust <= lim.thrust_max)) {
+      return false;
+    }
+    std::array<FirstOrder, kFirstOrderLoops> first{};
+    std::array<SecondOrder, kSecondOrderLoops> second{};
+    bool ok = true;
+    const auto setup = [&](auto& loop, Loop which, T bound_lo, T bound_hi) {
+      ok = ok && loop.configure(config.gains[loop_index(which)], config.sample_time, bound_lo,
+                                bound_hi, config.discretisation);
+    };
+    setup(first[loop_index(Loop::kX)], Loop::kX, -lim.horizontal_speed_max,
+          lim.horizontal_speed_max);
+    setup(first[loop_index(Loop::kY)], Loop::kY, -lim.horizontal_speed_max,
+          lim.horizontal_speed_max);
+    setup(first[loop_index(Loop::kZ)], Loop::kZ, -lim.vertical_speed_max,
+          lim.vertical_speed_max);
+    setup(first[loop_index(Loop::kVx)], Loop::kVx, -lim.tilt_max, lim.tilt_max);
+    setup(first[loop_index(Loop::kVy)], Loop::kVy, -lim.tilt_max, lim.tilt_max);
+    setup(first[loop_index(Loop::kVz)], Loop::kVz, T(0), lim.thrust_max);
+    setup(second[attitude_slot(Loop::kTheta)], Loop::kTheta, -lim.pitch_torque_max,
+          lim.pitch_torque_max);
+    setup(second[attitude_slot(Loop::kPhi)], Loop::kPhi, -lim.roll_torque_max,
+          lim.roll_torque_max);
+    setup(second[attitude_slot(Loop::kPsi)], Loop::kPsi, -lim.yaw_torque_max,
+          lim.yaw_torque_max);
+    if (!ok) return false;
+    first_ = first;
+    second_ = second;
+    config_ = config;
+    configured_ = true;
+    return true;
+  }
+
+  bool configured() const { return configured_; }
+  const CascadeConfig<T>& config() const { return config_; }
+
+  // Observers consistent with hover at y0: position loops z1 = position; velocity loops
+  // z1 = velocity; vz's equilibrium input is hover_thrust (disturbance estimate -b0 m g);
+  // angle loops z1 = angle, z2 = measured rate. All other equilibrium inputs are zero.
+  State initial_state(const Measurement<T>& y0) const {
+    State s;
+    const auto tr = [&](Loop l, int meas, T u_eq) {
+      s.translation[loop_index(l)] = first_[loop_index(l)].initial_state(y0[meas], T(0), u_eq);
+    };
+    tr(Loop::kX, kX, T(0));
+    tr(Loop::kY, kY, T(0));
+    tr(Loop::kZ, kZ, T(0));
+    tr(Loop::kVx, kDx, T(0));
+    tr(Loop::kVy, kDy, T(0));
+    tr(Loop::kVz, kDz, config_.hover_thrust);
+    const auto att = [&](Loop l, int angle, int rate) {
+      s.attitude[attitude_slot(l)] =
+          second_[attitude_slot(l)].initial_state(y0[angle], y0[rate], T(0));
+    };
+    att(Loop::kTheta, kTheta, kDtheta);
+    att(Loop::kPhi, kPhi, kDphi);
+    att(Loop::kPsi, kPsi, kDpsi);
+    return s;
+  }
+
+  // One control period. In attitude mode vx_ref, vy_ref, ux, uy are reported as 0.
+  CascadeCommand<T> step(State& s, const Measurement<T>& y, const Setpoint<T>& r) const {
+    CascadeCommand<T> cmd{};
+    auto& tr = s.translation;
+    auto& att = s.attitude;
+    const int ipsi = attitude_slot(Loop::kPsi);
+    if (r.attitude_mode) {
+      cmd.theta_ref = r.theta;
+      cmd.phi_ref = r.phi;
+    } else {
+      cmd.vx_ref = loop1(Loop::kX).step(tr[loop_index(Loop::kX)], y[kX], r.x);
+      cmd.vy_ref = loop1(Loop::kY).step(tr[loop_index(Loop::kY)], y[kY], r.y);
+      cmd.ux = loop1(Loop::kVx).step(tr[loop_index(Loop::kVx)], y[kDx], cmd.vx_ref);
+      cmd.uy = loop1(Loop::kVy).step(tr[loop_index(Loop::kVy)], y[kDy], cmd.vy_ref);
+      const T psi = std::isfinite(y[kPsi]) ? y[kPsi] : att[ipsi].z[0];
+      const AttitudeSetpoint<T> a = tilt_to_attitude(cmd.ux, cmd.uy, psi);
+      cmd.theta_ref = a.theta;
+      cmd.phi_ref = a.phi;
+    }
+    cmd.vz_ref = loop1(Loop::kZ).step(tr[loop_index(Loop::kZ)], y[kZ], r.z);
+    cmd.U[0] = loop1(Loop::kVz).step(tr[loop_index(Loop::kVz)], y[kDz], cmd.vz_ref);
+    cmd.U[1] = loop2(Loop::kPhi).step(att[attitude_slot(Loop::kPhi)], y[kPhi], cmd.phi_ref);
+    cmd.U[2] =
+        loop2(Loop::kTheta).step(att[attitude_slot(Loop::kTheta)], y[kTheta], cmd.theta_ref);
+    cmd.U[3] = loop2(Loop::kPsi).step(att[ipsi], y[kPsi], r.psi);
+    return cmd;
+  }
+
+  // The loop's total-disturbance estimate z_{n+1} [units of y^(n)]; e.g. psi's is the yaw
+  // disturbance of paper figure 9(c) minus the b0 U4 it balances.
+  static T disturbance_estimate(const State& s, Loop l) {
+    if (loop_order(l) == 1) return s.translation[loop_index(l)].z[1];
+    return s.attitude[attitude_slot(l)].z[2];
+  }
+
+  // The loop's last output (clamped), i.e. the u the observer saw.
+  static T last_output(const State& s, Loop l) {
+    if (loop_order(l) == 1) return s.translation[loop_index(l)].u_prev;
+    return s.attitude[attitude_slot(l)].u_prev;
+  }
+
+  const FirstOrder& loop1(Loop l) const { return first_[loop_index(l)]; }
+  const SecondOrder& loop2(Loop l) const { return second_[attitude_slot(l)]; }
+
+  static constexpr int attitude_slot(Loop l) { return loop_index(l) - loop_index(Loop::kTheta); }
+
+ private:
+  std::array<FirstOrder, kFirstOrderLoops> first_{};
+  std::array<SecondOrder, kSecondOrderLoops> second_{};
+  CascadeConfig<T> config_{};
+  bool configured_ = false;
+};
+
+}  // namespace ladrc::control
