@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(ladrc-tune VERSION 0.1.0 DESCRIPTION "LADRC gain tuner for quadrotor cascades" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # Tuning is simulation-bound: an unoptimised default build would misrepresent every timing.
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LADRC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LADRC_BUILD_BENCH "Build the Google Benchmark benches" ON)
+option(LADRC_NATIVE "Compile for this machine's CPU (-march=native); results stay deterministic per machine" OFF)
+option(LADRC_WARNINGS_AS_ERRORS "Treat warnings in the project's own code as errors" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(NLopt REQUIRED)
+
+include(cmake/LadrcWarnings.cmake)
+
+add_subdirectory(control)
+add_subdirectory(plant)
+add_subdirectory(objectives)
+add_subdirectory(optimizer)
+add_subdirectory(app)
+
+if(LADRC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(LADRC_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,36 @@
+#include "app/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "app/input_error.hpp"
+
+namespace ladrc::app {
+
+void write_file_atomically(const std::string& path, std::string_view content) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (target.filename().empty()) throw InputError(path + ": is a directory, expected a file name");
+  const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+  std::FILE* f = std::fopen(temp.c_str(), "wb");
+  if (!f) throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
+  const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+  const bool closed = std::fclose(f) == 0;
+  if (!written || !flushed || !closed) {
+    const std::string reason = std::strerror(errno);
+    std::remove(temp.c_str());
+    throw InputError(path + ": write failed (" + reason + ")");
+  }
+  if (std::rename(temp.c_str(), target.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(temp.c_str());
+    throw InputError(path + ": cannot replace (" + reason + ")");
+  }
+}
+
+}  // namespace ladrc::app

@@ -1,0 +1,41 @@
+// ladrc-tune: tunes cascaded LADRC flight controllers for a quadrotor (DESIGN.md).
+
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.hpp"
+#include "app/input_error.hpp"
+#include "app/version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace ladrc::app;
+  CLI::App root{"ladrc-tune: tune, fly and compare cascaded LADRC quadrotor controllers"};
+  root.set_version_flag("--version", std::string("ladrc-tune ") + kToolVersion);
+  root.require_subcommand(1);
+  root.fallthrough(false);
+
+  int exit_code = kExitSuccess;
+  add_simulate_command(root, exit_code);
+  add_optimize_command(root, exit_code);
+  for (CLI::App* sub : root.get_subcommands({})) {
+    sub->set_version_flag("--version", std::string("ladrc-tune ") + kToolVersion);
+  }
+
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return root.exit(e);  // --help, --version
+  } catch (const CLI::ParseError& e) {
+    root.exit(e);
+    return kExitBadInput;  // every argument error is bad input, whatever CLI11 calls it
+  } catch (const InputError& e) {
+    std::cerr << "ladrc-tune: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "ladrc-tune: internal error: " << e.what() << "\n";
+    return kExitInternalError;
+  }
+  return exit_code;
+}

@@ -1,0 +1,29 @@
+#pragma once
+// Scenario files (configs/scenarios/*.json) to objectives::Scenario. The keys, defaults and
+// units are documented in docs/scenarios.md.
+
+#include <optional>
+#include <string>
+
+#include "app/json_reader.hpp"
+#include "objectives/scenario.hpp"
+#include "plant/quadrotor_params.hpp"
+
+namespace ladrc::app {
+
+struct LoadedScenario {
+  objectives::Scenario scenario;
+  // A scenario may override the nominal plant (Table 1) it is flown with, e.g. substeps.
+  plant::QuadrotorParams plant;
+};
+
+// Throws InputError naming the file and every bad field.
+LoadedScenario load_scenario(const std::string& path);
+
+// For embedding a scenario inside another document (jobs): problems go to `issues`.
+objectives::Scenario parse_scenario(const Json& json, const std::string& pointer, JsonIssues& issues,
+                                    const std::string& default_name);
+// Reads the optional plant overrides on top of `base`.
+plant::QuadrotorParams parse_plant_params(ObjectReader& reader, plant::QuadrotorParams base);
+
+}  // namespace ladrc::app

@@ -1,0 +1,6 @@
+file(READ ${SOURCE} content)
+string(FIND "${content}" ")ladrc_embed\"" clash)
+if(NOT clash EQUAL -1)
+  message(FATAL_ERROR "${SOURCE} contains the raw-string delimiter")
+endif()
+file(WRITE ${OUTPUT} "#pragma once\n// Generated from ${SOURCE}; do not edit.\n#include <string_view>\nnamespace ladrc::app::embedded {\ninline constexpr std::string_view ${SYMBOL} = R\"ladrc_embed(${content})ladrc_embed\";\n}\n")

@@ -1,0 +1,13 @@
+add_library(ladrc_objectives
+  reference_signal.cpp
+  scenario.cpp
+  noise_table.cpp
+  metrics_accumulator.cpp
+  cost.cpp
+  prepared_scenario.cpp
+  controller_setup.cpp
+  trace_recorder.cpp)
+add_library(ladrc::objectives ALIAS ladrc_objectives)
+target_include_directories(ladrc_objectives PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ladrc_objectives PUBLIC ladrc::plant ladrc::control)
+ladrc_target_defaults(ladrc_objectives)

@@ -1,0 +1,107 @@
+#pragma once
+// One closed-loop flight of a prepared scenario: measure (true state + noise), run the
+// cascade, allocate to rotors, hold over the period, integrate. Templated on the controller
+// and on a recorder so the loop has no virtual call; it allocates nothing.
+//
+// Per control period k, t = k Ts:
+//   y_k = x_k + n_k                         measurement (noise table row k)
+//   U_k = cascade(y_k, r(t_k))              LADRC or PID, state advanced in place
+//   s_k = clamp(P_A^-1 U_k, 0, w_max^2)     inverse mixer with the nominal geometry
+//   w_k = sqrt(s_k), alpha_k = alpha(t_k)   rotor speeds and effectiveness held on [t_k, t_k+Ts)
+//   x_{k+1} = RK4(x_k, w_k, alpha_k)        the true plant
+// then the divergence guard on x_{k+1}.
+
+#include <array>
+#include <cmath>
+
+#include "control/measurement.hpp"
+#include "control/mixer_inverse.hpp"
+#include "objectives/divergence_check.hpp"
+#include "objectives/metrics_accumulator.hpp"
+#include "objectives/prepared_scenario.hpp"
+
+namespace ladrc::objectives {
+
+// What a recorder sees each period; references valid for the duration of the call only.
+template <class ControllerState>
+struct PeriodRecord {
+  int k;
+  double t;
+  const plant::StateVector& state;  // x_k, true
+  const control::Measurement<double>& measurement;
+  const ChannelValues& references;
+  const control::CascadeCommand<double>& command;
+  const plant::RotorVector& rotor_speeds;
+  const plant::RotorVector& effectiveness;
+  const ControllerState& controller_state;
+};
+
+struct NullRecorder {
+  template <class Record>
+  void record(const Record&) {}
+};
+
+inline control::Setpoint<double> setpoint_at(const Scenario& s, double t, ChannelValues& r) {
+  for (int c = 0; c < kChannelCount; ++c) r[c] = s.references[c].value(t);
+  control::Setpoint<double> sp;
+  sp.x = r[static_cast<int>(Channel::kX)];
+  sp.y = r[static_cast<int>(Channel::kY)];
+  sp.z = r[static_cast<int>(Channel::kZ)];
+  sp.psi = r[static_cast<int>(Channel::kPsi)];
+  sp.attitude_mode = s.attitude_mode;
+  sp.phi = r[static_cast<int>(Channel::kPhi)];
+  sp.theta = r[static_cast<int>(Channel::kTheta)];
+  return sp;
+}
+
+template <class Controller, class Recorder = NullRecorder>
+RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Recorder&& recorder = Recorder{}) {
+  const Scenario& s = p.scenario;
+  const double ts = p.nominal.sample_time;
+  MetricsAccumulator metrics(s, p.events, ts, p.hover_rotor_speed);
+
+  plant::StateVector x = s.initial_state;
+  control::Measurement<double> y{};
+  auto measure = [&](int k) {
+    const bool noisy = !p.noise.empty();
+    const double* n = noisy ? p.noise.at(k) : nullptr;
+    for (int i = 0; i < plant::kStateSize; ++i) y[i] = noisy ? x[i] + n[i] : x[i];
+  };
+  measure(0);
+  auto controller_state = controller.initial_state(y);
+
+  ChannelValues r{}, truth{};
+  plant::RotorVector w, alpha;
+  for (int k = 0; k < p.steps; ++k) {
+    const double t = k * ts;
+    if (k > 0) measure(k);
+    const control::Setpoint<double> sp = setpoint_at(s, t, r);
+    const control::CascadeCommand<double> command = controller.step(controller_state, y, sp);
+
+    const std::array<double, 4> raw = control::inverse_mix(p.mixer, command.U);
+    const std::array<double, 4> squares = control::clamp_rotor_squares(p.mixer, raw);
+    bool saturated = false;
+    for (int i = 0; i < 4; ++i) {
+      saturated |= squares[i] != raw[i];
+      w[i] = std::sqrt(squares[i]);
+    }
+    const std::array<double, 4> a = s.faults.effectiveness(t);
+    for (int i = 0; i < 4; ++i) alpha[i] = a[i];
+    const plant::HeldInputs held = p.plant.hold(w, alpha);
+
+    for (int c = 0; c < kChannelCount; ++c) truth[c] = x[kChannelState[c]];
+    metrics.add(t, r, truth, w.data(), saturated);
+    recorder.record(PeriodRecord<decltype(controller_state)>{k, t, x, y, r, command, w, alpha, controller_state});
+
+    p.plant.step(x, t, held, s.disturbances);
+    const double position_ref[3] = {r[0], r[1], r[2]};
+    const DivergenceReason reason = check_divergence(s.guard, x, position_ref, s.attitude_mode);
+    if (reason != DivergenceReason::kNone) {
+      metrics.diverge(t + ts, reason);
+      break;
+    }
+  }
+  return metrics.finish();
+}
+
+}  // namespace ladrc::objectives

@@ -1,0 +1,35 @@
+#pragma once
+// The scalar an optimiser minimises for one rollout: a weighted integral criterion over the
+// tracked channels plus optional penalties. A diverged rollout costs a finite penalty that
+// grows the earlier it diverged, so the optimiser always sees an ordered, finite value.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "objectives/rollout_metrics.hpp"
+
+namespace ladrc::objectives {
+
+enum class Criterion : int { kItae = 0, kIae, kIse, kItse };
+const char* criterion_name(Criterion c);
+bool criterion_from_name(const std::string& name, Criterion& out);
+
+struct CostSpec {
+  Criterion criterion = Criterion::kItae;  // the paper scores with ITAE
+  // Weight per channel (x, y, z, psi, phi, theta); only tracked channels count.
+  std::array<double, kChannelCount> weights{1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+  double overshoot_weight = 0.0;   // per percent of the worst overshoot, summed over channels
+  double settling_weight = 0.0;    // per second of the worst settling time (unsettled: flown time)
+  double effort_weight = 0.0;      // per unit of RolloutMetrics::effort
+  double saturation_weight = 0.0;  // per unit of saturation fraction
+  // Cost of a rollout that diverged at t_d of T: penalty * (2 - t_d / T), in [penalty,
+  // 2 penalty]. It must exceed any flown cost; 1e6 is far above ITAE of a flight that holds.
+  double divergence_penalty = 1e6;
+
+  std::vector<std::string> validate() const;
+};
+
+double rollout_cost(const CostSpec& spec, const RolloutMetrics& metrics);
+
+}  // namespace ladrc::objectives

@@ -1,0 +1,128 @@
+#include "objectives/metrics_accumulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ladrc::objectives {
+
+const char* divergence_reason_name(DivergenceReason reason) {
+  switch (reason) {
+    case DivergenceReason::kNone: return "none";
+    case DivergenceReason::kNonFinite: return "non_finite_state";
+    case DivergenceReason::kTilt: return "tilt_limit";
+    case DivergenceReason::kGroundImpact: return "ground_impact";
+    case DivergenceReason::kRunaway: return "runaway";
+    case DivergenceReason::kSpin: return "spin";
+  }
+  return "unknown";
+}
+
+MetricsAccumulator::MetricsAccumulator(const Scenario& scenario,
+                                       const std::array<std::vector<StepEvent>, kChannelCount>& events,
+                                       double sample_time, double hover_rotor_speed)
+    : events_(events), options_(scenario.metrics), ts_(sample_time), hover_speed_(hover_rotor_speed) {
+  m_.duration = scenario.duration;
+  for (int c = 0; c < kChannelCount; ++c) {
+    ChannelMetrics& ch = m_.channels[c];
+    ch.tracked = scenario.tracked(static_cast<Channel>(c));
+    ch.step_count = static_cast<int>(events[c].size());
+    // Worst-of over steps starts from the best value; a channel without steps reports 0.
+    ch.rise_time = 0.0;
+    ch.settling_time = 0.0;
+  }
+}
+
+void MetricsAccumulator::close_event(int c) {
+  StepProgress& p = progress_[c];
+  if (p.active < 0) return;
+  const StepEvent& e = events_[c][p.active];
+  const double size = std::abs(e.to - e.from);
+  ChannelMetrics& ch = m_.channels[c];
+  ch.overshoot_percent = std::max(ch.overshoot_percent, 100.0 * std::max(0.0, p.peak_beyond) / size);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double rise = p.risen_high ? p.rise_high_time - p.rise_low_time : nan;
+  ch.rise_time = (std::isnan(rise) || std::isnan(ch.rise_time)) ? nan : std::max(ch.rise_time, rise);
+  if (p.inside_now) {
+    // Settled at the first sample after the last one outside the band.
+    const double settle = p.last_outside < e.time ? 0.0 : p.last_outside + ts_ - e.time;
+    if (!std::isnan(ch.settling_time)) ch.settling_time = std::max(ch.settling_time, settle);
+  } else {
+    ch.settled = false;
+    ch.settling_time = nan;
+  }
+  p.active = -1;
+}
+
+void MetricsAccumulator::add(double t, const ChannelValues& r, const ChannelValues& y, const double* rotor_speeds,
+                             bool saturated) {
+  const double dt = ts_;
+  for (int c = 0; c < kChannelCount; ++c) {
+    ChannelMetrics& ch = m_.channels[c];
+    const double e = r[c] - y[c];
+    const double ae = std::abs(e);
+    ch.iae += ae * dt;
+    ch.ise += e * e * dt;
+    ch.itae += t * ae * dt;
+    ch.itse += t * e * e * dt;
+    ch.max_abs_error = std::max(ch.max_abs_error, ae);
+
+    const std::vector<StepEvent>& events = events_[c];
+    if (events.empty()) continue;
+    StepProgress& p = progress_[c];
+    // A sample at or after an event's time starts it (and ends the one before).
+    while (p.next_event < static_cast<int>(events.size()) && t + 1e-9 >= events[p.next_event].time) {
+      close_event(c);
+      p = StepProgress{p.next_event + 1, p.next_event};
+    }
+    if (p.active < 0) continue;
+    const StepEvent& ev = events[p.active];
+    const double size = std::abs(ev.to - ev.from);
+    const double direction = ev.to > ev.from ? 1.0 : -1.0;
+    const double progress = (y[c] - ev.from) * direction;
+    p.peak_beyond = std::max(p.peak_beyond, (y[c] - ev.to) * direction);
+    if (!p.risen_low && progress >= options_.rise_low * size) {
+      p.risen_low = true;
+      p.rise_low_time = t;
+    }
+    if (!p.risen_high && progress >= options_.rise_high * size) {
+      p.risen_high = true;
+      p.rise_high_time = t;
+    }
+    p.inside_now = std::abs(y[c] - ev.to) <= options_.settling_band * size;
+    if (!p.inside_now) p.last_outside = t;
+  }
+  double effort = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const double relative = (rotor_speeds[i] - hover_speed_) / hover_speed_;
+    effort += relative * relative;
+  }
+  m_.effort += effort * dt;
+  if (saturated) ++saturated_steps_;
+  ++m_.steps;
+  last_t_ = t;
+}
+
+void MetricsAccumulator::diverge(double t, DivergenceReason reason) {
+  m_.diverged = true;
+  m_.reason = reason;
+  m_.divergence_time = t;
+}
+
+RolloutMetrics MetricsAccumulator::finish() {
+  for (int c = 0; c < kChannelCount; ++c) {
+    close_event(c);
+    // Steps the flight never reached (it diverged first) count as unsettled.
+    if (progress_[c].next_event < static_cast<int>(events_[c].size())) {
+      m_.channels[c].settled = false;
+      m_.channels[c].settling_time = std::numeric_limits<double>::quiet_NaN();
+    }
+    const double flown = m_.steps * ts_;
+    m_.channels[c].rms_error = flown > 0.0 ? std::sqrt(m_.channels[c].ise / flown) : 0.0;
+  }
+  m_.flown_time = m_.steps * ts_;
+  m_.saturation_fraction = m_.steps > 0 ? static_cast<double>(saturated_steps_) / m_.steps : 0.0;
+  return m_;
+}
+
+}  // namespace ladrc::objectives

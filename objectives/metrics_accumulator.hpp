@@ -1,0 +1,49 @@
+#pragma once
+// Builds RolloutMetrics online, one control period at a time, so a rollout never stores its
+// trajectory. Step events are precomputed per channel; the accumulator only walks them.
+
+#include <array>
+#include <vector>
+
+#include "objectives/rollout_metrics.hpp"
+#include "objectives/scenario.hpp"
+
+namespace ladrc::objectives {
+
+using ChannelValues = std::array<double, kChannelCount>;
+
+class MetricsAccumulator {
+ public:
+  // `events` must outlive the accumulator (they live in the prepared scenario).
+  MetricsAccumulator(const Scenario& scenario, const std::array<std::vector<StepEvent>, kChannelCount>& events,
+                     double sample_time, double hover_rotor_speed);
+
+  // Control period at time t: references r and true values y per channel, the applied
+  // rotor speeds [rad/s], and whether any rotor command was clamped.
+  void add(double t, const ChannelValues& r, const ChannelValues& y, const double* rotor_speeds, bool saturated);
+  void diverge(double t, DivergenceReason reason);
+  RolloutMetrics finish();
+
+ private:
+  struct StepProgress {
+    int next_event = 0;  // index of the next event to start
+    int active = -1;     // event being measured, -1 before the first
+    double peak_beyond = 0.0;   // largest excursion past the new level, in the step's direction
+    double last_outside = -1.0; // last time outside the settling band
+    bool inside_now = false;
+    bool risen_low = false, risen_high = false;
+    double rise_low_time = 0.0, rise_high_time = 0.0;
+  };
+  void close_event(int channel);
+
+  const std::array<std::vector<StepEvent>, kChannelCount>& events_;
+  MetricOptions options_;
+  double ts_;
+  double hover_speed_;
+  RolloutMetrics m_;
+  std::array<StepProgress, kChannelCount> progress_{};
+  int saturated_steps_ = 0;
+  double last_t_ = 0.0;
+};
+
+}  // namespace ladrc::objectives

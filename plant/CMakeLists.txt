@@ -1,0 +1,9 @@
+add_library(ladrc_plant
+  quadrotor_params.cpp
+  disturbance.cpp
+  rotor_faults.cpp
+  quadrotor_plant.cpp)
+add_library(ladrc::plant ALIAS ladrc_plant)
+target_include_directories(ladrc_plant PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ladrc_plant PUBLIC Eigen3::Eigen)
+ladrc_target_defaults(ladrc_plant)

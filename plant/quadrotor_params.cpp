@@ -1,0 +1,69 @@
+#include "plant/quadrotor_params.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace ladrc::plant {
+namespace {
+
+void require_positive(std::vector<std::string>& errors, const char* field, double value) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    std::ostringstream message;
+    message << field << ": must be a positive finite number, got " << value;
+    errors.push_back(message.str());
+  }
+}
+
+}  // namespace
+
+double QuadrotorParams::hover_rotor_speed() const {
+  return std::sqrt(mass * gravity / (4.0 * thrust_coeff));
+}
+
+double QuadrotorParams::max_rotor_speed() const {
+  return rotor_speed_max > 0.0 ? rotor_speed_max : std::sqrt(2.0) * hover_rotor_speed();
+}
+
+std::vector<std::string> QuadrotorParams::validate() const {
+  std::vector<std::string> errors;
+  require_positive(errors, "mass", mass);
+  require_positive(errors, "gravity", gravity);
+  require_positive(errors, "arm_length", arm_length);
+  require_positive(errors, "thrust_coeff", thrust_coeff);
+  require_positive(errors, "torque_coeff", torque_coeff);
+  require_positive(errors, "inertia_x", inertia_x);
+  require_positive(errors, "inertia_y", inertia_y);
+  require_positive(errors, "inertia_z", inertia_z);
+  require_positive(errors, "sample_time", sample_time);
+  if (!std::isfinite(rotor_inertia) || rotor_inertia < 0.0) {
+    std::ostringstream message;
+    message << "rotor_inertia: must be a non-negative finite number, got " << rotor_inertia;
+    errors.push_back(message.str());
+  }
+  if (!std::isfinite(rotor_speed_max) || rotor_speed_max < 0.0) {
+    std::ostringstream message;
+    message << "rotor_speed_max: must be 0 (default: twice hover thrust) or positive, got "
+            << rotor_speed_max;
+    errors.push_back(message.str());
+  } else if (errors.empty() && max_rotor_speed() <= hover_rotor_speed()) {
+    std::ostringstream message;
+    message << "rotor_speed_max: must exceed the hover speed " << hover_rotor_speed()
+            << " rad/s or the aircraft cannot hold altitude, got " << rotor_speed_max;
+    errors.push_back(message.str());
+  }
+  if (substeps < 1 || substeps > 1000) {
+    std::ostringstream message;
+    message << "substeps: must be an integer in [1, 1000], got " << substeps;
+    errors.push_back(message.str());
+  }
+  return errors;
+}
+
+std::vector<std::string> PlantVariation::validate() const {
+  std::vector<std::string> errors;
+  require_positive(errors, "mass_scale", mass_scale);
+  require_positive(errors, "inertia_scale", inertia_scale);
+  return errors;
+}
+
+}  // namespace ladrc::plant

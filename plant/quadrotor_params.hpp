@@ -1,0 +1,44 @@
+#pragma once
+// Physical parameters of the quadrotor (paper Table 1) and the variations a scenario may
+// apply to the true plant without telling the controller.
+
+#include <string>
+#include <vector>
+
+namespace ladrc::plant {
+
+struct QuadrotorParams {
+  double mass = 1.731;              // m [kg]
+  double gravity = 9.7913;          // g [m/s^2], Table 1's local value
+  double arm_length = 0.225;        // l [m], rotor to centre
+  double thrust_coeff = 1.0792e-5;  // C_T = b [N s^2/rad^2]
+  double torque_coeff = 1.8992e-7;  // C_M = d [N m s^2/rad^2]
+  double inertia_x = 9.5065e-3;     // Jx [kg m^2]
+  double inertia_y = 1.0000e-2;     // Jy [kg m^2]
+  double inertia_z = 1.6580e-2;     // Jz [kg m^2]
+  double rotor_inertia = 6.0e-5;    // Jrz [kg m^2]
+  double sample_time = 0.01;        // Ts [s], the control period
+  // The paper gives no rotor limit. Default: twice the hover thrust per rotor, i.e.
+  // w_max = sqrt(2) * w_hover = 886.1 rad/s, a common thrust-to-weight ratio of 2.
+  // Zero or negative means "use that default" (see max_rotor_speed()).
+  double rotor_speed_max = 0.0;     // w_max [rad/s]
+  int substeps = 1;                 // RK4 steps per control period
+
+  // Rotor speed [rad/s] at which four healthy rotors carry the weight.
+  double hover_rotor_speed() const;
+  double max_rotor_speed() const;
+
+  // Every violated rule, one message each, naming the field, its value and the rule.
+  std::vector<std::string> validate() const;
+};
+
+// Changes to the true plant that the controller's nominal model never sees (paper 4.1,
+// "analysis of robustness": mass +30 %, inertia -30 %).
+struct PlantVariation {
+  double mass_scale = 1.0;     // true mass = scale * nominal
+  double inertia_scale = 1.0;  // true Jx, Jy, Jz = scale * nominal (rotor inertia unchanged)
+
+  std::vector<std::string> validate() const;
+};
+
+}  // namespace ladrc::plant

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the build needs, if any is missing. Sourced by the other
+# scripts; safe to run again (it does nothing when everything is there).
+set -euo pipefail
+
+LADRC_PACKAGES=(
+  cmake g++ make
+  libeigen3-dev nlohmann-json3-dev libcli11-dev libnlopt-dev libnlopt-cxx-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+ladrc_install_missing() {
+  local missing=()
+  for pkg in "${LADRC_PACKAGES[@]}" "$@"; do
+    if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$pkg")
+    fi
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    return 0
+  fi
+  echo "Installing missing packages: ${missing[*]}" >&2
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+}
+
+ladrc_build() {
+  local build_dir="$1"
+  shift
+  cmake -S "$LADRC_ROOT" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$build_dir" -j"$(nproc)"
+}

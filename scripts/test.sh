@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds, and runs the whole test suite.
+set -euo pipefail
+LADRC_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$LADRC_ROOT/scripts/deps.sh"
+
+ladrc_install_missing
+BUILD_DIR="${LADRC_BUILD_DIR:-$LADRC_ROOT/build}"
+ladrc_build "$BUILD_DIR"
+cd "$BUILD_DIR"
+ctest --output-on-failure -j"$(nproc)" --timeout 600

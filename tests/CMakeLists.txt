@@ -1,0 +1,13 @@
+# One test binary for the whole suite: each concept's test is tests/<stem>_test.cpp and is
+# picked up here without editing this file.
+include(GoogleTest)
+file(GLOB LADRC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(ladrc_tests ${LADRC_TEST_SOURCES})
+target_link_libraries(ladrc_tests PRIVATE ladrc::app_lib ladrc::objectives ladrc::plant
+                                          ladrc::control ladrc::optimizer GTest::gtest_main)
+target_compile_definitions(ladrc_tests PRIVATE
+  LADRC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LADRC_CLI_PATH="$<TARGET_FILE:ladrc-tune>")
+ladrc_target_defaults(ladrc_tests)
+add_dependencies(ladrc_tests ladrc-tune)
+gtest_discover_tests(ladrc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
