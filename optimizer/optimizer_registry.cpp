@@ -1,0 +1,60 @@
+#include "optimizer/optimizer_registry.hpp"
+
+#include <stdexcept>
+
+namespace ladrc::optimizer {
+namespace {
+
+// The NLopt options with algorithm / local taken from the optimiser name.
+bool nlopt_from_name(const OptimizerOptions& options, NloptOptions& out, std::string& error) {
+  out = options.nlopt;
+  return parse_nlopt_spec(options.optimizer, out, error);
+}
+
+}  // namespace
+
+OptionIssues OptimizerOptions::validate() const {
+  OptionIssues issues;
+  append_prefixed(issues, stop.validate(), "stop");
+  if (optimizer == "pso") {
+    append_prefixed(issues, pso.validate(), "pso");
+  } else if (optimizer == "hpso") {
+    append_prefixed(issues, pso.validate(), "pso");
+    append_prefixed(issues, sd.validate(), "sd");
+  } else if (optimizer == "sd") {
+    append_prefixed(issues, sd.validate(), "sd");
+  } else if (is_nlopt_spec(optimizer)) {
+    NloptOptions n;
+    std::string error;
+    if (!nlopt_from_name(*this, n, error)) {
+      issues.push_back({"optimizer", optimizer, error});
+    } else {
+      append_prefixed(issues, n.validate(), "nlopt");
+    }
+  } else {
+    issues.push_back({"optimizer", optimizer, "must be pso, hpso, sd or nlopt:<NAME>[+<LOCAL>]"});
+  }
+  return issues;
+}
+
+std::vector<std::string> optimizer_names() {
+  std::vector<std::string> out{"pso", "hpso", "sd"};
+  for (const auto& name : nlopt_algorithm_names()) out.push_back("nlopt:" + name);
+  return out;
+}
+
+Summary minimize(const Problem& problem, const OptimizerOptions& options) {
+  const OptionIssues issues = options.validate();
+  if (!issues.empty()) throw std::invalid_argument("invalid optimiser options: " + join(issues));
+  if (options.optimizer == "pso") return minimize_pso(problem, options.pso, options.stop, options.seed);
+  if (options.optimizer == "hpso") {
+    return minimize_hpso(problem, HpsoOptions{options.pso, options.sd}, options.stop, options.seed);
+  }
+  if (options.optimizer == "sd") return minimize_steepest_descent(problem, options.sd, options.stop, options.seed);
+  NloptOptions n;
+  std::string error;
+  nlopt_from_name(options, n, error);  // validated above
+  return minimize_nlopt(problem, n, options.stop, options.seed);
+}
+
+}  // namespace ladrc::optimizer

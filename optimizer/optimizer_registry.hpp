@@ -1,0 +1,44 @@
+#pragma once
+// By-name dispatch: one options struct for every optimiser, so that a job file or the CLI
+// can pick `pso`, `hpso`, `sd` or `nlopt:<NAME>[+<LOCAL>]` with a string.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "optimizer/hpso.hpp"
+#include "optimizer/nlopt_adapter.hpp"
+#include "optimizer/option_issue.hpp"
+#include "optimizer/problem.hpp"
+#include "optimizer/pso.hpp"
+#include "optimizer/steepest_descent.hpp"
+#include "optimizer/stopping.hpp"
+#include "optimizer/summary.hpp"
+
+namespace ladrc::optimizer {
+
+struct OptimizerOptions {
+  // "pso", "hpso" (the paper's hybrid, the default), "sd" (multi-start steepest descent)
+  // or "nlopt:<NAME>[+<LOCAL>]"; for NLopt the name sets nlopt.algorithm/local_algorithm.
+  std::string optimizer = "hpso";
+  // Every random stream is keyed by this seed; same seed => same result on any thread count.
+  std::uint64_t seed = 0;
+  StoppingCriteria stop;
+  PsoOptions pso;             // pso, and the swarm of hpso
+  SteepestDescentOptions sd;  // sd, and the refinement of hpso
+  NloptOptions nlopt;         // nlopt:* (tolerances, population, block size)
+
+  // Every issue, with fields prefixed "stop.", "pso.", "sd.", "nlopt." ("optimizer" for
+  // the name). Only the sections the chosen optimiser uses are checked.
+  OptionIssues validate() const;
+};
+
+// The names accepted by OptimizerOptions::optimizer, NLopt ones spelled out in full
+// ("nlopt:GN_CRS2_LM", ...).
+std::vector<std::string> optimizer_names();
+
+// Runs the chosen optimiser. Throws std::invalid_argument listing every issue if the
+// options are invalid; rethrows whatever the objective throws.
+Summary minimize(const Problem& problem, const OptimizerOptions& options);
+
+}  // namespace ladrc::optimizer

@@ -1,0 +1,44 @@
+#pragma once
+// Stopping criteria shared by every optimiser. A run stops at the first criterion met.
+//
+// "Iteration" is each method's outer cycle: one swarm generation for pso/hpso (the initial
+// swarm is iteration 0), one start for sd, one block of NloptOptions::evaluations_per_iteration
+// evaluations for NLopt. The evaluation budget is the comparable one across methods.
+
+#include <cstddef>
+#include <limits>
+
+#include "optimizer/option_issue.hpp"
+
+namespace ladrc::optimizer {
+
+struct StoppingCriteria {
+  // Table 2 of the paper: 100 iterations. 0 = no iteration limit (then max_evaluations must
+  // be set).
+  std::size_t max_iterations = 100;
+  // Evaluation budget, never exceeded (the last batch is truncated). Every objective
+  // evaluation counts, including finite-difference and line-search points. 0 = no budget.
+  std::size_t max_evaluations = 0;
+  // Stop as soon as the best cost is <= this. -inf = never.
+  double target_cost = -std::numeric_limits<double>::infinity();
+  // Stop after this many consecutive iterations in which the best cost improved by no more
+  // than stall_tolerance * max(1, |best|). 0 = off.
+  std::size_t stall_iterations = 0;
+  // Relative improvement below which an iteration counts as stalled; 0 = only an exactly
+  // unchanged best is a stall.
+  double stall_tolerance = 0.0;
+
+  OptionIssues validate() const {
+    OptionIssues issues;
+    if (max_iterations == 0 && max_evaluations == 0) {
+      issues.push_back({"max_iterations", "0", "max_iterations or max_evaluations must be > 0, else the run never ends"});
+    }
+    if (target_cost != target_cost) issues.push_back({"target_cost", "nan", "must not be NaN"});
+    if (!(stall_tolerance >= 0.0) || stall_tolerance == std::numeric_limits<double>::infinity()) {
+      issues.push_back({"stall_tolerance", issue_value(stall_tolerance), "must be finite and >= 0"});
+    }
+    return issues;
+  }
+};
+
+}  // namespace ladrc::optimizer
