@@ -1,0 +1,259 @@
+// The nine-loop LADRC cascade: hover equilibrium, signs through the yaw rotation, clamps,
+// attitude mode, and a closed loop on a small-angle model.
+
+#include "control/ladrc_cascade.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace ladrc::control {
+namespace {
+
+// Paper Table 1.
+constexpr double kMass = 1.731, kG = 9.7913, kArm = 0.225, kCt = 1.0792e-5, kCm = 1.8992e-7;
+constexpr double kJx = 9.5065e-3, kJy = 1.0e-2, kJz = 1.658e-2, kTs = 0.01, kWMax = 1000.0;
+
+CascadeConfig<double> paper_like_config() {
+  CascadeConfig<double> c;
+  const auto set = [&](Loop l, double b0, double w0, double wc) {
+    c.gains[loop_index(l)] = {b0, w0, wc};
+  };
+  // Outer observers stay below the inner loops' bandwidth: a vx observer at w0 = 20 against
+  // an attitude loop at wc = 15 chases the attitude lag as a disturbance and limit-cycles.
+  set(Loop::kX, 1.0, 3.0, 0.6);
+  set(Loop::kY, 1.0, 3.0, 0.6);
+  set(Loop::kZ, 1.0, 10.0, 2.0);
+  set(Loop::kVx, kG, 6.0, 2.0);
+  set(Loop::kVy, kG, 6.0, 2.0);
+  set(Loop::kVz, 1.0 / kMass, 40.0, 8.0);
+  set(Loop::kTheta, 1.0 / kJy, 100.0, 15.0);
+  set(Loop::kPhi, 1.0 / kJx, 100.0, 15.0);
+  set(Loop::kPsi, 1.0 / kJz, 60.0, 8.0);
+  c.limits = CascadeLimits<double>::from_airframe(kMass, kG, kCt, kCm, kArm, kWMax);
+  c.sample_time = kTs;
+  c.hover_thrust = kMass * kG;
+  return c;
+}
+
+Measurement<double> hover_at(double x, double y, double z, double psi) {
+  Measurement<double> m{};
+  m[kX] = x;
+  m[kY] = y;
+  m[kZ] = z;
+  m[kPsi] = psi;
+  return m;
+}
+
+TEST(CascadeLimits, FromAirframeGivesMixerMaxima) {
+  const auto lim = CascadeLimits<double>::from_airframe(kMass, kG, kCt, kCm, kArm, kWMax);
+  const double w2 = kWMax * kWMax;
+  EXPECT_DOUBLE_EQ(lim.thrust_max, 4 * kCt * w2);
+  EXPECT_DOUBLE_EQ(lim.roll_torque_max, 2 * kCt * kArm * w2);
+  EXPECT_DOUBLE_EQ(lim.pitch_torque_max, 2 * kCt * kArm * w2);
+  EXPECT_DOUBLE_EQ(lim.yaw_torque_max, 2 * kCm * w2);
+  EXPECT_TRUE(lim.valid());
+  EXPECT_FALSE(CascadeLimits<double>{}.valid());  // actuator maxima have no default
+}
+
+TEST(LadrcCascade, ConfigureRefusesMissingLimitsAndBadGains) {
+  LadrcCascade<double> cascade;
+  CascadeConfig<double> c = paper_like_config();
+  c.limits = CascadeLimits<double>{};
+  EXPECT_FALSE(cascade.configure(c));
+  c = paper_like_config();
+  c.gains[loop_index(Loop::kPsi)].w0 = -1.0;
+  EXPECT_FALSE(cascade.configure(c));
+  c = paper_like_config();
+  c.hover_thrust = 2 * c.limits.thrust_max;
+  EXPECT_FALSE(cascade.configure(c));
+  EXPECT_FALSE(cascade.configured());
+  EXPECT_TRUE(cascade.configure(paper_like_config()));
+}
+
+TEST(LadrcCascade, HoverAtReferenceGivesHoverThrustAndZeroTorquesIndefinitely) {
+  for (const auto disc : {EsoDiscretisation::kZeroOrderHold, EsoDiscretisation::kEuler}) {
+    LadrcCascade<double> cascade;
+    CascadeConfig<double> c = paper_like_config();
+    c.discretisation = disc;
+    ASSERT_TRUE(cascade.configure(c));
+    const Measurement<double> y = hover_at(1.0, -2.0, 10.0, 0.3);
+    const Setpoint<double> r{1.0, -2.0, 10.0, 0.3};
+    auto s = cascade.initial_state(y);
+    // The vz observer starts at the disturbance that balances hover: -b0 m g = -g here.
+    EXPECT_NEAR(LadrcCascade<double>::disturbance_estimate(s, Loop::kVz), -kG, 1e-12);
+    for (int k = 0; k < 2000; ++k) {
+      const CascadeCommand<double> cmd = cascade.step(s, y, r);
+      ASSERT_NEAR(cmd.U[0], kMass * kG, 1e-12 * kMass * kG) << "period " << k;
+      for (int i = 1; i < 4; ++i) ASSERT_EQ(cmd.U[i], 0.0) << "period " << k;
+      ASSERT_EQ(cmd.theta_ref, 0.0);
+      ASSERT_EQ(cmd.phi_ref, 0.0);
+    }
+  }
+}
+
+TEST(LadrcCascade, PositiveXErrorPitchesForwardAtZeroYaw) {
+  LadrcCascade<double> cascade;
+  ASSERT_TRUE(cascade.configure(paper_like_config()));
+  const Measurement<double> y = hover_at(0.0, 0.0, 1.0, 0.0);
+  auto s = cascade.initial_state(y);
+  const CascadeCommand<double> cmd = cascade.step(s, y, {1.0, 0.0, 1.0, 0.0});
+  EXPECT_GT(cmd.vx_ref, 0.0);
+  EXPECT_GT(cmd.ux, 0.0);
+  EXPECT_GT(cmd.theta_ref, 0.0);
+  EXPECT_EQ(cmd.phi_ref, 0.0);
+  EXPECT_GT(cmd.U[2], 0.0);  // pitch torque toward the positive theta setpoint
+  // First period from a consistent observer: vx_ref = wc_x (r - x) / b0 exactly.
+  EXPECT_NEAR(cmd.vx_ref, 0.6 * 1.0, 1e-12);
+}
+
+TEST(LadrcCascade, PositiveYErrorRollsNegativeAtZeroYaw) {
+  LadrcCascade<double> cascade;
+  ASSERT_TRUE(cascade.configure(paper_like_config()));
+  const Measurement<double> y = hover_at(0.0, 0.0, 1.0, 0.0);
+  auto s = cascade.initial_state(y);
+  const CascadeCommand<double> cmd = cascade.step(s, y, {0.0, 1.0, 1.0, 0.0});
+  EXPECT_GT(cmd.vy_ref, 0.0);
+  EXPECT_GT(cmd.uy, 0.0);
+  EXPECT_LT(cmd.phi_ref, 0.0);  // ddy ~ -g phi at psi = 0
+  EXPECT_NEAR(cmd.theta_ref, 0.0, 1e-15);
+  EXPECT_LT(cmd.U[1], 0.0);
+}
+
+TEST(LadrcCascade, XErrorAtQuarterTurnYawRollsTowardPlusX) {
+  LadrcCascade<double> cascade;
+  ASSERT_TRUE(cascade.configure(paper_like_config()));
+  const double psi = std::numbers::pi / 2;
+  const Measurement<double> y = hover_at(0.0, 0.0, 1.0, psi);
+  auto s = cascade.initial_state(y);
+  const CascadeCommand<double> cmd = cascade.step(s, y, {1.0, 0.0, 1.0, psi});
+  EXPECT_GT(cmd.phi_ref, 0.0);
+  EXPECT_LT(std::abs(cmd.theta_ref), 1e-12 * cmd.phi_ref);
+  // Small-angle plant: ddx ~ g (th cos psi + phi sin psi), ddy ~ g (th sin psi - phi cos psi).
+  const double ddx = kG * (cmd.theta_ref * std::cos(psi) + cmd.phi_ref * std::sin(psi));
+  const double ddy = kG * (cmd.theta_ref * std::sin(psi) - cmd.phi_ref * std::cos(psi));
+  EXPECT_NEAR(ddx, kG * cmd.ux, 1e-12);
+  EXPECT_GT(ddx, 0.0);
+  EXPECT_NEAR(ddy, 0.0, 1e-12);
+}
+
+TEST(LadrcCascade, YawRotationDeliversWorldTiltAtAnyYaw) {
+  for (const double psi : {-2.5, -0.7, 0.0, 0.1, 1.2, 3.0}) {
+    const double ux = 0.13, uy = -0.07;
+    const auto a = tilt_to_attitude(ux, uy, psi);
+    EXPECT_NEAR(a.theta * std::cos(psi) + a.phi * std::sin(psi), ux, 1e-15);
+    EXPECT_NEAR(a.theta * std::sin(psi) - a.phi * std::cos(psi), uy, 1e-15);
+  }
+}
+
+TEST(LadrcCascade, EveryLoopRespectsItsClampUnderHugeErrors) {
+  LadrcCascade<double> cascade;
+  const CascadeConfig<double> c = paper_like_config();
+  ASSERT_TRUE(cascade.configure(c));
+  const CascadeLimits<double>& lim = c.limits;
+  Measurement<double> y = hover_at(0.0, 0.0, 0.0, 0.0);
+  auto s = cascade.initial_state(y);
+  bool hit_top[4] = {false, false, false, false};
+  for (int k = 0; k < 400; ++k) {
+    // Wild measurements swinging both ways and huge references.
+    const double sign = (k / 50) % 2 == 0 ? 1.0 : -1.0;
+    for (int i = 0; i < 12; ++i) y[i] = sign * 1e3 * (1 + i);
+    const Setpoint<double> r{-sign * 1e6, sign * 1e6, -sign * 1e6, sign * 1e3};
+    const CascadeCommand<double> cmd = cascade.step(s, y, r);
+    EXPECT_LE(std::abs(cmd.vx_ref), lim.horizontal_speed_max);
+    EXPECT_LE(std::abs(cmd.vy_ref), lim.horizontal_speed_max);
+    EXPECT_LE(std::abs(cmd.vz_ref), lim.vertical_speed_max);
+    EXPECT_LE(std::abs(cmd.ux), lim.tilt_max);
+    EXPECT_LE(std::abs(cmd.uy), lim.tilt_max);
+    // The rotation preserves the norm of (u_x, u_y).
+    EXPECT_LE(std::hypot(cmd.theta_ref, cmd.phi_ref), std::sqrt(2.0) * lim.tilt_max + 1e-15);
+    EXPECT_GE(cmd.U[0], 0.0);
+    EXPECT_LE(cmd.U[0], lim.thrust_max);
+    EXPECT_LE(std::abs(cmd.U[1]), lim.roll_torque_max);
+    EXPECT_LE(std::abs(cmd.U[2]), lim.pitch_torque_max);
+    EXPECT_LE(std::abs(cmd.U[3]), lim.yaw_torque_max);
+    hit_top[0] = hit_top[0] || cmd.U[0] == lim.thrust_max || cmd.U[0] == 0.0;
+    hit_top[1] = hit_top[1] || std::abs(cmd.U[1]) == lim.roll_torque_max;
+    hit_top[2] = hit_top[2] || std::abs(cmd.U[2]) == lim.pitch_torque_max;
+    hit_top[3] = hit_top[3] || std::abs(cmd.U[3]) == lim.yaw_torque_max;
+  }
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(hit_top[i]) << "U" << i + 1 << " never saturated";
+}
+
+TEST(LadrcCascade, AttitudeModePassesReferencesStraightToAngleLoops) {
+  LadrcCascade<double> cascade;
+  ASSERT_TRUE(cascade.configure(paper_like_config()));
+  Measurement<double> y = hover_at(0.5, -0.5, 1.0, 0.2);
+  auto s = cascade.initial_state(y);
+  y[kX] = 3.0;  // a position error the x loop would act on, were it stepped
+  const auto x_before = s.translation[loop_index(Loop::kX)];
+  const auto vx_before = s.translation[loop_index(Loop::kVx)];
+  Setpoint<double> r{0.0, 0.0, 1.0, 0.2};
+  r.attitude_mode = true;
+  r.theta = 0.1;
+  r.phi = -0.2;
+  const CascadeCommand<double> cmd = cascade.step(s, y, r);
+  EXPECT_EQ(cmd.theta_ref, 0.1);
+  EXPECT_EQ(cmd.phi_ref, -0.2);
+  EXPECT_GT(cmd.U[2], 0.0);
+  EXPECT_LT(cmd.U[1], 0.0);
+  EXPECT_EQ(cmd.vx_ref, 0.0);
+  EXPECT_EQ(s.translation[loop_index(Loop::kX)].z, x_before.z);
+  EXPECT_EQ(s.translation[loop_index(Loop::kVx)].z, vx_before.z);
+  EXPECT_NEAR(cmd.U[0], kMass * kG, 1e-9);  // altitude still held
+}
+
+TEST(LadrcCascade, NonFiniteMeasurementIsRefusedLoopByLoop) {
+  LadrcCascade<double> cascade;
+  ASSERT_TRUE(cascade.configure(paper_like_config()));
+  const Measurement<double> y = hover_at(0.0, 0.0, 1.0, 0.0);
+  auto s = cascade.initial_state(y);
+  const CascadeCommand<double> good = cascade.step(s, y, {0.2, 0.0, 1.0, 0.0});
+  const auto before = s;
+  Measurement<double> bad = y;
+  for (double& v : bad) v = std::numeric_limits<double>::quiet_NaN();
+  const CascadeCommand<double> cmd = cascade.step(s, bad, {0.2, 0.0, 1.0, 0.0});
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(cmd.U[i], good.U[i]);
+  for (int i = 0; i < LadrcCascade<double>::kFirstOrderLoops; ++i) {
+    EXPECT_EQ(s.translation[i].z, before.translation[i].z);
+  }
+  for (int i = 0; i < LadrcCascade<double>::kSecondOrderLoops; ++i) {
+    EXPECT_EQ(s.attitude[i].z, before.attitude[i].z);
+  }
+}
+
+// Closed loop on the small-angle model of DESIGN.md section 2 (translational rows with
+// sin ~ angle, cos ~ 1; rigid-body coupling dropped), forward Euler at 1 ms inside
+// each 10 ms period: x, y, z and yaw steps settle together, the tilt commands rotated through
+// the 0.5 rad yaw.
+TEST(LadrcCascade, SmallAngleModelSettlesOnPositionAndYawSteps) {
+  LadrcCascade<double> cascade;
+  ASSERT_TRUE(cascade.configure(paper_like_config()));
+  Measurement<double> y = hover_at(0.0, 0.0, 0.0, 0.0);
+  auto s = cascade.initial_state(y);
+  const Setpoint<double> r{1.0, -1.0, 2.0, 0.5};
+  for (int k = 0; k < 3000; ++k) {  // 30 s
+    const CascadeCommand<double> cmd = cascade.step(s, y, r);
+    for (int sub = 0; sub < 10; ++sub) {
+      const double h = kTs / 10;
+      const double phi = y[kPhi], theta = y[kTheta], psi = y[kPsi];
+      const double acc_x = (theta * std::cos(psi) + phi * std::sin(psi)) * cmd.U[0] / kMass;
+      const double acc_y = (theta * std::sin(psi) - phi * std::cos(psi)) * cmd.U[0] / kMass;
+      const double acc_z = cmd.U[0] / kMass - kG;
+      const double acc[6] = {cmd.U[1] / kJx, cmd.U[2] / kJy, cmd.U[3] / kJz, acc_x, acc_y, acc_z};
+      for (int axis = 0; axis < 6; ++axis) {
+        y[2 * axis] += h * y[2 * axis + 1];
+        y[2 * axis + 1] += h * acc[axis];
+      }
+    }
+  }
+  EXPECT_NEAR(y[kX], 1.0, 1e-3);
+  EXPECT_NEAR(y[kY], -1.0, 1e-3);
+  EXPECT_NEAR(y[kZ], 2.0, 1e-3);
+  EXPECT_NEAR(y[kPsi], 0.5, 1e-3);
+}
+
+}  // namespace
+}  // namespace ladrc::control
