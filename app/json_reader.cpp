@@ -23,6 +23,9 @@ Json read_json_file(const std::string& path) {
     std::ostringstream m;
     m << path << ": not valid JSON at byte " << e.byte << ": " << e.what();
     throw InputError(m.str());
+  } catch (const Json::exception& e) {
+    // e.g. 1e400: a number no double can hold.
+    throw InputError(path + ": cannot read a value: " + e.what());
   }
 }
 
