@@ -255,5 +255,29 @@ TEST(LadrcCascade, SmallAngleModelSettlesOnPositionAndYawSteps) {
   EXPECT_NEAR(y[kPsi], 0.5, 1e-3);
 }
 
+TEST(LadrcCascade, FloatInstantiationHoversLikeTheDoubleOne) {
+  // The firmware build: the same header with T = float.
+  CascadeConfig<float> c;
+  const CascadeConfig<double> d = paper_like_config();
+  for (int i = 0; i < kLoopCount; ++i) {
+    c.gains[i] = {static_cast<float>(d.gains[i].b0), static_cast<float>(d.gains[i].w0),
+                  static_cast<float>(d.gains[i].wc)};
+  }
+  c.limits = CascadeLimits<float>::from_airframe(1.731f, 9.7913f, 1.0792e-5f, 1.8992e-7f,
+                                                 0.225f, 1000.0f);
+  c.sample_time = 0.01f;
+  c.hover_thrust = 1.731f * 9.7913f;
+  LadrcCascade<float> cascade;
+  ASSERT_TRUE(cascade.configure(c));
+  Measurement<float> y{};
+  y[kZ] = 1.0f;
+  auto s = cascade.initial_state(y);
+  for (int k = 0; k < 500; ++k) {
+    const CascadeCommand<float> cmd = cascade.step(s, y, {0.0f, 0.0f, 1.0f, 0.0f});
+    ASSERT_NEAR(cmd.U[0], c.hover_thrust, 1e-5f * c.hover_thrust);
+    ASSERT_EQ(cmd.U[2], 0.0f);
+  }
+}
+
 }  // namespace
 }  // namespace ladrc::control

@@ -206,5 +206,25 @@ TEST(PidCascade, AttitudeModeAndNonFiniteInputs) {
   }
 }
 
+TEST(PidCascade, FloatInstantiationHovers) {
+  PidCascadeConfig<float> c;
+  const PidCascadeConfig<double> d = config();
+  for (int i = 0; i < kLoopCount; ++i) {
+    c.gains[i] = {static_cast<float>(d.gains[i].kp), static_cast<float>(d.gains[i].ki),
+                  static_cast<float>(d.gains[i].kd)};
+  }
+  c.limits = CascadeLimits<float>::from_airframe(1.731f, 9.7913f, 1.0792e-5f, 1.8992e-7f,
+                                                 0.225f, 1000.0f);
+  c.sample_time = 0.01f;
+  c.hover_thrust = 1.731f * 9.7913f;
+  PidCascade<float> pid;
+  ASSERT_TRUE(pid.configure(c));
+  Measurement<float> y{};
+  auto s = pid.initial_state(y);
+  const CascadeCommand<float> cmd = pid.step(s, y, {});
+  EXPECT_EQ(cmd.U[0], c.hover_thrust);
+  EXPECT_EQ(cmd.U[1], 0.0f);
+}
+
 }  // namespace
 }  // namespace ladrc::control
