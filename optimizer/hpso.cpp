@@ -12,7 +12,8 @@ Summary minimize_hpso(const Problem& problem, const HpsoOptions& options, const 
 
   const SteepestDescentOptions descent = options.descent;
   const double target = stop.target_cost;
-  detail::GlobalBestRefiner refine = [descent, target](CountedObjective& objective, Eigen::VectorXd& best_unit,
+  const bool resume = options.resume_descent;
+  detail::GlobalBestRefiner refine = [descent, target, resume](CountedObjective& objective, Eigen::VectorXd& best_unit,
                                                        double& best_cost) {
     detail::RefineOutcome outcome;
     if (objective.exhausted()) return outcome;
@@ -22,6 +23,7 @@ Summary minimize_hpso(const Problem& problem, const HpsoOptions& options, const 
       best_unit = r.x;
       best_cost = r.cost;
       outcome.improved = true;
+      outcome.resume = resume && r.reason == StopReason::kMaxIterations;
     }
     return outcome;
   };

@@ -3,7 +3,8 @@
 // global best, after every iteration in which the swarm improved it (the paper's "P_g
 // updated" flag), is refined by steepest descent (steepest_descent.hpp) before the next
 // velocity update. The refined point replaces the global best only if its cost is lower;
-// personal bests are left alone, so the swarm keeps its diversity.
+// personal bests are left alone, so the swarm keeps its diversity. A refinement that
+// improved the global best counts as an update too (HpsoOptions::resume_descent).
 //
 // Defaults are Table 2: swarm 100, 100 iterations (StoppingCriteria), c1 = c2 = 2, initial
 // step l = 1.0 in normalised coordinates. Every descent evaluation (gradient batches and
@@ -23,6 +24,12 @@ namespace ladrc::optimizer {
 struct HpsoOptions {
   PsoOptions swarm;                  // Table 2 defaults
   SteepestDescentOptions descent;    // initial_step = Table 2's l = 1.0
+  // The paper refines P_g whenever it "has been updated"; a descent that improved P_g and
+  // stopped only on its iteration limit has updated it too, so the next iteration resumes
+  // from there. Without this, a long valley (Rosenbrock) is walked only
+  // descent.max_iterations steps per swarm improvement, and the swarm seldom beats the
+  // refined point again. false = refine only after the swarm itself improved P_g.
+  bool resume_descent = true;
 
   OptionIssues validate() const {
     OptionIssues issues;

@@ -224,6 +224,9 @@ Summary minimize_nlopt(const Problem& problem, const NloptOptions& options, cons
   if (stop.max_iterations > 0) maxeval = std::min(maxeval, stop.max_iterations * options.evaluations_per_iteration);
   check(nlopt_set_maxeval(opt.get(), int(maxeval)), "set_maxeval");
   if (std::isfinite(stop.target_cost)) check(nlopt_set_stopval(opt.get(), stop.target_cost), "set_stopval");
+  // An explicit (disabled) absolute x tolerance: NLopt 2.7.1 allocates xtol_abs lazily and
+  // GN_MLSL without a local optimiser copies it from a null pointer (segfault) otherwise.
+  check(nlopt_set_xtol_abs1(opt.get(), 0.0), "set_xtol_abs1");
   if (options.xtol_rel > 0.0) check(nlopt_set_xtol_rel(opt.get(), options.xtol_rel), "set_xtol_rel");
   if (options.ftol_rel > 0.0) check(nlopt_set_ftol_rel(opt.get(), options.ftol_rel), "set_ftol_rel");
   if (options.population > 0) check(nlopt_set_population(opt.get(), unsigned(options.population)), "set_population");

@@ -48,7 +48,7 @@ Summary minimize(const Problem& problem, const OptimizerOptions& options) {
   if (!issues.empty()) throw std::invalid_argument("invalid optimiser options: " + join(issues));
   if (options.optimizer == "pso") return minimize_pso(problem, options.pso, options.stop, options.seed);
   if (options.optimizer == "hpso") {
-    return minimize_hpso(problem, HpsoOptions{options.pso, options.sd}, options.stop, options.seed);
+    return minimize_hpso(problem, HpsoOptions{options.pso, options.sd, options.hpso_resume_descent}, options.stop, options.seed);
   }
   if (options.optimizer == "sd") return minimize_steepest_descent(problem, options.sd, options.stop, options.seed);
   NloptOptions n;

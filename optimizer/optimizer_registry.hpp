@@ -27,6 +27,7 @@ struct OptimizerOptions {
   PsoOptions pso;             // pso, and the swarm of hpso
   SteepestDescentOptions sd;  // sd, and the refinement of hpso
   NloptOptions nlopt;         // nlopt:* (tolerances, population, block size)
+  bool hpso_resume_descent = true;  // HpsoOptions::resume_descent
 
   // Every issue, with fields prefixed "stop.", "pso.", "sd.", "nlopt." ("optimizer" for
   // the name). Only the sections the chosen optimiser uses are checked.

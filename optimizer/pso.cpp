@@ -80,6 +80,7 @@ Summary run_swarm(const Problem& problem, const PsoOptions& options, const Stopp
   double gbest_cost = std::numeric_limits<double>::infinity();
   std::vector<double> costs(static_cast<std::size_t>(n));
   std::size_t searches = 0, improvements = 0;
+  bool resume_refinement = false;
   const double chi = options.inertia == InertiaSchedule::kConstriction ? constriction_factor(options.c1 + options.c2) : 1.0;
 
   StopReason reason = StopReason::kMaxIterations;
@@ -116,10 +117,11 @@ Summary run_swarm(const Problem& problem, const PsoOptions& options, const Stopp
         improved = true;
       }
     }
-    if (improved && refiner && !recorder.target_reached()) {
+    if ((improved || resume_refinement) && refiner && !recorder.target_reached()) {
       const RefineOutcome outcome = refiner(objective, gbest, gbest_cost);
       searches += outcome.ran ? 1 : 0;
       improvements += outcome.improved ? 1 : 0;
+      resume_refinement = outcome.resume;
     }
 
     if (auto why = recorder.end_iteration(std::span<const double>(costs.data(), evaluated))) {

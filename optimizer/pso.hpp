@@ -68,10 +68,14 @@ namespace detail {
 struct RefineOutcome {
   bool ran = false;       // a local search was started
   bool improved = false;  // it replaced the global best
+  // The descent was cut short by its iteration limit while still improving: the global
+  // best counts as updated again, so the next iteration resumes the descent.
+  bool resume = false;
 };
 
-// Called after every iteration in which the swarm improved the global best (the paper's
-// flag). May replace (best_unit, best_cost) by a better point.
+// Called after every iteration in which the global best was updated (the paper's flag: by
+// the swarm, or by a previous refinement that asked to resume). May replace (best_unit,
+// best_cost) by a better point.
 using GlobalBestRefiner =
     std::function<RefineOutcome(CountedObjective& objective, Eigen::VectorXd& best_unit, double& best_cost)>;
 

@@ -1,0 +1,85 @@
+// `ladrc-tune optimize`: run the real binary, check its JSON, its determinism across thread
+// counts and its exit codes.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun run_cli(const std::string& args) {
+  const std::string command = std::string(LADRC_CLI_PATH) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(CliOptimize, PrintsSummaryJsonWhenAskedForJson) {
+  const CliRun r = run_cli("optimize --problem rastrigin --dim 4 --optimizer hpso --budget 3000 --seed 1 --threads 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"best_cost", "best_x", "evaluations", "stop_reason", "iterations", "history", "optimizer"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["best_x"].size(), 4u);
+  EXPECT_EQ(j["evaluations"].get<int>(), 3000);
+  EXPECT_EQ(j["stop_reason"].get<std::string>(), "max_evaluations");
+  EXPECT_EQ(j["optimizer"].get<std::string>(), "hpso");
+}
+
+TEST(CliOptimize, GivesTheSameBestXWhenRunOnOneAndTwoThreads) {
+  for (const char* optimizer : {"hpso", "nlopt:GN_CRS2_LM"}) {
+    const std::string args = std::string("optimize --problem ackley --dim 5 --shift 4 --budget 2500 --seed 9 --json --optimizer ") + optimizer;
+    const CliRun one = run_cli(args + " --threads 1");
+    const CliRun two = run_cli(args + " --threads 2");
+    ASSERT_EQ(one.exit_code, 0) << one.out;
+    ASSERT_EQ(two.exit_code, 0) << two.out;
+    const auto a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(two.out);
+    EXPECT_EQ(a["best_x"].dump(), b["best_x"].dump()) << optimizer;  // the printed digits are identical
+    EXPECT_EQ(a["best_x"].get<std::vector<double>>(), b["best_x"].get<std::vector<double>>()) << optimizer;
+  }
+}
+
+TEST(CliOptimize, ExitsWithTwoAndNamesTheArgumentWhenArgumentsAreBad) {
+  CliRun r = run_cli("optimize --problem himmelblau --dim 3");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--problem"), std::string::npos) << r.out;
+  r = run_cli("optimize --problem sphere --swarm-size 1 --budget 100");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--swarm-size"), std::string::npos) << r.out;
+  r = run_cli("optimize --problem sphere --optimizer nlopt:XX_NOPE");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--optimizer"), std::string::npos) << r.out;
+  r = run_cli("optimize --problem rosenbrock --dim 1");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--dim"), std::string::npos) << r.out;
+  r = run_cli("optimize --problem sphere --budget -5");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--budget"), std::string::npos) << r.out;
+}
+
+TEST(CliOptimize, PrintsAHumanSummaryWhenJsonIsNotAsked) {
+  const CliRun r = run_cli("optimize --problem sphere --dim 3 --optimizer pso --iterations 5 --swarm-size 10 --seed 2 --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("pso: max_iterations"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("after 50 evaluations in 5 iterations"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("best x:"), std::string::npos) << r.out;
+}
+
+}  // namespace
