@@ -1,0 +1,62 @@
+// The rollout's hot loop allocates nothing: global operator new is counted while a prepared
+// scenario is flown, for both controllers and with the null recorder.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "app/gains_file.hpp"
+#include "app/scenario_loader.hpp"
+#include "objectives/closed_loop.hpp"
+#include "objectives/controller_setup.hpp"
+#include "test_support.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+// Replacing the global allocation functions counts every allocation in this test binary.
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace ladrc::objectives {
+namespace {
+
+template <class Controller>
+long allocations_while_flying(const PreparedScenario& p, const Controller& controller, RolloutMetrics& out) {
+  const long before = g_allocations.load();
+  out = fly(p, controller);
+  return g_allocations.load() - before;
+}
+
+TEST(RolloutAllocation, FlyingAPreparedScenarioAllocatesNothing) {
+  // The noisiest, longest scenario with a fault: every branch of the loop is taken.
+  const app::LoadedScenario loaded =
+      app::load_scenario(testing::source_path("configs/scenarios/paper_ellipse_fault.json"));
+  const PreparedScenario p = prepare_scenario(loaded.scenario, loaded.plant);
+  const auto ladrc = make_ladrc_cascade(loaded.plant, app::hand_picked_gains().ladrc);
+  const auto pid = make_pid_cascade(loaded.plant, app::hand_picked_gains().pid);
+  RolloutMetrics m;
+  EXPECT_EQ(allocations_while_flying(p, ladrc, m), 0);
+  EXPECT_EQ(m.steps, p.steps);
+  EXPECT_EQ(allocations_while_flying(p, pid, m), 0);
+  EXPECT_EQ(m.steps, p.steps);
+}
+
+TEST(RolloutAllocation, CounterSeesAnAllocation) {
+  // The check above could not fail if the counter were not wired in.
+  const long before = g_allocations.load();
+  auto* volatile p = new int(3);
+  delete p;
+  EXPECT_EQ(g_allocations.load() - before, 1);
+}
+
+}  // namespace
+}  // namespace ladrc::objectives
