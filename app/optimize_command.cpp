@@ -5,6 +5,7 @@
 //   ladrc-tune optimize --problem rastrigin --dim 10 --optimizer hpso --budget 50000
 //                       --seed 1 --threads 2 --json
 
+#include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 
@@ -33,8 +35,10 @@ struct OptimizeArgs {
   long long dim = 10;
   std::string optimizer = "hpso";
   long long budget = 0;  // 0 = no budget
-  std::uint64_t seed = 1;
+  std::string seed_text = "1";
   long long threads = 0;  // 0 = OpenMP default (all cores)
+  std::string shift_text;  // empty = no shift
+  std::uint64_t seed = 1;
   std::optional<std::uint64_t> shift;
   std::optional<long long> swarm_size;
   std::optional<long long> iterations;
@@ -57,6 +61,17 @@ std::string flag_for(const std::string& field) {
   if (field.rfind("stop.target_cost", 0) == 0) return "--target";
   if (field.rfind("stop.stall", 0) == 0) return "--stall";
   return "--optimizer";
+}
+
+// Seeds are full 64-bit unsigned integers; CLI11 would wrap "-1" silently.
+std::uint64_t parse_seed(const std::string& text, const char* flag) {
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end) {
+    throw InputError(std::string(flag) + ": must be an integer in [0, 18446744073709551615], got \"" + text + "\"");
+  }
+  return value;
 }
 
 std::size_t non_negative(long long value, const char* flag) {
@@ -123,7 +138,9 @@ nlohmann::json summary_json(const opt::Summary& s, const OptimizeArgs& a, const 
           {"history", history}};
 }
 
-int run_optimize(const OptimizeArgs& a) {
+int run_optimize(OptimizeArgs a) {
+  a.seed = parse_seed(a.seed_text, "--seed");
+  if (!a.shift_text.empty()) a.shift = parse_seed(a.shift_text, "--shift");
   const auto function = opt::parse_test_function(a.problem);
   if (!function) {
     throw InputError("--problem: unknown problem \"" + a.problem + "\" (expected one of " +
@@ -170,9 +187,11 @@ void add_optimize_command(CLI::App& root, int& exit_code) {
   sub->add_option("--dim", a->dim, "Dimension (default 10)");
   sub->add_option("--optimizer", a->optimizer, "pso, hpso (default), sd or nlopt:<NAME>[+<LOCAL>], e.g. nlopt:GN_CRS2_LM");
   sub->add_option("--budget", a->budget, "Evaluation budget, never exceeded (default 0 = none)");
-  sub->add_option("--seed", a->seed, "Random seed (default 1); same seed => same best_x on any thread count");
+  sub->add_option("--seed", a->seed_text, "Random seed (default 1); same seed => same best_x on any thread count")
+      ->type_name("UINT64");
   sub->add_option("--threads", a->threads, "OpenMP threads for batch evaluation (default 0 = all cores)");
-  sub->add_option("--shift", a->shift, "Move the optimum to a point drawn from the central half of the box with this seed");
+  sub->add_option("--shift", a->shift_text, "Move the optimum to a point drawn from the central half of the box with this seed")
+      ->type_name("UINT64");
   sub->add_option("--swarm-size", a->swarm_size, "PSO/HPSO swarm size (default 100, Table 2)");
   sub->add_option("--iterations", a->iterations,
                   "Iteration limit, 0 = none (default 100, Table 2; none when --budget is given)");

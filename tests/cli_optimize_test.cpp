@@ -69,6 +69,9 @@ TEST(CliOptimize, ExitsWithTwoAndNamesTheArgumentWhenArgumentsAreBad) {
   r = run_cli("optimize --problem rosenbrock --dim 1");
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("--dim"), std::string::npos) << r.out;
+  r = run_cli("optimize --problem sphere --seed -1 --budget 100");  // no silent wrap to 2^64 - 1
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--seed"), std::string::npos) << r.out;
   r = run_cli("optimize --problem sphere --budget -5");
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("--budget"), std::string::npos) << r.out;
