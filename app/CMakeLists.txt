@@ -17,3 +17,6 @@ ladrc_target_defaults(ladrc-tune)
 
 include(${PROJECT_SOURCE_DIR}/cmake/LadrcEmbed.cmake)
 ladrc_embed_text(ladrc_app_lib hand_picked_gains ${PROJECT_SOURCE_DIR}/configs/gains/hand_picked.json)
+# The default job and the scenarios it names, so `ladrc-tune tune` runs from anywhere.
+ladrc_embed_files(ladrc_app_lib config_files ${PROJECT_SOURCE_DIR}/configs
+                  ${PROJECT_SOURCE_DIR}/configs/paper.json ${PROJECT_SOURCE_DIR}/configs/scenarios/*.json)

@@ -32,13 +32,21 @@ GainsFile parse_gains(const Json& json, const std::string& source) {
     const long long version = r.integer("version", 0, 0, 1000000);
     if (r.has("version") && version != 1) issues.add("/version", "unsupported version " + std::to_string(version) + "; this tool reads version 1");
     if (!r.has("version")) issues.add("/version", "is required (1)");
-    if (auto controllers = r.object("controllers")) {
-      for (const auto& [key, value] : json["controllers"].items()) {
-        const std::string at = controllers->pointer(key);
-        controllers->mark_known(key.c_str());
+    // "controllers": the tuned loops; "fixed": the loops a tuning job held fixed. Both
+    // are gains the file's producer flew with.
+    auto read_loops = [&](const char* section) {
+      auto loops = r.object(section);
+      if (!loops) return false;
+      for (const auto& [key, value] : json[section].items()) {
+        const std::string at = loops->pointer(key);
+        loops->mark_known(key.c_str());
         const auto loop = control::loop_from_name(key);
         if (!loop) {
           unknown_loop(issues, at, key);
+          continue;
+        }
+        if (g.has_ladrc[control::loop_index(*loop)]) {
+          issues.add(at, "loop " + key + " appears in both \"controllers\" and \"fixed\"");
           continue;
         }
         ObjectReader c(value, at, issues);
@@ -53,14 +61,15 @@ GainsFile parse_gains(const Json& json, const std::string& source) {
         for (const char* k : {"b0", "w0", "wc"}) {
           if (!c.has(k)) issues.add(c.pointer(k), "is required (a positive number)");
         }
-        c.mark_known("cascade");  // informational: which cascade the loop belongs to
+        c.mark_known("cascade");  // informational: the stage that tuned the loop
         c.finish();
         g.has_ladrc[control::loop_index(*loop)] = true;
       }
-      controllers->finish();
-    } else if (!r.has("controllers")) {
-      issues.add("/controllers", "is required (an object of loops)");
-    }
+      loops->finish();
+      return true;
+    };
+    if (!read_loops("controllers") && !r.has("controllers")) issues.add("/controllers", "is required (an object of loops)");
+    read_loops("fixed");
     if (auto pid = r.object("pid")) {
       for (const auto& [key, value] : json["pid"].items()) {
         const std::string at = pid->pointer(key);

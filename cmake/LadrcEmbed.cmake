@@ -10,3 +10,22 @@ function(ladrc_embed_text target symbol source)
     COMMENT "Embedding ${source}")
   target_sources(${target} PRIVATE ${out})
 endfunction()
+
+# Embeds every file matching `pattern` under `base` as a table of {relative path, content}.
+function(ladrc_embed_files target symbol base)
+  file(GLOB_RECURSE files CONFIGURE_DEPENDS RELATIVE ${base} ${ARGN})
+  list(SORT files)
+  set(absolute "")
+  foreach(f ${files})
+    list(APPEND absolute ${base}/${f})
+  endforeach()
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/app/embedded_${symbol}.hpp)
+  string(REPLACE ";" "\\;" files_arg "${files}")
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DBASE=${base} "-DFILES=${files_arg}" -DOUTPUT=${out} -DSYMBOL=${symbol}
+            -P ${PROJECT_SOURCE_DIR}/cmake/LadrcEmbedFilesScript.cmake
+    DEPENDS ${absolute} ${PROJECT_SOURCE_DIR}/cmake/LadrcEmbedFilesScript.cmake
+    COMMENT "Embedding the shipped configs")
+  target_sources(${target} PRIVATE ${out})
+endfunction()

@@ -1,0 +1,39 @@
+#pragma once
+// Progress of a tuning run: a status line on stderr when it is a terminal (stage,
+// evaluations, best cost, evaluations per second, ETA), and/or one JSON object per line in
+// a --log-jsonl file for machines.
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "app/json_reader.hpp"
+
+namespace ladrc::app {
+
+class Progress {
+ public:
+  Progress(bool terminal, const std::string& jsonl_path);
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  // `expected_evaluations`: what the stage's limits allow, for the ETA (0: unknown).
+  void begin_stage(const std::string& name, int index, int count, std::size_t expected_evaluations);
+  void batch(std::size_t evaluations, double best_cost, bool replayed);
+  void end_stage(const Json& summary);
+  void message(const std::string& text);
+
+ private:
+  void write_line(const Json& j);
+  bool terminal_;
+  std::FILE* jsonl_ = nullptr;
+  std::string stage_;
+  int index_ = 0, count_ = 0;
+  std::size_t expected_ = 0;
+  std::chrono::steady_clock::time_point stage_start_, last_draw_;
+  std::size_t live_evaluations_start_ = 0;
+  bool live_started_ = false;
+};
+
+}  // namespace ladrc::app

@@ -1,0 +1,126 @@
+// `ladrc-tune tune [JOB.json] [--out DIR] [--stage NAME] [--threads N] [--quiet]
+//  [--log-jsonl FILE] | tune --resume DIR`: runs a tuning job (the built-in paper job when
+// none is given), prints the tuned table, and writes the outputs of tune_outputs.hpp.
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "app/checkpoint.hpp"
+#include "app/commands.hpp"
+#include "app/input_error.hpp"
+#include "app/job_loader.hpp"
+#include "app/progress.hpp"
+#include "app/tune_outputs.hpp"
+#include "app/tuner.hpp"
+
+namespace ladrc::app {
+namespace {
+
+struct TuneOptions {
+  std::string job;
+  std::string out = "out";
+  std::string resume;
+  std::string stage;
+  std::string log_jsonl;
+  int threads = 0;
+  bool quiet = false;
+};
+
+void prepare_out_dir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) throw InputError("--out " + dir + ": exists and is not a directory");
+  fs::create_directories(dir, error);
+  if (error) throw InputError("--out " + dir + ": cannot create (" + error.message() + ")");
+  if (::access(dir.c_str(), W_OK) != 0) throw InputError("--out " + dir + ": directory is not writable");
+}
+
+int run(const TuneOptions& o) {
+  if (o.threads < 0) throw InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
+  Checkpoint checkpoint;
+  Job job;
+  std::string out_dir = o.out;
+  if (!o.resume.empty()) {
+    if (!o.job.empty()) throw InputError("--resume DIR takes the job from its checkpoint; do not also give " + o.job);
+    checkpoint = Checkpoint::load(o.resume);
+    job = parse_job(checkpoint.job_text, checkpoint.job_source, checkpoint.job_base_dir);
+    out_dir = o.resume;
+  } else {
+    // Validate everything before creating or touching any output.
+    job = o.job.empty() ? builtin_job() : load_job(o.job);
+    checkpoint.job_text = job.text;
+    checkpoint.job_source = job.source;
+    checkpoint.job_base_dir = o.job.empty() ? "" : std::filesystem::absolute(o.job).parent_path().string();
+    checkpoint.only_stage = o.stage;
+  }
+  const std::string only_stage = o.resume.empty() ? o.stage : checkpoint.only_stage;
+  if (!o.stage.empty() && !o.resume.empty() && o.stage != checkpoint.only_stage)
+    throw InputError("--stage " + o.stage + ": the checkpoint in " + o.resume + " was for " +
+                     (checkpoint.only_stage.empty() ? std::string("every stage") : "stage " + checkpoint.only_stage));
+  if (!only_stage.empty()) {
+    bool found = false;
+    for (const StageSpec& s : job.stages) found |= s.name == only_stage;
+    if (!found) {
+      std::string names;
+      for (const StageSpec& s : job.stages) names += " " + s.name;
+      throw InputError("--stage " + only_stage + ": no such stage in " + job.source + "; stages are" + names);
+    }
+  }
+  prepare_out_dir(out_dir);
+
+  const bool terminal = !o.quiet && ::isatty(STDERR_FILENO);
+  Progress progress(terminal, o.log_jsonl);
+  TuneSettings settings;
+  settings.out_dir = out_dir;
+  settings.threads = o.threads;
+  settings.only_stage = only_stage;
+  settings.progress = &progress;
+  install_stop_handlers();
+  TuneOutcome outcome;
+  try {
+    outcome = run_tune(job, settings, checkpoint);
+  } catch (const Interrupted& e) {
+    std::cerr << "ladrc-tune: " << e.what() << "; checkpoint written to " << Checkpoint::path_in(out_dir)
+              << "\nresume with: ladrc-tune tune --resume " << out_dir << "\n";
+    return kExitInterrupted;
+  }
+  write_tune_outputs(out_dir, job, outcome);
+  if (!o.quiet) {
+    std::cout << table_markdown(job, outcome);
+    std::cout << "outputs in " << out_dir << ": gains.json table.md table.csv gains.hpp history.csv metrics.json\n";
+  }
+  return kExitSuccess;
+}
+
+}  // namespace
+
+void add_tune_command(CLI::App& root, int& exit_code) {
+  auto options = std::make_shared<TuneOptions>();
+  CLI::App* sub = root.add_subcommand("tune", "Tune the LADRC gains of a job (default: the paper's job, configs/paper.json)");
+  sub->add_option("job", options->job, "Job file (docs/jobs.md); omitted: the built-in paper job");
+  sub->add_option("--out", options->out, "Output directory (default ./out)");
+  sub->add_option("--resume", options->resume, "Continue the interrupted run whose outputs are in DIR");
+  sub->add_option("--stage", options->stage, "Run this stage alone, from the job's initial gains");
+  sub->add_option("--threads", options->threads, "Threads (default: the job's, 0 = every core)");
+  sub->add_option("--log-jsonl", options->log_jsonl, "Write progress as one JSON object per line to FILE");
+  sub->add_flag("--quiet", options->quiet, "No progress and no table on stdout");
+  sub->callback([options, &exit_code] { exit_code = run(*options); });
+}
+
+void add_validate_command(CLI::App& root, int& exit_code) {
+  auto job = std::make_shared<std::string>();
+  CLI::App* sub = root.add_subcommand("validate", "Check a job file and report every problem with its JSON pointer");
+  sub->add_option("job", *job, "Job file")->required();
+  sub->callback([job, &exit_code] {
+    const Job parsed = load_job(*job);  // throws InputError (exit 2) with every problem
+    std::size_t scenarios = 0;
+    for (const StageSpec& s : parsed.stages) scenarios += s.scenarios.size();
+    std::cout << *job << ": valid job \"" << parsed.name << "\" with " << parsed.stages.size() << " stage(s) and "
+              << scenarios << " stage scenario(s)\n";
+    exit_code = kExitSuccess;
+  });
+}
+
+}  // namespace ladrc::app

@@ -1,0 +1,29 @@
+#pragma once
+// What `tune` leaves in --out DIR, each file written atomically:
+//   gains.json   DESIGN.md section 4's gains file (tuned loops under "controllers", the
+//                fixed gains of the other loops under "fixed"), with provenance
+//   table.md     the Table-3-style table: one row per controller, grouped by stage
+//   table.csv    the same rows for machines
+//   gains.hpp    constexpr gains per loop for another build (identifiers validated)
+//   history.csv  per stage and iteration: evaluations, best, mean, wall seconds
+//   metrics.json metrics of the initial and the tuned gains on every scenario of every stage
+
+#include <string>
+
+#include "app/job.hpp"
+#include "app/json_reader.hpp"
+#include "app/tuner.hpp"
+
+namespace ladrc::app {
+
+Json gains_json(const Job& job, const TuneOutcome& outcome);
+std::string table_markdown(const Job& job, const TuneOutcome& outcome);
+std::string table_csv(const TuneOutcome& outcome);
+std::string gains_header(const Job& job, const TuneOutcome& outcome);
+std::string history_csv(const TuneOutcome& outcome);
+Json metrics_json(const TuneOutcome& outcome);
+
+// Writes all six; throws InputError if DIR is not writable.
+void write_tune_outputs(const std::string& dir, const Job& job, const TuneOutcome& outcome);
+
+}  // namespace ladrc::app

@@ -1,0 +1,190 @@
+#include "app/tuner.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "app/input_error.hpp"
+#include "app/progress.hpp"
+#include "objectives/noise_table.hpp"
+#include "objectives/stage_objective.hpp"
+#include "optimizer/optimizer_registry.hpp"
+
+namespace ladrc::app {
+
+volatile std::sig_atomic_t g_stop_requested = 0;
+
+namespace {
+
+void request_stop(int) { g_stop_requested = 1; }
+
+std::vector<objectives::TunedGain> tuned_gains_of(const StageSpec& stage) {
+  std::vector<objectives::TunedGain> tuned;
+  for (control::Loop l : stage.loops) {
+    for (int f = 0; f < 3; ++f) tuned.push_back({l, static_cast<objectives::GainField>(f)});
+  }
+  return tuned;
+}
+
+optimizer::BoxScaling box_of(const StageSpec& stage) {
+  std::vector<double> lower, upper;
+  std::vector<optimizer::Scaling> scaling;
+  for (control::Loop l : stage.loops) {
+    for (const ParameterBox& b : stage.boxes[control::loop_index(l)]) {
+      lower.push_back(b.lower);
+      upper.push_back(b.upper);
+      scaling.push_back(b.scaling);
+    }
+  }
+  return optimizer::BoxScaling(lower, upper, scaling);
+}
+
+std::size_t expected_evaluations(const optimizer::OptimizerOptions& o) {
+  if (o.stop.max_evaluations > 0) return o.stop.max_evaluations;
+  if (o.optimizer == "pso" || o.optimizer == "hpso") return o.pso.swarm_size * (o.stop.max_iterations + 1);
+  return 0;
+}
+
+}  // namespace
+
+void install_stop_handlers() {
+  g_stop_requested = 0;
+  struct sigaction action {};
+  action.sa_handler = request_stop;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& checkpoint) {
+  const auto start = std::chrono::steady_clock::now();
+  TuneOutcome outcome;
+  outcome.gains = job.initial_gains;
+  const int threads = settings.threads > 0 ? settings.threads : (job.threads > 0 ? job.threads : omp_get_max_threads());
+  outcome.threads = threads;
+
+  std::vector<std::size_t> stage_indices;
+  for (std::size_t i = 0; i < job.stages.size(); ++i) {
+    if (settings.only_stage.empty() || job.stages[i].name == settings.only_stage) stage_indices.push_back(i);
+  }
+  if (stage_indices.empty()) {
+    std::string names;
+    for (const StageSpec& s : job.stages) names += " " + s.name;
+    throw InputError("--stage " + settings.only_stage + ": no such stage in " + job.source + "; stages are" + names);
+  }
+  checkpoint.stage_batches.resize(job.stages.size());
+
+  auto last_save = std::chrono::steady_clock::now();
+  for (std::size_t position = 0; position < stage_indices.size(); ++position) {
+    const std::size_t index = stage_indices[position];
+    const StageSpec& spec = job.stages[index];
+
+    std::vector<objectives::StageScenario> scenarios;
+    try {
+      for (const StageScenarioSpec& s : spec.scenarios) {
+        scenarios.push_back({s.name, objectives::prepare_scenario(s.scenario, s.plant), s.weight});
+      }
+    } catch (const std::invalid_argument& e) {
+      throw InputError(job.source + ": stage " + spec.name + ": " + e.what());
+    }
+    const objectives::StageObjective objective(job.plant, outcome.gains, tuned_gains_of(spec), std::move(scenarios),
+                                               spec.cost, spec.ensemble, spec.constraints, job.eso, threads);
+
+    StageOutcome stage;
+    stage.name = spec.name;
+    stage.loops = spec.loops;
+    stage.before = outcome.gains;
+    for (const auto& s : objective.scenarios()) {
+      stage.scenario_names.push_back(s.name);
+      stage.scenario_weights.push_back(s.weight);
+    }
+    stage.cost_before = objective.cost(stage.before);
+    stage.scenario_costs_before = objective.scenario_costs(stage.before);
+    stage.metrics_before = objective.metrics(stage.before);
+
+    std::vector<BatchRecord>& log = checkpoint.stage_batches[index];
+    std::size_t replay_position = 0;
+    const std::size_t replay_length = log.size();
+    std::size_t evaluations = 0, live_batches = 0;
+    double best = std::numeric_limits<double>::infinity();
+    if (settings.progress) settings.progress->begin_stage(spec.name, static_cast<int>(position),
+                                                          static_cast<int>(stage_indices.size()),
+                                                          expected_evaluations(spec.optimizer));
+
+    const optimizer::BatchObjective batch = [&](const Eigen::MatrixXd& points, std::span<double> costs) {
+      const std::uint64_t hash = hash_points(points);
+      const bool replaying = replay_position < replay_length;
+      if (replaying) {
+        const BatchRecord& record = log[replay_position];
+        if (record.points_hash != hash || record.costs.size() != costs.size()) {
+          throw ReplayMismatch("checkpoint does not match this run at stage " + spec.name + ", batch " +
+                               std::to_string(replay_position) +
+                               ": the job, a scenario file or the tool changed since it was written");
+        }
+        std::copy(record.costs.begin(), record.costs.end(), costs.begin());
+      } else {
+        if (g_stop_requested) {
+          checkpoint.save(settings.out_dir);
+          throw Interrupted("interrupted during stage " + spec.name + " after " + std::to_string(evaluations) +
+                            " evaluations");
+        }
+        objective.evaluate(points, costs);
+        log.push_back({hash, std::vector<double>(costs.begin(), costs.end())});
+        ++live_batches;
+        const auto now = std::chrono::steady_clock::now();
+        // Periodic checkpoints: every checkpoint_every batches, but not more than once a
+        // second, so one-point NLopt batches do not turn into a write per evaluation.
+        if (live_batches % static_cast<std::size_t>(job.checkpoint_every) == 0 &&
+            now - last_save >= std::chrono::seconds(1)) {
+          checkpoint.save(settings.out_dir);
+          last_save = now;
+        }
+      }
+      ++replay_position;
+      evaluations += costs.size();
+      for (double c : costs) best = std::min(best, c);
+      if (settings.progress) settings.progress->batch(evaluations, best, replaying);
+    };
+
+    const optimizer::Problem problem(box_of(spec), batch, job.name + "/" + spec.name);
+    optimizer::OptimizerOptions options = spec.optimizer;
+    // Each stage draws its own random streams from the job seed.
+    options.seed = objectives::mix64(job.seed ^ objectives::mix64(static_cast<std::uint64_t>(index) + 1));
+    stage.seed = options.seed;
+    try {
+      stage.summary = optimizer::minimize(problem, options);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(job.source + ": stage " + spec.name + ": " + e.what());
+    }
+
+    const objectives::LadrcGainSet candidate = objective.gains_at(stage.summary.best_x);
+    const double candidate_cost = objective.cost(candidate);
+    stage.improved = candidate_cost < stage.cost_before;
+    stage.after = stage.improved ? candidate : stage.before;
+    stage.cost_after = stage.improved ? candidate_cost : stage.cost_before;
+    stage.scenario_costs_after = objective.scenario_costs(stage.after);
+    stage.metrics_after = objective.metrics(stage.after);
+    outcome.gains = stage.after;
+    for (control::Loop l : spec.loops) outcome.tuned_by[control::loop_index(l)] = spec.name;
+    outcome.evaluations += stage.summary.evaluations;
+    if (settings.progress) {
+      settings.progress->end_stage({{"stage", spec.name},
+                                    {"cost_before", stage.cost_before},
+                                    {"cost_after", stage.cost_after},
+                                    {"evaluations", stage.summary.evaluations},
+                                    {"stop_reason", optimizer::to_string(stage.summary.stop_reason)},
+                                    {"improved", stage.improved}});
+    }
+    outcome.stages.push_back(std::move(stage));
+    checkpoint.save(settings.out_dir);
+    last_save = std::chrono::steady_clock::now();
+  }
+  checkpoint.complete = true;
+  checkpoint.save(settings.out_dir);
+  outcome.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+}  // namespace ladrc::app

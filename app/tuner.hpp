@@ -1,0 +1,66 @@
+#pragma once
+// Runs a job's stages in order, each an optimisation over its loops' gains scored by an
+// objectives::StageObjective, feeding each stage's tuned gains to the next. Writes
+// checkpoints as it goes and resumes from one bit for bit (evaluation_log.hpp).
+
+#include <array>
+#include <csignal>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/checkpoint.hpp"
+#include "app/job.hpp"
+#include "objectives/rollout_metrics.hpp"
+#include "optimizer/summary.hpp"
+
+namespace ladrc::app {
+
+class Progress;
+
+// Raised at a batch boundary after SIGINT or SIGTERM, once the checkpoint is written.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Set by the signal handlers that `tune` installs; read between batches.
+extern volatile std::sig_atomic_t g_stop_requested;
+void install_stop_handlers();
+
+struct StageOutcome {
+  std::string name;
+  std::vector<control::Loop> loops;
+  objectives::LadrcGainSet before{};  // gains entering the stage
+  objectives::LadrcGainSet after{};   // gains leaving it (before, if tuning did not improve)
+  double cost_before = 0.0;
+  double cost_after = 0.0;
+  bool improved = false;
+  std::vector<std::string> scenario_names;
+  std::vector<double> scenario_weights;
+  std::vector<objectives::RolloutMetrics> metrics_before, metrics_after;
+  std::vector<double> scenario_costs_before, scenario_costs_after;
+  optimizer::Summary summary;
+  std::uint64_t seed = 0;
+};
+
+struct TuneOutcome {
+  std::vector<StageOutcome> stages;
+  objectives::LadrcGainSet gains{};
+  std::array<std::string, control::kLoopCount> tuned_by{};  // stage that tuned each loop, "" if none
+  double wall_seconds = 0.0;
+  std::size_t evaluations = 0;
+  int threads = 1;
+};
+
+struct TuneSettings {
+  std::string out_dir = "out";
+  int threads = 0;          // 0: the job's value (whose 0 means every core)
+  std::string only_stage;   // run this stage alone, from the job's initial gains
+  Progress* progress = nullptr;
+};
+
+// `checkpoint` holds the logs to replay (empty for a fresh run) and receives the new ones.
+TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& checkpoint);
+
+}  // namespace ladrc::app

@@ -1,0 +1,177 @@
+#include "objectives/stage_objective.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <exception>
+#include <sstream>
+#include <stdexcept>
+
+#include "objectives/closed_loop.hpp"
+
+namespace ladrc::objectives {
+namespace {
+
+double& field_of(control::LadrcGains<double>& g, GainField f) {
+  switch (f) {
+    case GainField::kB0: return g.b0;
+    case GainField::kW0: return g.w0;
+    case GainField::kWc: return g.wc;
+  }
+  return g.b0;
+}
+
+// (outer, inner) pairs of the cascades of DESIGN.md section 3.
+constexpr std::pair<control::Loop, control::Loop> kCascadePairs[] = {
+    {control::Loop::kX, control::Loop::kVx},     {control::Loop::kVx, control::Loop::kTheta},
+    {control::Loop::kY, control::Loop::kVy},     {control::Loop::kVy, control::Loop::kPhi},
+    {control::Loop::kZ, control::Loop::kVz}};
+
+}  // namespace
+
+const char* gain_field_name(GainField f) {
+  switch (f) {
+    case GainField::kB0: return "b0";
+    case GainField::kW0: return "w0";
+    case GainField::kWc: return "wc";
+  }
+  return "b0";
+}
+
+std::vector<std::string> StageConstraints::validate() const {
+  std::vector<std::string> errors;
+  for (auto [name, v] : {std::pair{"w0_over_wc_min", w0_over_wc_min}, std::pair{"inner_over_outer_min", inner_over_outer_min}}) {
+    if (!std::isfinite(v) || v < 0.0) {
+      std::ostringstream m;
+      m << name << ": must be a finite ratio >= 0 (0 = off), got " << v;
+      errors.push_back(m.str());
+    }
+  }
+  return errors;
+}
+
+StageObjective::StageObjective(plant::QuadrotorParams nominal, LadrcGainSet base, std::vector<TunedGain> tuned,
+                               std::vector<StageScenario> scenarios, CostSpec cost, EnsembleSpec ensemble,
+                               StageConstraints constraints, control::EsoDiscretisation eso, int threads)
+    : nominal_(nominal),
+      base_(base),
+      tuned_(std::move(tuned)),
+      scenarios_(std::move(scenarios)),
+      cost_(cost),
+      ensemble_(ensemble),
+      constraints_(constraints),
+      eso_(eso),
+      threads_(threads > 0 ? threads : omp_get_max_threads()) {
+  if (tuned_.empty()) throw std::invalid_argument("stage tunes no gain");
+  if (scenarios_.empty()) throw std::invalid_argument("stage has no scenario");
+  for (const StageScenario& s : scenarios_) weights_.push_back(s.weight);
+}
+
+LadrcGainSet StageObjective::gains_at(std::span<const double> x) const {
+  LadrcGainSet g = base_;
+  for (std::size_t i = 0; i < tuned_.size(); ++i) field_of(g[control::loop_index(tuned_[i].loop)], tuned_[i].field) = x[i];
+  return g;
+}
+
+std::vector<double> StageObjective::point_of(const LadrcGainSet& gains) const {
+  std::vector<double> x;
+  LadrcGainSet copy = gains;
+  for (const TunedGain& t : tuned_) x.push_back(field_of(copy[control::loop_index(t.loop)], t.field));
+  return x;
+}
+
+double StageObjective::constraint_violation(const LadrcGainSet& g) const {
+  double violation = 0.0;
+  auto in_stage = [&](control::Loop l) {
+    for (const TunedGain& t : tuned_) {
+      if (t.loop == l) return true;
+    }
+    return false;
+  };
+  if (constraints_.w0_over_wc_min > 0.0) {
+    for (control::Loop l : control::kAllLoops) {
+      if (!in_stage(l)) continue;
+      const auto& gl = g[control::loop_index(l)];
+      const double need = constraints_.w0_over_wc_min * gl.wc;
+      if (gl.w0 < need) violation += (need - gl.w0) / need;
+    }
+  }
+  if (constraints_.inner_over_outer_min > 0.0) {
+    for (auto [outer, inner] : kCascadePairs) {
+      if (!in_stage(outer) && !in_stage(inner)) continue;
+      const double need = constraints_.inner_over_outer_min * g[control::loop_index(outer)].wc;
+      const double have = g[control::loop_index(inner)].wc;
+      if (have < need) violation += (need - have) / need;
+    }
+  }
+  return violation;
+}
+
+double StageObjective::fly_one(const LadrcGainSet& gains, std::size_t scenario) const {
+  const PreparedScenario& p = scenarios_[scenario].prepared;
+  const control::LadrcCascade<double> cascade = make_ladrc_cascade(p.nominal, gains, eso_);
+  return rollout_cost(cost_, fly(p, cascade));
+}
+
+std::vector<double> StageObjective::scenario_costs(const LadrcGainSet& gains) const {
+  std::vector<double> costs;
+  for (std::size_t s = 0; s < scenarios_.size(); ++s) costs.push_back(fly_one(gains, s));
+  return costs;
+}
+
+double StageObjective::cost(const LadrcGainSet& gains) const {
+  const double violation = constraint_violation(gains);
+  if (violation > 0.0) return cost_.divergence_penalty * (2.0 + violation);
+  const std::vector<double> costs = scenario_costs(gains);
+  return aggregate_costs(ensemble_, costs, weights_);
+}
+
+std::vector<RolloutMetrics> StageObjective::metrics(const LadrcGainSet& gains) const {
+  std::vector<RolloutMetrics> out;
+  for (const StageScenario& s : scenarios_) out.push_back(fly(s.prepared, make_ladrc_cascade(s.prepared.nominal, gains, eso_)));
+  return out;
+}
+
+void StageObjective::evaluate(const Eigen::MatrixXd& points, std::span<double> costs) const {
+  const Eigen::Index n = points.cols();
+  const std::size_t scenario_count = scenarios_.size();
+  std::vector<LadrcGainSet> candidates(static_cast<std::size_t>(n));
+  std::vector<double> violation(static_cast<std::size_t>(n));
+  for (Eigen::Index j = 0; j < n; ++j) {
+    candidates[j] = gains_at(std::span<const double>(points.col(j).data(), dim()));
+    violation[j] = constraint_violation(candidates[j]);
+  }
+  // One task per (candidate, scenario); candidates that break a constraint are not flown.
+  std::vector<double> per_scenario(static_cast<std::size_t>(n) * scenario_count, 0.0);
+  const long tasks = static_cast<long>(n) * static_cast<long>(scenario_count);
+  std::exception_ptr failure;
+  long failed_task = tasks;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
+  for (long task = 0; task < tasks; ++task) {
+    const std::size_t j = static_cast<std::size_t>(task) / scenario_count;
+    const std::size_t s = static_cast<std::size_t>(task) % scenario_count;
+    if (violation[j] > 0.0) continue;
+    try {
+      per_scenario[static_cast<std::size_t>(task)] = fly_one(candidates[j], s);
+    } catch (...) {
+      // Exceptions never leave the parallel region: keep the first by task index, so the
+      // error reported does not depend on thread timing.
+#pragma omp critical(ladrc_stage_failure)
+      if (task < failed_task) {
+        failed_task = task;
+        failure = std::current_exception();
+      }
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (violation[j] > 0.0) {
+      costs[j] = cost_.divergence_penalty * (2.0 + violation[j]);
+      continue;
+    }
+    costs[j] = aggregate_costs(ensemble_, std::span<const double>(&per_scenario[static_cast<std::size_t>(j) * scenario_count], scenario_count),
+                               weights_);
+  }
+}
+
+}  // namespace ladrc::objectives

@@ -1,0 +1,92 @@
+#pragma once
+// The objective of one tuning stage: a vector of the stage's LADRC gains in, the aggregated
+// cost of flying every scenario of the stage out. It is the batch evaluator of the tuner:
+// a batch of candidate gain sets is flown as (candidate x scenario) rollouts in parallel,
+// dynamically scheduled because diverging rollouts end early.
+//
+// Determinism: every rollout is a pure function of (gains, prepared scenario) — noise is
+// realised before the first rollout — and per-scenario costs are aggregated in a fixed
+// order after the parallel loop, so a batch's costs are the same on any thread count.
+
+#include <Eigen/Core>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "control/ladrc_gains.hpp"
+#include "control/loops.hpp"
+#include "objectives/controller_setup.hpp"
+#include "objectives/cost.hpp"
+#include "objectives/ensemble.hpp"
+#include "objectives/prepared_scenario.hpp"
+#include "objectives/rollout_metrics.hpp"
+
+namespace ladrc::objectives {
+
+enum class GainField : int { kB0 = 0, kW0 = 1, kWc = 2 };
+const char* gain_field_name(GainField f);
+
+struct TunedGain {
+  control::Loop loop;
+  GainField field;
+};
+
+// ADRC-aware limits on a candidate, scored as a penalty above any divergence (the point is
+// never flown): the observer no slower than k times its controller, and an inner loop at
+// least k times faster than the outer loop it serves. 0 switches a rule off.
+struct StageConstraints {
+  double w0_over_wc_min = 0.0;
+  double inner_over_outer_min = 0.0;
+
+  std::vector<std::string> validate() const;
+};
+
+struct StageScenario {
+  std::string name;
+  PreparedScenario prepared;
+  double weight = 1.0;
+};
+
+class StageObjective {
+ public:
+  StageObjective(plant::QuadrotorParams nominal, LadrcGainSet base, std::vector<TunedGain> tuned,
+                 std::vector<StageScenario> scenarios, CostSpec cost, EnsembleSpec ensemble,
+                 StageConstraints constraints, control::EsoDiscretisation eso, int threads);
+
+  std::size_t dim() const { return tuned_.size(); }
+  const std::vector<TunedGain>& tuned() const { return tuned_; }
+  const std::vector<StageScenario>& scenarios() const { return scenarios_; }
+  const LadrcGainSet& base() const { return base_; }
+
+  // The base gains with the stage's gains replaced by x (x.size() == dim()).
+  LadrcGainSet gains_at(std::span<const double> x) const;
+  // The stage's gains read out of a full set, in tuned() order.
+  std::vector<double> point_of(const LadrcGainSet& gains) const;
+
+  // Sum of relative violations of the constraints; 0 when all hold.
+  double constraint_violation(const LadrcGainSet& gains) const;
+  // Cost per scenario (serial), constraints ignored.
+  std::vector<double> scenario_costs(const LadrcGainSet& gains) const;
+  // The stage cost: constraint penalty, else the ensemble aggregate of scenario_costs().
+  double cost(const LadrcGainSet& gains) const;
+  std::vector<RolloutMetrics> metrics(const LadrcGainSet& gains) const;
+
+  // One cost per column of `points` (dim() x n, user coordinates), in parallel.
+  void evaluate(const Eigen::MatrixXd& points, std::span<double> costs) const;
+
+ private:
+  double fly_one(const LadrcGainSet& gains, std::size_t scenario) const;
+
+  plant::QuadrotorParams nominal_;
+  LadrcGainSet base_;
+  std::vector<TunedGain> tuned_;
+  std::vector<StageScenario> scenarios_;
+  std::vector<double> weights_;
+  CostSpec cost_;
+  EnsembleSpec ensemble_;
+  StageConstraints constraints_;
+  control::EsoDiscretisation eso_;
+  int threads_;
+};
+
+}  // namespace ladrc::objectives
