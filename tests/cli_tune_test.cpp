@@ -1,0 +1,234 @@
+// `ladrc-tune tune` and `validate` as a user runs them: outputs, determinism across thread
+// counts, interruption and resume (SIGINT and kill -9), and broken jobs refused before any
+// output is written.
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "test_support.hpp"
+
+namespace {
+
+using ladrc::testing::read_text;
+using ladrc::testing::run_cli;
+using ladrc::testing::source_path;
+using ladrc::testing::TempDir;
+using Json = nlohmann::json;
+
+std::string quick_job() { return source_path("configs/quick.json"); }
+
+TEST(CliTune, QuickJobWritesEveryOutput) {
+  TempDir dir;
+  const auto r = run_cli("tune " + quick_job() + " --out " + dir.file("out") + " --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("| altitude | z | 1 |"), std::string::npos) << r.output;
+  for (const char* f : {"gains.json", "table.md", "table.csv", "gains.hpp", "history.csv", "metrics.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.file("out/") + f)) << f;
+  }
+  const Json gains = Json::parse(read_text(dir.file("out/gains.json")));
+  EXPECT_EQ(gains["format"], "ladrc-gains");
+  EXPECT_EQ(gains["version"], 1);
+  for (const char* loop : {"x", "y", "z", "vx", "vy", "vz", "theta", "phi", "psi"}) {
+    ASSERT_TRUE(gains["controllers"].contains(loop)) << loop;
+    EXPECT_GT(gains["controllers"][loop]["wc"].get<double>(), 0.0);
+  }
+  for (const char* key : {"tool_version", "seed", "threads", "evaluations"}) EXPECT_TRUE(gains["provenance"].contains(key)) << key;
+  const std::string table = read_text(dir.file("out/table.csv"));
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 10);  // header + nine controllers
+  const std::string history = read_text(dir.file("out/history.csv"));
+  EXPECT_EQ(history.rfind("stage,iteration,evaluations,best,mean,wall_seconds\n", 0), 0u);
+}
+
+TEST(CliTune, SameSeedGivesBitIdenticalGainsOnOneAndTwoThreads) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("tune " + quick_job() + " --quiet --threads 1 --out " + dir.file("one")).exit_code, 0);
+  ASSERT_EQ(run_cli("tune " + quick_job() + " --quiet --threads 2 --out " + dir.file("two")).exit_code, 0);
+  EXPECT_EQ(read_text(dir.file("one/gains.hpp")), read_text(dir.file("two/gains.hpp")));
+  EXPECT_EQ(read_text(dir.file("one/table.csv")), read_text(dir.file("two/table.csv")));
+}
+
+TEST(CliTune, TunedGainsBeatHandPickedOnEveryScenarioTheyWereTunedOn) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("tune " + quick_job() + " --quiet --out " + dir.file("out")).exit_code, 0);
+  const Json metrics = Json::parse(read_text(dir.file("out/metrics.json")));
+  ASSERT_EQ(metrics["stages"].size(), 4u);
+  // The first stage starts from the hand-picked gains; later stages start from the gains
+  // their predecessors tuned, so each stage is compared with what it was handed.
+  for (const Json& stage : metrics["stages"]) {
+    EXPECT_LT(stage["cost_after"].get<double>(), stage["cost_before"].get<double>()) << stage["stage"];
+    for (const Json& s : stage["scenarios"]) {
+      EXPECT_LE(s["tuned"]["cost"].get<double>(), s["initial"]["cost"].get<double>())
+          << stage["stage"] << " / " << s["scenario"];
+      EXPECT_FALSE(s["tuned"]["diverged"].get<bool>());
+    }
+  }
+}
+
+TEST(CliTune, StageOptionRunsOneStageAlone) {
+  TempDir dir;
+  const auto r = run_cli("tune " + quick_job() + " --stage yaw --quiet --out " + dir.file("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Json gains = Json::parse(read_text(dir.file("out/gains.json")));
+  EXPECT_EQ(gains["controllers"].size(), 1u);
+  EXPECT_TRUE(gains["controllers"].contains("psi"));
+  EXPECT_EQ(gains["fixed"].size(), 8u);
+  const auto bad = run_cli("tune " + quick_job() + " --stage yawn --quiet --out " + dir.file("bad"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("yawn"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("bad")));
+}
+
+TEST(CliTune, GeneratedHeaderCompilesAndHoldsTheTunedGains) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("tune " + quick_job() + " --stage yaw --quiet --out " + dir.file("out")).exit_code, 0);
+  dir.write("main.cpp", "#include \"gains.hpp\"\n#include <cstdio>\nint main() { static_assert(tuned_gains::psi.order == 2);\n"
+                        "std::printf(\"%.17g\\n\", tuned_gains::kAllLoops[8].wc); }\n");
+  const std::string compile = "c++ -std=c++17 -I" + dir.file("out") + " " + dir.file("main.cpp") + " -o " + dir.file("app");
+  ASSERT_EQ(std::system(compile.c_str()), 0);
+  FILE* pipe = popen(dir.file("app").c_str(), "r");
+  char buffer[64] = {};
+  ASSERT_NE(std::fgets(buffer, sizeof buffer, pipe), nullptr);
+  pclose(pipe);
+  const Json gains = Json::parse(read_text(dir.file("out/gains.json")));
+  EXPECT_EQ(std::stod(buffer), gains["controllers"]["psi"]["wc"].get<double>());
+}
+
+// Starts `tune` in the background and stops it with `signal` once its first checkpoint
+// exists. Returns the exit status.
+int interrupt_tune(const std::string& out_dir, int signal_number) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    execl(LADRC_CLI_PATH, LADRC_CLI_PATH, "tune", quick_job().c_str(), "--quiet", "--threads", "1", "--out",
+          out_dir.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!std::filesystem::exists(out_dir + "/checkpoint.json") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, signal_number);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+TEST(CliTune, SigintWritesACheckpointExits130AndResumesToTheSameGains) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("tune " + quick_job() + " --quiet --threads 2 --out " + dir.file("full")).exit_code, 0);
+  const int status = interrupt_tune(dir.file("cut"), SIGINT);
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the signal arrived";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(Json::parse(read_text(dir.file("cut/checkpoint.json")))["complete"].get<bool>());
+  EXPECT_FALSE(std::filesystem::exists(dir.file("cut/gains.json")));
+  const auto resumed = run_cli("tune --resume " + dir.file("cut") + " --quiet --threads 2");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(read_text(dir.file("full/gains.hpp")), read_text(dir.file("cut/gains.hpp")));
+  EXPECT_EQ(read_text(dir.file("full/table.csv")), read_text(dir.file("cut/table.csv")));
+}
+
+TEST(CliTune, ResumeAfterKillNineEndsWithTheSameGains) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("tune " + quick_job() + " --quiet --out " + dir.file("full")).exit_code, 0);
+  const int status = interrupt_tune(dir.file("cut"), SIGKILL);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the signal arrived";
+  ASSERT_TRUE(WIFSIGNALED(status));
+  const auto resumed = run_cli("tune --resume " + dir.file("cut") + " --quiet");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(read_text(dir.file("full/gains.hpp")), read_text(dir.file("cut/gains.hpp")));
+}
+
+TEST(CliTune, InterruptedRunLeavesThePreviousOutputsIntact) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("tune " + quick_job() + " --quiet --stage yaw --out " + dir.file("out")).exit_code, 0);
+  const std::string before = read_text(dir.file("out/gains.json"));
+  std::filesystem::remove(dir.file("out/checkpoint.json"));
+  const int status = interrupt_tune(dir.file("out"), SIGINT);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the signal arrived";
+  EXPECT_EQ(read_text(dir.file("out/gains.json")), before);
+}
+
+TEST(CliTune, ResumeOfAMissingOrForeignCheckpointExitsTwo) {
+  TempDir dir;
+  EXPECT_EQ(run_cli("tune --resume " + dir.file("nothing")).exit_code, 2);
+  std::filesystem::create_directories(dir.file("foreign"));
+  dir.write("foreign/checkpoint.json", R"({"format": "something-else"})");
+  const auto r = run_cli("tune --resume " + dir.file("foreign"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("checkpoint"), std::string::npos) << r.output;
+}
+
+TEST(CliValidate, ShippedJobsAreValid) {
+  for (const char* job : {"configs/paper.json", "configs/quick.json"}) {
+    const auto r = run_cli("validate " + source_path(job));
+    EXPECT_EQ(r.exit_code, 0) << job << "\n" << r.output;
+  }
+}
+
+Json paper_job() { return Json::parse(read_text(source_path("configs/quick.json"))); }
+
+// Writes a mutated quick job next to the shipped scenarios so relative paths resolve.
+std::string write_job(const TempDir& dir, const Json& job) {
+  std::filesystem::create_directories(dir.file("configs"));
+  std::filesystem::copy(source_path("configs/scenarios"), dir.file("configs/scenarios"),
+                        std::filesystem::copy_options::recursive | std::filesystem::copy_options::skip_existing);
+  return dir.write("configs/job.json", job.dump(2));
+}
+
+TEST(CliValidate, ReportsEveryProblemWithItsJsonPointer) {
+  TempDir dir;
+  Json job = paper_job();
+  job["stages"][0]["optimizer"] = {{"swarm_size", -3}};
+  job["stages"][1]["loops"][0] = "tehta";
+  job["stages"][2]["scenarios"][0] = "scenarios/paper_hover_nosie.json";
+  job["stages"][3]["bounds"] = {{"psi", {{"wc", {50, 5}}}}};
+  job["optimizer"]["name"] = "hpos";
+  job["cots"] = {};
+  const std::string path = write_job(dir, job);
+  const auto r = run_cli("validate " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  for (const char* expected : {"/stages/0/optimizer/swarm_size: must be an integer in [2, 100000], got -3",
+                               "/stages/1/loops/0", "did you mean \"theta\"", "/stages/2/scenarios/0",
+                               "paper_hover_noise.json", "/stages/3/bounds/psi/wc", "inverted", "/optimizer/name",
+                               "did you mean \"hpso\"", "/cots", "did you mean \"cost\""}) {
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "missing: " << expected << "\n" << r.output;
+  }
+}
+
+TEST(CliValidate, TuneWritesNothingForABadJob) {
+  TempDir dir;
+  Json job = paper_job();
+  job["stages"][0]["loops"] = Json::array();
+  const std::string path = write_job(dir, job);
+  const auto r = run_cli("tune " + path + " --out " + dir.file("out"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/stages/0/loops"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+}
+
+TEST(CliValidate, ScenarioProblemsNameTheScenarioFile) {
+  TempDir dir;
+  Json job = paper_job();
+  const std::string path = write_job(dir, job);
+  dir.write("configs/scenarios/paper_mass_plus30.json", R"({"duration": "long"})");
+  const auto r = run_cli("validate " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("paper_mass_plus30.json"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("/duration"), std::string::npos) << r.output;
+}
+
+}  // namespace
