@@ -252,6 +252,14 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
     s.metrics.rise_high = m->positive("rise_high", s.metrics.rise_high);
     m->finish();
   }
+  if (auto fp = r.object("fault_processor")) {
+    s.fault_processor.enabled = fp->boolean("enabled", s.fault_processor.enabled);
+    s.fault_processor.filter_tau = fp->non_negative("filter_tau", s.fault_processor.filter_tau);
+    if (s.fault_processor.filter_tau > 10.0)
+      issues.add(fp->pointer("filter_tau"), "must be a time in [0, 10] s (0: unfiltered), got " +
+                                                std::to_string(s.fault_processor.filter_tau));
+    fp->finish();
+  }
   r.mark_known("plant");  // read by load_scenario, which owns the nominal model
   r.finish();
 

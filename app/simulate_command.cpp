@@ -1,14 +1,22 @@
 // `ladrc-tune simulate SCENARIO.json`: fly one scenario with a gain set and report how it
-// went; optionally write the per-period trace and the metrics.
+// went; optionally write the per-period trace and the metrics. `--fault-processor` switches
+// the time-delay-control fault processor (control/fault_processor.hpp) on or off over the
+// scenario's own setting; `--fault-sweep` flies the rotor-loss grid of app/fault_sweep.hpp
+// instead of the single flight.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/atomic_file.hpp"
 #include "app/commands.hpp"
+#include "app/fault_recovery.hpp"
+#include "app/fault_sweep.hpp"
 #include "app/gains_file.hpp"
 #include "app/input_error.hpp"
 #include "app/metrics_json.hpp"
@@ -30,7 +38,55 @@ struct SimulateOptions {
   std::string trace;
   std::string metrics;
   bool quiet = false;
+  std::string fault_processor = "scenario";  // on, off, or the scenario's fault_processor
+  double filter_tau = 0.0;  // used only when --filter-tau is given
+  bool fault_sweep = false;
+  double sweep_step_percent = 5.0;
+  double sweep_max_percent = 60.0;
+  double fault_time = -1.0;  // < 0: the scenario's first fault, else 20 s
+  long long threads = 0;
+  std::string sweep_json;
+  std::vector<std::string> given_flags;  // --filter-tau and the sweep-only options, if given
+
+  bool given(const std::string& flag) const {
+    return std::find(given_flags.begin(), given_flags.end(), flag) != given_flags.end();
+  }
 };
+
+// The fault processor the flight uses: the scenario's, overridden by the command line.
+objectives::FaultProcessorSpec processor_spec(const SimulateOptions& o, const objectives::Scenario& s) {
+  objectives::FaultProcessorSpec spec = s.fault_processor;
+  if (o.fault_processor == "on") spec.enabled = true;
+  else if (o.fault_processor == "off") spec.enabled = false;
+  if (o.given("--filter-tau")) spec.filter_tau = o.filter_tau;
+  return spec;
+}
+
+std::string processor_label(const objectives::FaultProcessorSpec& spec) {
+  if (!spec.enabled) return "off";
+  std::ostringstream s;
+  s << "on (filter_tau " << spec.filter_tau << " s)";
+  return s.str();
+}
+
+// The first fault's start, where the recovery is measured from; NaN without faults.
+double first_fault_time(const objectives::Scenario& s) {
+  double t = std::nan("");
+  for (int i = 0; i < s.faults.size(); ++i) {
+    if (s.faults[i].alpha != 1.0 && !(s.faults[i].start >= t)) t = s.faults[i].start;
+  }
+  return t;
+}
+
+Json recovery_to_json(const FaultRecovery& f) {
+  const auto num = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+  return Json{{"fault_time", num(f.fault_time)},     {"window", num(f.window)},
+              {"band", num(f.band)},                 {"pre_fault_mean", num(f.pre_fault_mean)},
+              {"peak", num(f.peak)},                 {"peak_after", num(f.peak_after)},
+              {"recovered", f.recovered},            {"recovery_time", num(f.recovery_time)},
+              {"steady_error", num(f.steady_error)}, {"rms_before", num(f.rms_before)},
+              {"rms_after", num(f.rms_after)}};
+}
 
 std::string format_cell(double v, int precision = 4) {
   if (!std::isfinite(v)) return "-";
@@ -66,19 +122,156 @@ void print_summary(std::ostream& out, const objectives::Scenario& s, const objec
       << " % of periods, cost (ITAE, default weights) " << format_cell(cost, 6) << "\n";
 }
 
+void print_recovery(std::ostream& out, const FaultRecovery& f) {
+  out << "fault at " << format_cell(f.fault_time) << " s, position error |r - x| of the true state:\n"
+      << "  pre-fault band (max over the " << format_cell(f.window) << " s before) " << format_cell(f.band)
+      << " m, mean " << format_cell(f.pre_fault_mean) << " m\n"
+      << "  peak after the fault " << format_cell(f.peak) << " m, " << format_cell(f.peak_after) << " s after it\n"
+      << "  back within the band for good "
+      << (f.recovered ? format_cell(f.recovery_time) + " s after the fault" : std::string("never (by the end)")) << "\n"
+      << "  steady error (mean over the last " << format_cell(f.window) << " s) " << format_cell(f.steady_error)
+      << " m; RMS before / after the fault " << format_cell(f.rms_before) << " / " << format_cell(f.rms_after) << " m\n";
+}
+
+std::string percent(double fraction) {
+  return fraction < 0.0 ? std::string("none") : format_cell(100.0 * fraction, 4) + " %";
+}
+
+void print_sweep(std::ostream& out, const objectives::Scenario& s, const FaultSweepResult& r, const FaultSweepOptions& o,
+                 const std::string& controller, const std::string& gains_source) {
+  out << "fault sweep of " << s.name << " with " << controller << " gains from " << gains_source << ": one rotor at a time "
+      << "loses 0.." << format_cell(100.0 * r.losses.back()) << " % in " << format_cell(100.0 * o.loss_step)
+      << " % steps at t = " << format_cell(o.fault_time) << " s; processor filter_tau " << format_cell(o.processor.filter_tau)
+      << " s\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%-6s %-22s %-22s %s\n", "rotor", "largest loss flown", "", "grid (. flew, x diverged)");
+  out << line;
+  std::snprintf(line, sizeof line, "%-6s %-22s %-22s\n", "", "without processor", "with processor");
+  out << line;
+  for (int rotor = 1; rotor <= 4; ++rotor) {
+    std::string grid[2];
+    for (int p = 0; p < 2; ++p) {
+      for (std::size_t l = 0; l < r.losses.size(); ++l) grid[p] += r.cell(rotor, int(l), p == 1).metrics.diverged ? 'x' : '.';
+    }
+    std::snprintf(line, sizeof line, "%-6d %-22s %-22s without %s  with %s\n", rotor,
+                  percent(r.largest_flown[rotor - 1][0]).c_str(), percent(r.largest_flown[rotor - 1][1]).c_str(),
+                  grid[0].c_str(), grid[1].c_str());
+    out << line;
+  }
+  out << "peak position error after the fault [m] (without / with processor; x: diverged):\n";
+  std::snprintf(line, sizeof line, "%-7s", "loss %");
+  out << line;
+  for (int rotor = 1; rotor <= 4; ++rotor) {
+    std::snprintf(line, sizeof line, " %19s", ("rotor " + std::to_string(rotor)).c_str());
+    out << line;
+  }
+  out << "\n";
+  for (std::size_t l = 0; l < r.losses.size(); ++l) {
+    std::snprintf(line, sizeof line, "%-7s", format_cell(100.0 * r.losses[l]).c_str());
+    out << line;
+    for (int rotor = 1; rotor <= 4; ++rotor) {
+      std::string pair;
+      for (int p = 0; p < 2; ++p) {
+        const FaultSweepCell& c = r.cell(rotor, int(l), p == 1);
+        pair += (p ? " / " : "") + (c.metrics.diverged ? std::string("x") : format_cell(c.recovery.peak, 3));
+      }
+      std::snprintf(line, sizeof line, " %19s", pair.c_str());
+      out << line;
+    }
+    out << "\n";
+  }
+}
+
+Json sweep_to_json(const objectives::Scenario& s, const FaultSweepResult& r, const FaultSweepOptions& o,
+                   const std::string& controller, const std::string& gains_source) {
+  Json cells = Json::array();
+  for (const FaultSweepCell& c : r.cells) {
+    cells.push_back({{"rotor", c.rotor},
+                     {"loss", c.loss},
+                     {"fault_processor", c.processor},
+                     {"diverged", c.metrics.diverged},
+                     {"divergence_time", std::isfinite(c.metrics.divergence_time) ? Json(c.metrics.divergence_time) : Json(nullptr)},
+                     {"divergence_reason", objectives::divergence_reason_name(c.metrics.reason)},
+                     {"saturation_fraction", c.metrics.saturation_fraction},
+                     {"recovery", recovery_to_json(c.recovery)}});
+  }
+  Json largest = Json::array();
+  for (int rotor = 1; rotor <= 4; ++rotor) {
+    const auto value = [&](int p) { return r.largest_flown[rotor - 1][p] < 0 ? Json(nullptr) : Json(r.largest_flown[rotor - 1][p]); };
+    largest.push_back({{"rotor", rotor}, {"without_processor", value(0)}, {"with_processor", value(1)}});
+  }
+  return Json{{"scenario", s.name},        {"controller", controller},
+              {"gains_source", gains_source}, {"fault_time", o.fault_time},
+              {"loss_step", o.loss_step},  {"losses", r.losses},
+              {"filter_tau", o.processor.filter_tau},
+              {"largest_loss_flown", largest}, {"cells", cells}};
+}
+
+int run_sweep(const SimulateOptions& o, const LoadedScenario& loaded, const GainsFile& gains,
+              control::EsoDiscretisation discretisation) {
+  FaultSweepOptions so;
+  so.loss_step = o.sweep_step_percent / 100.0;
+  so.loss_max = o.sweep_max_percent / 100.0;
+  const double scenario_fault = first_fault_time(loaded.scenario);
+  so.fault_time = o.fault_time >= 0.0 ? o.fault_time : std::isfinite(scenario_fault) ? scenario_fault : 20.0;
+  so.processor = loaded.scenario.fault_processor;
+  so.threads = static_cast<int>(o.threads);
+  if (o.threads > 4096) throw InputError("--threads: must be in [0, 4096] (0 = all cores), got " + std::to_string(o.threads));
+  if (o.fault_time < 0.0 && o.given("--fault-time"))
+    throw InputError("--fault-time: must be a time >= 0 s, got " + format_cell(o.fault_time));
+  if (const auto problems = validate_fault_sweep(so, loaded.scenario); !problems.empty()) {
+    std::string message = problems.front();
+    for (std::size_t i = 1; i < problems.size(); ++i) message += "; " + problems[i];
+    throw InputError(message);
+  }
+  FaultSweepResult result;
+  try {
+    SweepFlight flight;
+    if (o.controller == "ladrc") {
+      const auto cascade = objectives::make_ladrc_cascade(loaded.plant, gains.ladrc, discretisation);
+      flight = [cascade](const objectives::PreparedScenario& p, PositionErrorRecorder& r) { return objectives::fly(p, cascade, r); };
+    } else {
+      const auto cascade = objectives::make_pid_cascade(loaded.plant, gains.pid);
+      flight = [cascade](const objectives::PreparedScenario& p, PositionErrorRecorder& r) { return objectives::fly(p, cascade, r); };
+    }
+    result = run_fault_sweep(loaded.scenario, loaded.plant, flight, so);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(o.scenario + ": " + e.what());
+  }
+  if (!o.sweep_json.empty()) {
+    write_file_atomically(o.sweep_json, sweep_to_json(loaded.scenario, result, so, o.controller, gains.source).dump(2) + "\n");
+  }
+  if (!o.quiet) print_sweep(std::cout, loaded.scenario, result, so, o.controller, gains.source);
+  return kExitSuccess;
+}
+
 int run_simulate(const SimulateOptions& o) {
   if (o.controller != "ladrc" && o.controller != "pid")
     throw InputError("--controller: must be ladrc or pid, got \"" + o.controller + "\"");
   if (o.eso != "zoh" && o.eso != "euler") throw InputError("--eso: must be zoh or euler, got \"" + o.eso + "\"");
-  for (const std::string* path : {&o.trace, &o.metrics}) {
+  if (o.fault_processor != "on" && o.fault_processor != "off" && o.fault_processor != "scenario")
+    throw InputError("--fault-processor: must be on, off or scenario, got \"" + o.fault_processor + "\"");
+  if (o.given("--filter-tau") && !(std::isfinite(o.filter_tau) && o.filter_tau >= 0.0 && o.filter_tau <= 10.0))
+    throw InputError("--filter-tau: must be a time in [0, 10] s (0: unfiltered), got " + format_cell(o.filter_tau));
+  if (o.fault_sweep && !o.trace.empty()) throw InputError("--trace: not available with --fault-sweep (many flights)");
+  if (!o.fault_sweep) {
+    for (const char* flag : {"--sweep-step", "--sweep-max", "--fault-time", "--sweep-json", "--threads"}) {
+      if (o.given(flag)) throw InputError(std::string(flag) + ": only with --fault-sweep");
+    }
+  }
+  for (const std::string* path : {&o.trace, &o.metrics, &o.sweep_json}) {
     if (path->empty()) continue;
     const std::filesystem::path parent = std::filesystem::path(*path).parent_path();
     if (!parent.empty() && !std::filesystem::is_directory(parent))
       throw InputError(*path + ": directory " + parent.string() + " does not exist");
   }
 
-  const LoadedScenario loaded = load_scenario(o.scenario);
+  LoadedScenario loaded = load_scenario(o.scenario);
+  loaded.scenario.fault_processor = processor_spec(o, loaded.scenario);
   const GainsFile gains = o.gains.empty() ? hand_picked_gains() : overlay(hand_picked_gains(), load_gains_file(o.gains));
+  const auto discretisation =
+      o.eso == "euler" ? control::EsoDiscretisation::kEuler : control::EsoDiscretisation::kZeroOrderHold;
+  if (o.fault_sweep) return run_sweep(o, loaded, gains, discretisation);
 
   const objectives::PreparedScenario prepared = [&] {
     try {
@@ -90,21 +283,26 @@ int run_simulate(const SimulateOptions& o) {
 
   const bool want_trace = !o.trace.empty();
   objectives::TraceRecorder trace(want_trace ? prepared.steps : 0, o.controller == "ladrc");
+  PositionErrorRecorder errors(prepared.steps, loaded.scenario.attitude_mode);
+  RecorderPair<objectives::TraceRecorder, PositionErrorRecorder> both{trace, errors};
   objectives::RolloutMetrics metrics;
   try {
     if (o.controller == "ladrc") {
-      const auto discretisation =
-          o.eso == "euler" ? control::EsoDiscretisation::kEuler : control::EsoDiscretisation::kZeroOrderHold;
       const auto cascade = objectives::make_ladrc_cascade(loaded.plant, gains.ladrc, discretisation);
-      metrics = want_trace ? objectives::fly(prepared, cascade, trace) : objectives::fly(prepared, cascade);
+      metrics = want_trace ? objectives::fly(prepared, cascade, both) : objectives::fly(prepared, cascade, errors);
     } else {
       const auto cascade = objectives::make_pid_cascade(loaded.plant, gains.pid);
-      metrics = want_trace ? objectives::fly(prepared, cascade, trace) : objectives::fly(prepared, cascade);
+      metrics = want_trace ? objectives::fly(prepared, cascade, both) : objectives::fly(prepared, cascade, errors);
     }
   } catch (const std::invalid_argument& e) {
     throw InputError(gains.source + ": " + e.what());
   }
   const double cost = objectives::rollout_cost(objectives::CostSpec{}, metrics);
+  const double fault_time = first_fault_time(loaded.scenario);
+  const bool has_fault = std::isfinite(fault_time);
+  const FaultRecovery recovery =
+      has_fault ? analyse_fault_recovery(errors, fault_time, loaded.scenario.duration, loaded.plant.sample_time)
+                : FaultRecovery{};
 
   // The result is computed; write it before anything can fail on the console.
   if (want_trace) write_file_atomically(o.trace, format_trace_csv(trace));
@@ -113,9 +311,16 @@ int run_simulate(const SimulateOptions& o) {
     j["controller"] = o.controller;
     j["eso"] = o.eso;
     j["gains_source"] = gains.source;
+    j["fault_processor"] = {{"enabled", loaded.scenario.fault_processor.enabled},
+                            {"filter_tau", loaded.scenario.fault_processor.filter_tau}};
+    if (has_fault) j["fault_recovery"] = recovery_to_json(recovery);
     write_file_atomically(o.metrics, j.dump(2) + "\n");
   }
-  if (!o.quiet) print_summary(std::cout, loaded.scenario, metrics, o.controller, gains.source, cost);
+  if (!o.quiet) {
+    print_summary(std::cout, loaded.scenario, metrics, o.controller, gains.source, cost);
+    std::cout << "fault processor " << processor_label(loaded.scenario.fault_processor) << "\n";
+    if (has_fault) print_recovery(std::cout, recovery);
+  }
   return kExitSuccess;
 }
 
@@ -132,7 +337,27 @@ void add_simulate_command(CLI::App& root, int& exit_code) {
   sub->add_option("--trace", options->trace, "Write the per-period trace CSV here");
   sub->add_option("--metrics", options->metrics, "Write the metrics JSON here");
   sub->add_flag("--quiet", options->quiet, "Print nothing on success");
-  sub->callback([options, &exit_code] { exit_code = run_simulate(*options); });
+  sub->add_option("--fault-processor", options->fault_processor,
+                  "Time-delay-control fault processor: on, off, or scenario (default: the scenario's "
+                  "\"fault_processor\" key; off without it)");
+  sub->add_option("--filter-tau", options->filter_tau,
+                  "Fault processor low-pass time constant [s] (default: the scenario's, else 0.05; 0: unfiltered)");
+  sub->add_flag("--fault-sweep", options->fault_sweep,
+                "Fly the scenario with one rotor at a time losing 0..--sweep-max % of thrust, with and without "
+                "the fault processor, and report the largest loss flown without divergence");
+  sub->add_option("--sweep-step", options->sweep_step_percent, "Fault sweep loss step [%] (default 5)");
+  sub->add_option("--sweep-max", options->sweep_max_percent, "Fault sweep largest loss [%] (default 60)");
+  sub->add_option("--fault-time", options->fault_time,
+                  "Fault sweep: when the rotor weakens [s] (default: the scenario's first fault, else 20)");
+  sub->add_option("--threads", options->threads, "Fault sweep: OpenMP threads (default 0 = all cores)");
+  sub->add_option("--sweep-json", options->sweep_json, "Fault sweep: write every cell's result as JSON here");
+  sub->callback([options, sub, &exit_code] {
+    options->given_flags.clear();
+    for (const char* flag : {"--filter-tau", "--sweep-step", "--sweep-max", "--fault-time", "--sweep-json", "--threads"}) {
+      if (sub->count(flag) > 0) options->given_flags.emplace_back(flag);
+    }
+    exit_code = run_simulate(*options);
+  });
 }
 
 }  // namespace ladrc::app

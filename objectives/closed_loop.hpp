@@ -6,7 +6,9 @@
 // Per control period k, t = k Ts:
 //   y_k = x_k + n_k                         measurement (noise table row k)
 //   U_k = cascade(y_k, r(t_k))              LADRC or PID, state advanced in place
-//   s_k = clamp(P_A^-1 U_k, 0, w_max^2)     inverse mixer with the nominal geometry
+//   UA_k = TDC(y_k, U_k)                    fault processor if the scenario enables it
+//                                           (control/fault_processor.hpp), else UA_k = U_k
+//   s_k = clamp(P_A^-1 UA_k, 0, w_max^2)    inverse mixer with the nominal geometry
 //   w_k = sqrt(s_k), alpha_k = alpha(t_k)   rotor speeds and effectiveness held on [t_k, t_k+Ts)
 //   x_{k+1} = RK4(x_k, w_k, alpha_k)        the true plant
 // then the divergence guard on x_{k+1}.
@@ -14,6 +16,7 @@
 #include <array>
 #include <cmath>
 
+#include "control/fault_processor.hpp"
 #include "control/measurement.hpp"
 #include "control/mixer_inverse.hpp"
 #include "objectives/divergence_check.hpp"
@@ -34,6 +37,8 @@ struct PeriodRecord {
   const plant::RotorVector& rotor_speeds;
   const plant::RotorVector& effectiveness;
   const ControllerState& controller_state;
+  // What went to the mixer: the fault processor's U_A, or the cascade's U when it is off.
+  const std::array<double, 4>& mixer_command;
 };
 
 struct NullRecorder {
@@ -69,6 +74,12 @@ RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Reco
   };
   measure(0);
   auto controller_state = controller.initial_state(y);
+  // The processor is controller-agnostic: it acts on the command vector of either cascade.
+  const bool processed = p.fault_processor.configured();
+  control::FaultProcessorState<double> processor_state{};
+  if (processed) {
+    processor_state = p.fault_processor.initial_state(y, {p.nominal.mass * p.nominal.gravity, 0.0, 0.0, 0.0});
+  }
 
   ChannelValues r{}, truth{};
   plant::RotorVector w, alpha;
@@ -78,7 +89,9 @@ RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Reco
     const control::Setpoint<double> sp = setpoint_at(s, t, r);
     const control::CascadeCommand<double> command = controller.step(controller_state, y, sp);
 
-    const std::array<double, 4> raw = control::inverse_mix(p.mixer, command.U);
+    const std::array<double, 4> mixer_command =
+        processed ? p.fault_processor.step(processor_state, y, command.U) : command.U;
+    const std::array<double, 4> raw = control::inverse_mix(p.mixer, mixer_command);
     const std::array<double, 4> squares = control::clamp_rotor_squares(p.mixer, raw);
     bool saturated = false;
     for (int i = 0; i < 4; ++i) {
@@ -91,7 +104,7 @@ RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Reco
 
     for (int c = 0; c < kChannelCount; ++c) truth[c] = x[kChannelState[c]];
     metrics.add(t, r, truth, w.data(), saturated);
-    recorder.record(PeriodRecord<decltype(controller_state)>{k, t, x, y, r, command, w, alpha, controller_state});
+    recorder.record(PeriodRecord<decltype(controller_state)>{k, t, x, y, r, command, w, alpha, controller_state, mixer_command});
 
     p.plant.step(x, t, held, s.disturbances);
     const double position_ref[3] = {r[0], r[1], r[2]};

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "objectives/controller_setup.hpp"
 
 namespace ladrc::objectives {
 namespace {
@@ -54,7 +57,29 @@ PreparedScenario prepare_scenario(const Scenario& scenario, const plant::Quadrot
   if (scenario.noise.level > 0.0) {
     p.noise = NoiseTable(scenario.noise, p.noise_scale, hash_name(scenario.name), purpose, p.steps);
   }
+  set_fault_processor(p, scenario.fault_processor);
   return p;
+}
+
+void set_fault_processor(PreparedScenario& p, const FaultProcessorSpec& spec) {
+  if (!std::isfinite(spec.filter_tau) || spec.filter_tau < 0.0 || spec.filter_tau > 10.0)
+    throw std::invalid_argument("fault_processor/filter_tau: must be a time in [0, 10] s (0: unfiltered), got " +
+                                std::to_string(spec.filter_tau));
+  p.scenario.fault_processor = spec;
+  p.fault_processor = {};  // unconfigured: fly() passes the commands straight to the mixer
+  if (!spec.enabled) return;
+  const plant::QuadrotorParams& n = p.nominal;
+  control::FaultProcessorConfig<double> c;
+  c.sample_time = n.sample_time;
+  c.mass = n.mass;
+  c.gravity = n.gravity;
+  c.inertia_x = n.inertia_x;
+  c.inertia_y = n.inertia_y;
+  c.inertia_z = n.inertia_z;
+  c.mixer = p.mixer;
+  c.limits = cascade_limits(n);
+  c.filter_tau = spec.filter_tau;
+  if (!p.fault_processor.configure(c)) throw std::invalid_argument("fault_processor: configuration refused");
 }
 
 }  // namespace ladrc::objectives

@@ -5,6 +5,7 @@
 #include <array>
 #include <vector>
 
+#include "control/fault_processor.hpp"
 #include "control/mixer_inverse.hpp"
 #include "objectives/noise_table.hpp"
 #include "objectives/scenario.hpp"
@@ -23,10 +24,18 @@ struct PreparedScenario {
   control::MixerGeometry<double> mixer{};                     // nominal allocation geometry
   double hover_rotor_speed = 0.0;                             // nominal [rad/s]
   int steps = 0;                                              // control periods to fly
+  // Configured iff the flight uses the fault processor (scenario.fault_processor.enabled);
+  // fly() puts it between the cascade and the mixer. Built from the nominal model.
+  control::FaultProcessor<double> fault_processor{};
 };
 
 // Throws std::invalid_argument with every problem of the scenario or parameters.
 PreparedScenario prepare_scenario(const Scenario& scenario, const plant::QuadrotorParams& nominal,
                                   RolloutPurpose purpose = RolloutPurpose::kEvaluation);
+
+// Switches the fault processor of an already prepared scenario on or off (a job's override)
+// without realising the noise again; also updates p.scenario.fault_processor. Throws
+// std::invalid_argument when filter_tau is not a time in [0, 10] s.
+void set_fault_processor(PreparedScenario& p, const FaultProcessorSpec& spec);
 
 }  // namespace ladrc::objectives

@@ -58,6 +58,8 @@ std::vector<std::string> Scenario::validate() const {
     fail("metrics/settling_band", metrics.settling_band, "must be in (0, 1)");
   if (!(metrics.rise_low >= 0.0 && metrics.rise_low < metrics.rise_high && metrics.rise_high <= 1.0))
     fail("metrics/rise_low", metrics.rise_low, "must satisfy 0 <= rise_low < rise_high <= 1");
+  if (!std::isfinite(fault_processor.filter_tau) || fault_processor.filter_tau < 0.0 || fault_processor.filter_tau > 10.0)
+    fail("fault_processor/filter_tau", fault_processor.filter_tau, "must be a time in [0, 10] s (0: unfiltered)");
   if (initial_state[plant::kZ] < guard.ground_z)
     fail("initial_state/z", initial_state[plant::kZ], "starts below divergence/ground_z");
   return errors;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "control/fault_processor.hpp"
 #include "objectives/reference_signal.hpp"
 #include "plant/disturbance.hpp"
 #include "plant/quadrotor_params.hpp"
@@ -52,6 +53,16 @@ struct MetricOptions {
   double rise_high = 0.9;       // ... to this one
 };
 
+// Whether the flight puts the time-delay-control fault processor (control/fault_processor.hpp,
+// paper 3.3) between the cascade's commands and the mixer. A plain struct so that a tuning
+// job can override it per job; off by default, which flies exactly as without the key.
+struct FaultProcessorSpec {
+  bool enabled = false;
+  // Low-pass time constant on the deficit estimate [s], >= 0 (0: unfiltered). Default from
+  // the measured trade-off of docs/fault_tolerance.md (the processor's own default).
+  double filter_tau = control::FaultProcessorConfig<double>{}.filter_tau;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -65,6 +76,7 @@ struct Scenario {
   plant::PlantVariation variation;
   DivergenceGuard guard;
   MetricOptions metrics;
+  FaultProcessorSpec fault_processor;
 
   const ReferenceSignal& reference(Channel c) const { return references[static_cast<int>(c)]; }
   ReferenceSignal& reference(Channel c) { return references[static_cast<int>(c)]; }

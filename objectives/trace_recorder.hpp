@@ -13,7 +13,11 @@ namespace ladrc::objectives {
 
 class TraceRecorder {
  public:
-  // `with_observer_estimates`: add the nine LADRC total-disturbance estimates f_<loop>.
+  // Columns, in order: t, the 12 states, w1..w4, alpha1..alpha4, <channel>_ref, the inner
+  // setpoints, <state>_meas, U1..U4 (the cascade's commands), then with
+  // `with_observer_estimates` the nine LADRC total-disturbance estimates f_<loop>, and last
+  // UA1..UA4, the commands the mixer received (the fault processor's U_A; equal to U1..U4
+  // when it is off). UA come last so that no earlier column moves.
   TraceRecorder(int steps, bool with_observer_estimates);
 
   const std::vector<std::string>& columns() const { return columns_; }
@@ -45,6 +49,7 @@ class TraceRecorder {
         for (control::Loop l : control::kAllLoops) push(control::LadrcCascade<double>::disturbance_estimate(r.controller_state, l));
       }
     }
+    for (int i = 0; i < 4; ++i) push(r.mixer_command[i]);
   }
 
  private:

@@ -1,0 +1,98 @@
+// The fault processor on the command line: the scenario key, the --fault-processor switch,
+// the trace columns UA1..UA4, the sweep, and bad input answered with exit code 2.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+namespace {
+
+using ladrc::testing::read_text;
+using ladrc::testing::run_cli;
+using ladrc::testing::source_path;
+using ladrc::testing::TempDir;
+
+const char* kHover = R"({"duration": 3, "initial_state": {"z": 1}, "references": {"z": 1},
+  "faults": [{"rotor": 2, "alpha": 0.8, "start": 1.0}], "fault_processor": {"enabled": true, "filter_tau": 0.2}})";
+
+TEST(CliFaultProcessor, ScenarioKeyAndSwitchDecideTheProcessor) {
+  TempDir dir;
+  const std::string scenario = dir.write("fp.json", kHover);
+  auto r = run_cli("simulate " + scenario + " --quiet --metrics " + dir.file("on.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto j = nlohmann::json::parse(read_text(dir.file("on.json")));
+  EXPECT_TRUE(j["fault_processor"]["enabled"].get<bool>());
+  EXPECT_EQ(j["fault_processor"]["filter_tau"].get<double>(), 0.2);
+  EXPECT_TRUE(j.contains("fault_recovery"));
+  r = run_cli("simulate " + scenario + " --fault-processor off --quiet --metrics " + dir.file("off.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  j = nlohmann::json::parse(read_text(dir.file("off.json")));
+  EXPECT_FALSE(j["fault_processor"]["enabled"].get<bool>());
+}
+
+TEST(CliFaultProcessor, TraceKeepsUAndAddsTheMixerCommands) {
+  TempDir dir;
+  const std::string scenario = dir.write("fp.json", kHover);
+  for (const char* mode : {"on", "off"}) {
+    const std::string trace = dir.file(std::string(mode) + ".csv");
+    const auto r = run_cli("simulate " + scenario + " --fault-processor " + mode + " --quiet --trace " + trace);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string text = read_text(trace);
+    const std::string header = text.substr(0, text.find('\n'));
+    for (const char* c : {",U1,", ",U4,", ",UA1,", ",UA2,", ",UA3,"}) EXPECT_NE(header.find(c), std::string::npos) << c;
+    EXPECT_EQ(header.substr(header.size() - 4), ",UA4");
+  }
+}
+
+TEST(CliFaultProcessor, SweepPrintsTheLargestLossPerRotor) {
+  TempDir dir;
+  const std::string scenario = dir.write("fp.json", kHover);
+  const auto r = run_cli("simulate " + scenario + " --fault-sweep --sweep-step 30 --threads 2 --fault-time 1 --sweep-json " +
+                         dir.file("sweep.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("largest loss flown"), std::string::npos) << r.output;
+  const auto j = nlohmann::json::parse(read_text(dir.file("sweep.json")));
+  EXPECT_EQ(j["losses"].size(), 3u);  // 0, 30, 60 %
+  EXPECT_EQ(j["cells"].size(), 4u * 3u * 2u);
+  EXPECT_EQ(j["largest_loss_flown"].size(), 4u);
+}
+
+TEST(CliFaultProcessor, BadInputExitsTwoNamingTheFieldOrFlag) {
+  TempDir dir;
+  const std::string typo = dir.write("typo.json", R"({"fault_processor": {"enabled": true, "filter_tua": 0.1}})");
+  auto r = run_cli("simulate " + typo);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/fault_processor/filter_tua"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("did you mean \"filter_tau\""), std::string::npos) << r.output;
+
+  const std::string type = dir.write("type.json", R"({"fault_processor": {"enabled": "yes"}})");
+  r = run_cli("simulate " + type);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/fault_processor/enabled: must be true or false"), std::string::npos) << r.output;
+
+  const std::string tau = dir.write("tau.json", R"({"fault_processor": {"filter_tau": -1}})");
+  r = run_cli("simulate " + tau);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/fault_processor/filter_tau"), std::string::npos) << r.output;
+
+  const std::string ok = source_path("configs/scenarios/paper_rotor_fault.json");
+  r = run_cli("simulate " + ok + " --fault-processor maybe");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--fault-processor"), std::string::npos) << r.output;
+  r = run_cli("simulate " + ok + " --filter-tau -2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--filter-tau"), std::string::npos) << r.output;
+  r = run_cli("simulate " + ok + " --sweep-step 5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--sweep-step: only with --fault-sweep"), std::string::npos) << r.output;
+  r = run_cli("simulate " + ok + " --fault-sweep --sweep-step 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--sweep-step"), std::string::npos) << r.output;
+  r = run_cli("simulate " + ok + " --fault-sweep --fault-time 99");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--fault-time"), std::string::npos) << r.output;
+}
+
+}  // namespace
