@@ -170,12 +170,19 @@ Json metrics_json(const TuneOutcome& outcome) {
     for (std::size_t i = 0; i < s.scenario_names.size(); ++i) {
       objectives::Scenario named;
       named.name = s.scenario_names[i];
-      scenarios.push_back({{"scenario", s.scenario_names[i]},
-                           {"weight", s.scenario_weights[i]},
-                           {"initial", metrics_to_json(s.metrics_before[i], named, s.scenario_costs_before[i])},
-                           {"tuned", metrics_to_json(s.metrics_after[i], named, s.scenario_costs_after[i])}});
+      scenarios.push_back(
+          {{"scenario", s.scenario_names[i]},
+           {"weight", s.scenario_weights[i]},
+           {"job_initial", metrics_to_json(s.metrics_job_initial[i], named, s.scenario_costs_job_initial[i])},
+           {"stage_entry", metrics_to_json(s.metrics_before[i], named, s.scenario_costs_before[i])},
+           {"stage_tuned", metrics_to_json(s.metrics_after[i], named, s.scenario_costs_after[i])},
+           {"final", metrics_to_json(s.metrics_final[i], named, s.scenario_costs_final[i])}});
     }
-    stages.push_back({{"stage", s.name}, {"cost_before", s.cost_before}, {"cost_after", s.cost_after},
+    stages.push_back({{"stage", s.name},
+                      {"cost_job_initial", s.cost_job_initial},
+                      {"cost_before", s.cost_before},
+                      {"cost_after", s.cost_after},
+                      {"cost_final", s.cost_final},
                       {"scenarios", scenarios}});
   }
   return {{"stages", stages}};

@@ -6,7 +6,8 @@
 //   table.csv    the same rows for machines
 //   gains.hpp    constexpr gains per loop for another build (identifiers validated)
 //   history.csv  per stage and iteration: evaluations, best, mean, wall seconds
-//   metrics.json metrics of the initial and the tuned gains on every scenario of every stage
+//   metrics.json per stage and scenario: metrics of the job's initial gains, of the gains
+//                the stage was handed, of the stage's tuned gains, and of the final gains
 
 #include <string>
 

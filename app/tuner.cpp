@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "app/input_error.hpp"
 #include "app/progress.hpp"
@@ -76,6 +77,7 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
   }
   checkpoint.stage_batches.resize(job.stages.size());
 
+  std::vector<std::unique_ptr<objectives::StageObjective>> objectives;
   auto last_save = std::chrono::steady_clock::now();
   for (std::size_t position = 0; position < stage_indices.size(); ++position) {
     const std::size_t index = stage_indices[position];
@@ -89,8 +91,10 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
     } catch (const std::invalid_argument& e) {
       throw InputError(job.source + ": stage " + spec.name + ": " + e.what());
     }
-    const objectives::StageObjective objective(job.plant, outcome.gains, tuned_gains_of(spec), std::move(scenarios),
-                                               spec.cost, spec.ensemble, spec.constraints, job.eso, threads);
+    objectives.push_back(std::make_unique<objectives::StageObjective>(
+        job.plant, outcome.gains, tuned_gains_of(spec), std::move(scenarios), spec.cost, spec.ensemble,
+        spec.constraints, job.eso, threads));
+    const objectives::StageObjective& objective = *objectives.back();
 
     StageOutcome stage;
     stage.name = spec.name;
@@ -180,6 +184,16 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
     outcome.stages.push_back(std::move(stage));
     checkpoint.save(settings.out_dir);
     last_save = std::chrono::steady_clock::now();
+  }
+  for (std::size_t i = 0; i < outcome.stages.size(); ++i) {
+    StageOutcome& stage = outcome.stages[i];
+    const objectives::StageObjective& objective = *objectives[i];
+    stage.metrics_job_initial = objective.metrics(job.initial_gains);
+    stage.scenario_costs_job_initial = objective.scenario_costs(job.initial_gains);
+    stage.cost_job_initial = objective.cost(job.initial_gains);
+    stage.metrics_final = objective.metrics(outcome.gains);
+    stage.scenario_costs_final = objective.scenario_costs(outcome.gains);
+    stage.cost_final = objective.cost(outcome.gains);
   }
   checkpoint.complete = true;
   checkpoint.save(settings.out_dir);

@@ -40,6 +40,11 @@ struct StageOutcome {
   std::vector<double> scenario_weights;
   std::vector<objectives::RolloutMetrics> metrics_before, metrics_after;
   std::vector<double> scenario_costs_before, scenario_costs_after;
+  // The same scenarios flown with the job's initial gains and with the job's final gains
+  // (after every stage), so a user sees what the whole run changed on each.
+  std::vector<objectives::RolloutMetrics> metrics_job_initial, metrics_final;
+  std::vector<double> scenario_costs_job_initial, scenario_costs_final;
+  double cost_job_initial = 0.0, cost_final = 0.0;
   optimizer::Summary summary;
   std::uint64_t seed = 0;
 };

@@ -63,14 +63,15 @@ TEST(CliTune, TunedGainsBeatHandPickedOnEveryScenarioTheyWereTunedOn) {
   ASSERT_EQ(run_cli("tune " + quick_job() + " --quiet --out " + dir.file("out")).exit_code, 0);
   const Json metrics = Json::parse(read_text(dir.file("out/metrics.json")));
   ASSERT_EQ(metrics["stages"].size(), 4u);
-  // The first stage starts from the hand-picked gains; later stages start from the gains
-  // their predecessors tuned, so each stage is compared with what it was handed.
   for (const Json& stage : metrics["stages"]) {
+    // Each stage improves on what it was handed ...
     EXPECT_LT(stage["cost_after"].get<double>(), stage["cost_before"].get<double>()) << stage["stage"];
     for (const Json& s : stage["scenarios"]) {
-      EXPECT_LE(s["tuned"]["cost"].get<double>(), s["initial"]["cost"].get<double>())
+      // ... and the final gains beat the job's initial, hand-picked gains on every scenario
+      // of every stage, scored with that stage's cost.
+      EXPECT_LT(s["final"]["cost"].get<double>(), s["job_initial"]["cost"].get<double>())
           << stage["stage"] << " / " << s["scenario"];
-      EXPECT_FALSE(s["tuned"]["diverged"].get<bool>());
+      EXPECT_FALSE(s["final"]["diverged"].get<bool>());
     }
   }
 }
