@@ -14,6 +14,7 @@
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "test_support.hpp"
@@ -230,6 +231,53 @@ TEST(CliValidate, ScenarioProblemsNameTheScenarioFile) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("paper_mass_plus30.json"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("/duration"), std::string::npos) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliValidate, HeaderNamespaceMustBeAnIdentifier) {
+  TempDir dir;
+  Json job = paper_job();
+  job["header_namespace"] = "g; int evil() { return 1; } namespace x";
+  const auto r = run_cli("validate " + write_job(dir, job));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/header_namespace"), std::string::npos) << r.output;
+}
+
+TEST(CliTune, VariantsExpandIntoAnEnsembleAndLogJsonlRecordsProgress) {
+  TempDir dir;
+  Json job = paper_job();
+  Json yaw = job["stages"][3];
+  yaw["scenarios"] = Json::array({{{"file", "scenarios/paper_mass_plus30.json"},
+                                   {"variants", {{"mass_scale", {1.0, 1.3}}, {"inertia_scale", {0.7, 1.0}}}}}});
+  yaw["ensemble"] = {{"aggregate", "worst"}};
+  yaw["optimizer"] = {{"budget", 300}};
+  job["stages"] = Json::array({yaw});
+  const std::string path = write_job(dir, job);
+  const auto v = run_cli("validate " + path);
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("4 stage scenario(s)"), std::string::npos) << v.output;
+  const auto r = run_cli("tune " + path + " --quiet --out " + dir.file("out") + " --log-jsonl " + dir.file("log.jsonl"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Json metrics = Json::parse(read_text(dir.file("out/metrics.json")));
+  EXPECT_EQ(metrics["stages"][0]["scenarios"].size(), 4u);
+  std::istringstream log(read_text(dir.file("log.jsonl")));
+  std::string line;
+  int batches = 0, ends = 0;
+  std::size_t last_evaluations = 0;
+  while (std::getline(log, line)) {
+    const Json event = Json::parse(line);
+    if (event["event"] == "batch") {
+      ++batches;
+      last_evaluations = event["evaluations"].get<std::size_t>();
+    }
+    if (event["event"] == "stage_end") ++ends;
+  }
+  EXPECT_GT(batches, 3);
+  EXPECT_EQ(ends, 1);
+  EXPECT_LE(last_evaluations, 300u);
 }
 
 }  // namespace
