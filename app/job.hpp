@@ -4,6 +4,7 @@
 // aggregation and optimiser. Stages run in order; each feeds its tuned gains to the next.
 
 #include <array>
+#include <optional>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -44,6 +45,8 @@ struct StageSpec {
   objectives::EnsembleSpec ensemble;
   objectives::StageConstraints constraints;
   optimizer::OptimizerOptions optimizer;
+  // Overrides every scenario's own "fault_processor" when the job or the stage sets one.
+  std::optional<objectives::FaultProcessorSpec> fault_processor;
 };
 
 struct Job {

@@ -87,6 +87,14 @@ void parse_ensemble(ObjectReader& r, objectives::EnsembleSpec& e) {
   if (e.cvar_alpha > 1.0) r.issues().add(r.pointer("cvar_alpha"), "must be in (0, 1], got " + std::to_string(e.cvar_alpha));
 }
 
+void parse_fault_processor(ObjectReader& r, std::optional<objectives::FaultProcessorSpec>& spec) {
+  objectives::FaultProcessorSpec s = spec.value_or(objectives::FaultProcessorSpec{});
+  s.enabled = r.boolean("enabled", s.enabled);
+  s.filter_tau = r.non_negative("filter_tau", s.filter_tau);
+  if (s.filter_tau > 10.0) r.issues().add(r.pointer("filter_tau"), "must be a time in [0, 10] s (0: unfiltered), got " + std::to_string(s.filter_tau));
+  spec = s;
+}
+
 void parse_constraints(ObjectReader& r, objectives::StageConstraints& c) {
   c.w0_over_wc_min = r.non_negative("w0_over_wc_min", c.w0_over_wc_min);
   c.inner_over_outer_min = r.non_negative("inner_over_outer_min", c.inner_over_outer_min);
@@ -437,6 +445,11 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
     parse_constraints(*c, constraints);
     c->finish();
   }
+  std::optional<objectives::FaultProcessorSpec> fault_processor;
+  if (auto f = r.object("fault_processor")) {
+    parse_fault_processor(*f, fault_processor);
+    f->finish();
+  }
   if (auto o = r.object("optimizer")) {
     parse_optimizer(*o, optimizer_options);
     report_optimizer_issues(*o, optimizer_options);
@@ -508,6 +521,11 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
       stage.ensemble = ensemble;
       stage.constraints = constraints;
       stage.optimizer = optimizer_options;
+      stage.fault_processor = fault_processor;
+      if (auto f = s.object("fault_processor")) {
+        parse_fault_processor(*f, stage.fault_processor);
+        f->finish();
+      }
       if (auto c = s.object("cost")) {
         parse_cost(*c, stage.cost);
         c->finish();
@@ -529,6 +547,9 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
         parse_stage_scenarios(*list, s.pointer("scenarios"), issues, base_dir, job.plant, stage.scenarios);
       } else {
         issues.add(s.pointer("scenarios"), "is required: the scenarios this stage is scored on");
+      }
+      if (stage.fault_processor) {
+        for (StageScenarioSpec& sc : stage.scenarios) sc.scenario.fault_processor = *stage.fault_processor;
       }
       // Weights that leave every tracked channel unscored would tune against nothing.
       bool scored = false;

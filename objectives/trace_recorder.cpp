@@ -14,7 +14,7 @@ TraceRecorder::TraceRecorder(int steps, bool with_observer_estimates) : with_est
   if (with_estimates_) {
     for (control::Loop l : control::kAllLoops) columns_.push_back(std::string("f_") + control::loop_name(l));
   }
-  for (int i = 1; i <= 4; ++i) columns_.push_back("UA" + std::to_string(i));
+  for (int i = 1; i <= 4; ++i) columns_.push_back("Uc" + std::to_string(i));
   values_.reserve(static_cast<std::size_t>(steps) * columns_.size());
 }
 

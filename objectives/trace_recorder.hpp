@@ -14,10 +14,10 @@ namespace ladrc::objectives {
 class TraceRecorder {
  public:
   // Columns, in order: t, the 12 states, w1..w4, alpha1..alpha4, <channel>_ref, the inner
-  // setpoints, <state>_meas, U1..U4 (the cascade's commands), then with
-  // `with_observer_estimates` the nine LADRC total-disturbance estimates f_<loop>, and last
-  // UA1..UA4, the commands the mixer received (the fault processor's U_A; equal to U1..U4
-  // when it is off). UA come last so that no earlier column moves.
+  // setpoints, <state>_meas, U1..U4 (the commands sent to the mixer, DESIGN.md section 4:
+  // the fault processor's U_A when it is on), then with `with_observer_estimates` the nine
+  // LADRC total-disturbance estimates f_<loop>, and last Uc1..Uc4, the cascade's commands
+  // before the fault processor (equal to U1..U4 when it is off).
   TraceRecorder(int steps, bool with_observer_estimates);
 
   const std::vector<std::string>& columns() const { return columns_; }
@@ -43,13 +43,13 @@ class TraceRecorder {
     push(r.command.ux);
     push(r.command.uy);
     for (int i = 0; i < plant::kStateSize; ++i) push(r.measurement[i]);
-    for (int i = 0; i < 4; ++i) push(r.command.U[i]);
+    for (int i = 0; i < 4; ++i) push(r.mixer_command[i]);
     if constexpr (std::is_same_v<State, control::LadrcCascade<double>::State>) {
       if (with_estimates_) {
         for (control::Loop l : control::kAllLoops) push(control::LadrcCascade<double>::disturbance_estimate(r.controller_state, l));
       }
     }
-    for (int i = 0; i < 4; ++i) push(r.mixer_command[i]);
+    for (int i = 0; i < 4; ++i) push(r.command.U[i]);
   }
 
  private:

@@ -1,5 +1,5 @@
 // The fault processor on the command line: the scenario key, the --fault-processor switch,
-// the trace columns UA1..UA4, the sweep, and bad input answered with exit code 2.
+// the trace columns Uc1..Uc4, the sweep, and bad input answered with exit code 2.
 
 #include <gtest/gtest.h>
 
@@ -32,7 +32,7 @@ TEST(CliFaultProcessor, ScenarioKeyAndSwitchDecideTheProcessor) {
   EXPECT_FALSE(j["fault_processor"]["enabled"].get<bool>());
 }
 
-TEST(CliFaultProcessor, TraceKeepsUAndAddsTheMixerCommands) {
+TEST(CliFaultProcessor, TraceHasTheMixerCommandsAsUAndTheCascadeOnesAsUc) {
   TempDir dir;
   const std::string scenario = dir.write("fp.json", kHover);
   for (const char* mode : {"on", "off"}) {
@@ -41,8 +41,8 @@ TEST(CliFaultProcessor, TraceKeepsUAndAddsTheMixerCommands) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::string text = read_text(trace);
     const std::string header = text.substr(0, text.find('\n'));
-    for (const char* c : {",U1,", ",U4,", ",UA1,", ",UA2,", ",UA3,"}) EXPECT_NE(header.find(c), std::string::npos) << c;
-    EXPECT_EQ(header.substr(header.size() - 4), ",UA4");
+    for (const char* c : {",U1,", ",U4,", ",Uc1,", ",Uc2,", ",Uc3,"}) EXPECT_NE(header.find(c), std::string::npos) << c;
+    EXPECT_EQ(header.substr(header.size() - 4), ",Uc4");
   }
 }
 

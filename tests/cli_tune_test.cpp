@@ -281,3 +281,28 @@ TEST(CliTune, VariantsExpandIntoAnEnsembleAndLogJsonlRecordsProgress) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliTune, JobLevelFaultProcessorSwitchReachesEveryStageScenario) {
+  TempDir dir;
+  Json job = paper_job();
+  Json altitude = job["stages"][0];
+  altitude["scenarios"] = Json::array({"scenarios/paper_rotor_fault.json"});
+  altitude["optimizer"] = {{"budget", 40}, {"swarm_size", 8}};
+  job["stages"] = Json::array({altitude});
+  job["fault_processor"] = {{"enabled", false}};
+  ASSERT_EQ(run_cli("tune " + write_job(dir, job) + " --quiet --out " + dir.file("off")).exit_code, 0);
+  job["fault_processor"] = {{"enabled", true}, {"filter_tau", 0.1}};
+  ASSERT_EQ(run_cli("tune " + write_job(dir, job) + " --quiet --out " + dir.file("on")).exit_code, 0);
+  const Json off = Json::parse(read_text(dir.file("off/metrics.json")));
+  const Json on = Json::parse(read_text(dir.file("on/metrics.json")));
+  // The same hand-picked gains fly differently once the processor cancels the rotor loss.
+  EXPECT_NE(off["stages"][0]["cost_job_initial"], on["stages"][0]["cost_job_initial"]);
+  job["fault_processor"] = {{"enabled", "yes"}};
+  const auto bad = run_cli("validate " + write_job(dir, job));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("/fault_processor/enabled"), std::string::npos) << bad.output;
+}
+
+}  // namespace

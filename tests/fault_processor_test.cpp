@@ -48,7 +48,7 @@ Scenario hover(double duration) {
   return s;
 }
 
-// Keeps the last period's commands and rotor speeds, and the worst |UA - U| from t_from on.
+// Keeps the last period's commands and rotor speeds, and the worst |U_A - U| from t_from on.
 struct CommandRecorder {
   double t_from = 0.0;
   double worst_difference = 0.0;
@@ -267,12 +267,12 @@ TEST(FaultProcessor, NoiseEffectIsBoundedByTheFilteredDifferentiator) {
   for (int r = 0; r < trace_on.rows(); ++r) {
     const double* row = &v[std::size_t(r) * cols.size()];
     if (row[it] < 10.0 || row[it] >= 20.0) continue;
-    const double d = row[col("UA1")] - row[col("U1")];
+    const double d = row[col("U1")] - row[col("Uc1")];
     sum += d;
     sq += d * d;
     ++n;
     for (const char* j : {"2", "3", "4"}) {
-      worst_torque = std::max(worst_torque, std::abs(row[col((std::string("UA") + j).c_str())] - row[col((std::string("U") + j).c_str())]));
+      worst_torque = std::max(worst_torque, std::abs(row[col((std::string("U") + j).c_str())] - row[col((std::string("Uc") + j).c_str())]));
     }
   }
   const double mean = sum / n, sd = std::sqrt(sq / n - mean * mean);
