@@ -39,6 +39,23 @@ bool needs_local(nlopt_algorithm a) {
   return a == NLOPT_G_MLSL || a == NLOPT_G_MLSL_LDS || a == NLOPT_AUGLAG || a == NLOPT_AUGLAG_EQ;
 }
 
+// Algorithms this adapter refuses although NLopt lists them: LN_NEWUOA_BOUND solves its
+// bound-constrained trust-region subproblem with MMA, which can loop forever without calling
+// the objective (stevengj/nlopt#117, open in 2.7.1): a force_stop never reaches it, so a run
+// hangs. Measured here on a shifted 10-d Rosenbrock with a budget of 2000.
+std::optional<std::string> refusal(nlopt_algorithm a) {
+  if (a == NLOPT_LN_NEWUOA_BOUND) {
+    return "is refused: it can hang inside NLopt 2.7.1 (stevengj/nlopt#117); use LN_BOBYQA";
+  }
+  return std::nullopt;
+}
+
+// a * b, saturating at SIZE_MAX instead of wrapping.
+std::size_t saturating_product(std::size_t a, std::size_t b) {
+  if (a != 0 && b > std::numeric_limits<std::size_t>::max() / a) return std::numeric_limits<std::size_t>::max();
+  return a * b;
+}
+
 bool accepts_local(const std::string& name) {
   return name.find("MLSL") != std::string::npos || name.find("AUGLAG") != std::string::npos;
 }
@@ -63,6 +80,7 @@ struct CallbackState {
   double target = -std::numeric_limits<double>::infinity();
   std::vector<double> block;  // costs of the current history block
   std::optional<StopReason> stop;
+  std::string stop_message;  // detail for the summary; empty = the reason's default
   std::exception_ptr error;
 };
 
@@ -76,9 +94,19 @@ void add_to_block(CallbackState& s, double cost) {
 }
 
 double evaluate_for_nlopt(CallbackState& s, unsigned n, const double* x, double* grad) {
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(Eigen::Index(n));
-  for (unsigned i = 0; i < n; ++i) u[Eigen::Index(i)] = std::clamp(x[i], 0.0, 1.0);
   const double refused = s.objective->has_best() ? s.objective->best_cost() : kNonFinitePenalty;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(Eigen::Index(n));
+  for (unsigned i = 0; i < n; ++i) {
+    // A NaN would pass std::clamp and then fail the box check as a logic_error, losing the
+    // run; it is NLopt's failure (e.g. MMA's rho overflowing), so stop with what we have.
+    if (!std::isfinite(x[i])) {
+      s.stop = StopReason::kFailure;
+      s.stop_message = "NLopt proposed a non-finite point (coordinate " + std::to_string(i) + "); stopped";
+      if (grad != nullptr) std::fill(grad, grad + n, 0.0);
+      return refused;
+    }
+    u[Eigen::Index(i)] = std::clamp(x[i], 0.0, 1.0);
+  }
 
   if (grad == nullptr) {
     double cost = 0.0;
@@ -93,8 +121,14 @@ double evaluate_for_nlopt(CallbackState& s, unsigned n, const double* x, double*
 
   // Forward differences: the point and its n neighbours in one batch.
   if (s.objective->remaining() < std::size_t(n) + 1) {
+    // Not enough budget for a gradient: spend what is left on the point itself (so that even
+    // a budget below d + 1 returns a best point) and stop.
     s.stop = StopReason::kMaxEvaluations;
-    return refused;
+    std::fill(grad, grad + n, 0.0);
+    double cost = 0.0;
+    if (!s.objective->evaluate_one(u, cost)) return refused;
+    add_to_block(s, cost);
+    return cost;
   }
   const Eigen::Index dim = Eigen::Index(n);
   Eigen::MatrixXd points(dim, dim + 1);
@@ -172,6 +206,8 @@ OptionIssues NloptOptions::validate() const {
     issues.push_back({"algorithm", algorithm, "is not an NLopt algorithm name (e.g. GN_CRS2_LM, LN_BOBYQA)"});
   } else if (!compiled_in(*a)) {
     issues.push_back({"algorithm", algorithm, "is not compiled into this NLopt build"});
+  } else if (const auto why = refusal(*a)) {
+    issues.push_back({"algorithm", algorithm, *why});
   }
   if (!local_algorithm.empty()) {
     const auto l = find_algorithm(local_algorithm);
@@ -181,6 +217,8 @@ OptionIssues NloptOptions::validate() const {
       issues.push_back({"local_algorithm", local_algorithm, "is not compiled into this NLopt build"});
     } else if (needs_local(*l)) {
       issues.push_back({"local_algorithm", local_algorithm, "must itself be a plain algorithm (no sub-algorithm)"});
+    } else if (const auto why = refusal(*l)) {
+      issues.push_back({"local_algorithm", local_algorithm, *why});
     }
     if (a && !accepts_local(algorithm)) {
       issues.push_back({"local_algorithm", local_algorithm, "only MLSL and AUGLAG variants take a local optimiser"});
@@ -218,11 +256,17 @@ Summary minimize_nlopt(const Problem& problem, const NloptOptions& options, cons
   check(nlopt_set_lower_bounds(opt.get(), lower.data()), "set_lower_bounds");
   check(nlopt_set_upper_bounds(opt.get(), upper.data()), "set_upper_bounds");
 
-  // maxeval: the remaining budget, capped by the iteration limit in evaluation units.
-  std::size_t maxeval = std::numeric_limits<int>::max();
+  // maxeval: the budget, capped by the iteration limit in evaluation units (saturating: a
+  // wrapped product could be 0, which NLopt reads as "no limit"). A limit beyond NLopt's int
+  // is left to the callback, which enforces both limits itself.
+  std::size_t maxeval = std::numeric_limits<std::size_t>::max();
   if (stop.max_evaluations > 0) maxeval = std::min(maxeval, stop.max_evaluations);
-  if (stop.max_iterations > 0) maxeval = std::min(maxeval, stop.max_iterations * options.evaluations_per_iteration);
-  check(nlopt_set_maxeval(opt.get(), int(maxeval)), "set_maxeval");
+  if (stop.max_iterations > 0) {
+    maxeval = std::min(maxeval, saturating_product(stop.max_iterations, options.evaluations_per_iteration));
+  }
+  if (maxeval <= std::size_t(std::numeric_limits<int>::max())) {
+    check(nlopt_set_maxeval(opt.get(), int(maxeval)), "set_maxeval");
+  }
   if (std::isfinite(stop.target_cost)) check(nlopt_set_stopval(opt.get(), stop.target_cost), "set_stopval");
   // An explicit (disabled) absolute x tolerance: NLopt 2.7.1 allocates xtol_abs lazily and
   // GN_MLSL without a local optimiser copies it from a null pointer (segfault) otherwise.
@@ -262,6 +306,16 @@ Summary minimize_nlopt(const Problem& problem, const NloptOptions& options, cons
   double minf = 0.0;
   const nlopt_result result = nlopt_optimize(opt.get(), x0.data(), &minf);
   if (state.error) std::rethrow_exception(state.error);
+  if (objective.evaluations() == 0 && result < 0) {
+    // NLopt refused before evaluating anything (e.g. NEWUOA in one dimension, a population
+    // that does not fit in memory): there is no best point to report, so this is an error.
+    const char* detail = nlopt_get_errmsg(opt.get());
+    const std::string what = name + " refused the problem (dimension " + std::to_string(d) +
+                             ") before any evaluation: " + nlopt_result_to_string(result) +
+                             (detail ? std::string(" (") + detail + ")" : std::string());
+    if (result == NLOPT_INVALID_ARGS) throw std::invalid_argument(what);
+    throw std::runtime_error(what);
+  }
   if (!state.block.empty()) {
     auto why = recorder.end_iteration(state.block);
     if (why && !state.stop) state.stop = why;
@@ -271,6 +325,7 @@ Summary minimize_nlopt(const Problem& problem, const NloptOptions& options, cons
   std::string message;
   if (state.stop) {
     reason = *state.stop;
+    message = state.stop_message;
   } else {
     switch (result) {
       case NLOPT_STOPVAL_REACHED:

@@ -7,15 +7,18 @@
 // (sub-)optimiser follows a '+': `nlopt:G_MLSL_LDS+LN_BOBYQA`, `nlopt:AUGLAG+LN_SBPLX`. The
 // algorithms that need one (G_MLSL, G_MLSL_LDS, AUGLAG, AUGLAG_EQ) get LN_BOBYQA if none is
 // given; GN_MLSL*/GD_MLSL* and LN_/LD_AUGLAG* accept one too. Names NLopt reports as "NOT
-// COMPILED" in this build are refused.
+// COMPILED" in this build are refused, and so is LN_NEWUOA_BOUND (it can hang inside NLopt
+// 2.7.1 where no force_stop reaches it, stevengj/nlopt#117; LN_BOBYQA is its bounded peer).
 //
 // NLopt runs on [0,1]^d (the normalised box) and calls back one point at a time; each call
 // goes through the same CountedObjective as the swarm, so it counts one evaluation and is
 // checked against the box (the point is clamped to [0,1] first, since some NLopt methods
 // overshoot a bound by rounding). Derivative-based algorithms (LD_*, GD_*) get a forward
 // finite-difference gradient: the point and its d neighbours as one batch of d + 1
-// evaluations. maxeval is the remaining budget; the callback also refuses to evaluate past
-// the budget and forces a stop, so the budget holds whatever NLopt counts internally.
+// evaluations (when fewer than d + 1 are left, the point alone is evaluated and the run
+// stops). maxeval is the remaining budget; the callback also refuses to evaluate past
+// the budget and forces a stop, so the budget holds whatever NLopt counts internally. A
+// non-finite point proposed by NLopt is never evaluated: the run stops with kFailure.
 // The starting point is uniform random from the seed; the seed also seeds NLopt's own
 // generator (nlopt_srand: process-global, so do not run two NLopt optimisations at once).
 //
@@ -72,7 +75,9 @@ bool parse_nlopt_spec(std::string_view spec, NloptOptions& options, std::string&
 std::vector<std::string> nlopt_algorithm_names();
 
 // Throws std::invalid_argument listing every issue if the options are invalid; rethrows
-// whatever the objective threw.
+// whatever the objective threw. If NLopt fails before a single evaluation (so there is no
+// best point), throws std::invalid_argument for NLOPT_INVALID_ARGS (e.g. LN_NEWUOA in one
+// dimension) and std::runtime_error otherwise (e.g. OUT_OF_MEMORY).
 Summary minimize_nlopt(const Problem& problem, const NloptOptions& options, const StoppingCriteria& stop,
                        std::uint64_t seed);
 

@@ -1,5 +1,6 @@
 // NLopt adapter: names, budget accounting, exceptions through the C callback, stop reasons.
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -118,6 +119,89 @@ TEST(NloptAdapter, RefusesUnknownOrMisusedNamesWhenValidated) {
   issues = o.validate();
   ASSERT_EQ(issues.size(), 1u);
   EXPECT_EQ(issues[0].field, "optimizer");
+}
+
+TEST(NloptAdapter, RefusesNewuoaBoundWhenValidatedBecauseItCanHangInsideNlopt) {
+  // LN_NEWUOA_BOUND looped forever inside NLopt's MMA subproblem (no callback, so no
+  // force_stop) on a shifted 10-d Rosenbrock with a budget of 2000 (stevengj/nlopt#117).
+  OptimizerOptions o;
+  o.optimizer = "nlopt:LN_NEWUOA_BOUND";
+  OptionIssues issues = o.validate();
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].field, "nlopt.algorithm");
+  EXPECT_NE(issues[0].rule.find("LN_BOBYQA"), std::string::npos) << issues[0].rule;
+  o.optimizer = "nlopt:G_MLSL+LN_NEWUOA_BOUND";
+  issues = o.validate();
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].field, "nlopt.local_algorithm");
+}
+
+TEST(NloptAdapter, ReturnsABestPointWhenTheBudgetIsSmallerThanOneGradient) {
+  // A derivative-based method needs d + 1 = 5 evaluations per call; with 3 it used to stop
+  // after none, reporting best_cost = inf and an empty best_x.
+  for (const char* name : {"nlopt:LD_LBFGS", "nlopt:LD_MMA"}) {
+    OptimizerOptions o;
+    o.optimizer = name;
+    o.stop.max_evaluations = 3;
+    CountingSphere sphere;
+    const Summary s = minimize(sphere.problem(4), o);
+    EXPECT_EQ(s.evaluations, 1u) << name;
+    EXPECT_EQ(*sphere.calls, 1u) << name;
+    EXPECT_EQ(s.stop_reason, StopReason::kMaxEvaluations) << name;
+    EXPECT_TRUE(std::isfinite(s.best_cost)) << name;
+    EXPECT_EQ(s.best_x.size(), 4u) << name;
+  }
+}
+
+TEST(NloptAdapter, ThrowsInvalidArgumentWhenNloptRefusesTheProblemBeforeAnyEvaluation) {
+  // NEWUOA needs d >= 2: NLopt returns INVALID_ARGS without calling back. There is no best
+  // point, so a Summary would carry best_cost = inf; the caller gets the reason instead.
+  OptimizerOptions o;
+  o.optimizer = "nlopt:LN_NEWUOA";
+  o.stop.max_evaluations = 100;
+  const TestProblem line(TestFunction::kSphere, 1);
+  try {
+    minimize(line.make_problem(), o);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("INVALID_ARGS"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("dimension 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NloptAdapter, StopsWithFailureWhenNloptProposesANonFinitePoint) {
+  // Costs of +-1e308 alternating every 1e-7 give infinite finite-difference gradients; MMA
+  // then proposes a non-finite point. It used to reach the box check as a logic_error and
+  // abort the run; now it is never evaluated and the run ends with what it found.
+  const Problem sawtooth(BoxScaling({0.0, 0.0}, {1.0, 1.0}), [](const Eigen::MatrixXd& x, std::span<double> c) {
+    for (Eigen::Index j = 0; j < x.cols(); ++j) {
+      const long k = long(std::floor(x(0, j) * 1e7));
+      c[std::size_t(j)] = k % 2 == 0 ? 1e308 : -1e308;
+    }
+  });
+  NloptOptions o;
+  o.algorithm = "LD_MMA";
+  StoppingCriteria stop;
+  stop.max_evaluations = 300;
+  const Summary s = minimize_nlopt(sawtooth, o, stop, 1);
+  EXPECT_EQ(s.stop_reason, StopReason::kFailure);
+  EXPECT_NE(s.message.find("non-finite point"), std::string::npos) << s.message;
+  EXPECT_GT(s.evaluations, 0u);
+  EXPECT_EQ(s.best_x.size(), 2u);
+  EXPECT_EQ(s.best_cost, -1e308);
+}
+
+TEST(NloptAdapter, HonoursTheBudgetWhenIterationsTimesBlockSizeWouldOverflow) {
+  // (2^62 + 1) x 4 wraps to 4 in 64 bits: the run used to stop after 4 evaluations.
+  OptimizerOptions o;
+  o.optimizer = "nlopt:GN_CRS2_LM";
+  o.stop.max_iterations = (std::size_t(1) << 62) + 1;
+  o.nlopt.evaluations_per_iteration = 4;
+  o.stop.max_evaluations = 500;
+  CountingSphere sphere;
+  const Summary s = minimize(sphere.problem(), o);
+  EXPECT_EQ(s.evaluations, 500u);
+  EXPECT_EQ(s.stop_reason, StopReason::kMaxEvaluations);
 }
 
 }  // namespace
