@@ -30,21 +30,39 @@ namespace {
 
 namespace opt = ladrc::optimizer;
 
+// Limits that keep a run inside memory. The finite-difference gradient of hpso/sd is one
+// batch of 2 d points of d coordinates (and the objective gets a user-coordinate copy), and
+// NLopt's BOBYQA/NEWUOA models are O(d^2) too: d = 1000 needs ~32 MB for a gradient, d = 10^5
+// would need 320 GB. The swarm holds several d x swarm_size matrices.
+constexpr std::uint64_t kMaxDim = 1000;
+constexpr std::uint64_t kMaxSwarmTimesDim = 10'000'000;  // ~80 MB per swarm matrix
+constexpr std::uint64_t kMaxThreads = 4096;
+
+// Integer options arrive as text and are parsed here: CLI11 saturates an overflowing
+// "99999999999999999999999" to 2^63 - 1 without a word, and wraps "-1" for unsigned types.
 struct OptimizeArgs {
   std::string problem;
-  long long dim = 10;
+  std::string dim_text = "10";
   std::string optimizer = "hpso";
-  long long budget = 0;  // 0 = no budget
+  std::string budget_text = "0";  // 0 = no budget
   std::string seed_text = "1";
-  long long threads = 0;  // 0 = OpenMP default (all cores)
-  std::string shift_text;  // empty = no shift
-  std::uint64_t seed = 1;
-  std::optional<std::uint64_t> shift;
-  std::optional<long long> swarm_size;
-  std::optional<long long> iterations;
+  std::string threads_text = "0";  // 0 = OpenMP default (all cores)
+  std::optional<std::string> shift_text;  // absent = no shift
+  std::optional<std::string> swarm_size_text;
+  std::optional<std::string> iterations_text;
   std::optional<double> target;
-  std::optional<long long> stall;
+  std::optional<std::string> stall_text;
   bool json = false;
+
+  // Parsed from the texts above by run_optimize.
+  std::uint64_t dim = 10;
+  std::uint64_t budget = 0;
+  std::uint64_t seed = 1;
+  std::uint64_t threads = 0;
+  std::optional<std::uint64_t> shift;
+  std::optional<std::uint64_t> swarm_size;
+  std::optional<std::uint64_t> iterations;
+  std::optional<std::uint64_t> stall;
 };
 
 std::string joined(const std::vector<std::string>& names) {
@@ -63,37 +81,55 @@ std::string flag_for(const std::string& field) {
   return "--optimizer";
 }
 
-// Seeds are full 64-bit unsigned integers; CLI11 would wrap "-1" silently.
-std::uint64_t parse_seed(const std::string& text, const char* flag) {
+// A decimal integer in [lo, hi], all of `text` (no sign, no exponent, no trailing junk);
+// anything else is an InputError naming the flag, the rule and the text.
+std::uint64_t parse_integer(const std::string& text, const char* flag, std::uint64_t lo, std::uint64_t hi,
+                            const char* note = "") {
   std::uint64_t value = 0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc() || ptr != end) {
-    throw InputError(std::string(flag) + ": must be an integer in [0, 18446744073709551615], got \"" + text + "\"");
+  if (text.empty() || ec != std::errc() || ptr != end || value < lo || value > hi) {
+    throw InputError(std::string(flag) + ": must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                     "]" + note + ", got \"" + text + "\"");
   }
   return value;
 }
 
-std::size_t non_negative(long long value, const char* flag) {
-  if (value < 0) throw InputError(std::string(flag) + ": must be >= 0, got " + std::to_string(value));
-  return std::size_t(value);
+constexpr std::uint64_t kU64Max = std::numeric_limits<std::uint64_t>::max();
+
+void parse_integers(OptimizeArgs& a) {
+  a.seed = parse_integer(a.seed_text, "--seed", 0, kU64Max);
+  if (a.shift_text) a.shift = parse_integer(*a.shift_text, "--shift", 0, kU64Max);
+  a.dim = parse_integer(a.dim_text, "--dim", 1, kMaxDim,
+                        " (the finite-difference gradient is a batch of 2 dim points of dim coordinates)");
+  a.budget = parse_integer(a.budget_text, "--budget", 0, kU64Max, " (0 = no budget)");
+  a.threads = parse_integer(a.threads_text, "--threads", 0, kMaxThreads, " (0 = all cores)");
+  if (a.swarm_size_text) {
+    a.swarm_size = parse_integer(*a.swarm_size_text, "--swarm-size", 0, kMaxSwarmTimesDim);
+    if (*a.swarm_size * a.dim > kMaxSwarmTimesDim) {
+      throw InputError("--swarm-size: swarm size x dim must be <= " + std::to_string(kMaxSwarmTimesDim) +
+                       " (memory), got " + std::to_string(*a.swarm_size) + " x " + std::to_string(a.dim));
+    }
+  }
+  if (a.iterations_text) a.iterations = parse_integer(*a.iterations_text, "--iterations", 0, kU64Max, " (0 = none)");
+  if (a.stall_text) a.stall = parse_integer(*a.stall_text, "--stall", 0, kU64Max, " (0 = off)");
 }
 
 opt::OptimizerOptions build_options(const OptimizeArgs& a) {
   opt::OptimizerOptions o;
   o.optimizer = a.optimizer;
   o.seed = a.seed;
-  o.stop.max_evaluations = non_negative(a.budget, "--budget");
+  o.stop.max_evaluations = a.budget;
   // With a budget and no --iterations the budget is the binding limit, as a benchmark of
   // optimisers at equal budget expects; without one, Table 2's 100 iterations apply.
   if (a.iterations) {
-    o.stop.max_iterations = non_negative(*a.iterations, "--iterations");
+    o.stop.max_iterations = *a.iterations;
   } else if (o.stop.max_evaluations > 0) {
     o.stop.max_iterations = 0;
   }
-  if (a.swarm_size) o.pso.swarm_size = non_negative(*a.swarm_size, "--swarm-size");
+  if (a.swarm_size) o.pso.swarm_size = *a.swarm_size;
   if (a.target) o.stop.target_cost = *a.target;
-  if (a.stall) o.stop.stall_iterations = non_negative(*a.stall, "--stall");
+  if (a.stall) o.stop.stall_iterations = *a.stall;
 
   const opt::OptionIssues issues = o.validate();
   if (!issues.empty()) {
@@ -139,17 +175,12 @@ nlohmann::json summary_json(const opt::Summary& s, const OptimizeArgs& a, const 
 }
 
 int run_optimize(OptimizeArgs a) {
-  a.seed = parse_seed(a.seed_text, "--seed");
-  if (!a.shift_text.empty()) a.shift = parse_seed(a.shift_text, "--shift");
   const auto function = opt::parse_test_function(a.problem);
   if (!function) {
     throw InputError("--problem: unknown problem \"" + a.problem + "\" (expected one of " +
                      joined(opt::test_function_names()) + ")");
   }
-  if (a.dim < 1 || a.dim > 100000) throw InputError("--dim: must be in [1, 100000], got " + std::to_string(a.dim));
-  if (a.threads < 0 || a.threads > 4096) {
-    throw InputError("--threads: must be in [0, 4096] (0 = all cores), got " + std::to_string(a.threads));
-  }
+  parse_integers(a);
   const opt::OptimizerOptions options = build_options(a);
 
   std::optional<opt::TestProblem> problem;
@@ -160,7 +191,15 @@ int run_optimize(OptimizeArgs a) {
   }
   auto evaluator = std::make_shared<opt::OpenMpEvaluator>(int(a.threads));
   const opt::Problem p = problem->make_problem(evaluator);
-  const opt::Summary summary = opt::minimize(p, options);
+  // The options are valid (build_options); an invalid_argument now is the method refusing
+  // this problem (NLopt's INVALID_ARGS, e.g. LN_NEWUOA in one dimension): bad input.
+  std::optional<opt::Summary> result;
+  try {
+    result = opt::minimize(p, options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--optimizer: ") + e.what());
+  }
+  const opt::Summary& summary = *result;
 
   if (a.json) {
     std::cout << summary_json(summary, a, *problem, evaluator->threads()).dump(2) << "\n";
@@ -184,19 +223,22 @@ void add_optimize_command(CLI::App& root, int& exit_code) {
   CLI::App* sub = root.add_subcommand(
       "optimize", "Run an optimiser on a standard test problem (benchmark the optimisers without a quadrotor)");
   sub->add_option("--problem", a->problem, "Test function: " + joined(opt::test_function_names()))->required();
-  sub->add_option("--dim", a->dim, "Dimension (default 10)");
+  sub->add_option("--dim", a->dim_text, "Dimension, 1 to " + std::to_string(kMaxDim) + " (default 10)")->type_name("INT");
   sub->add_option("--optimizer", a->optimizer, "pso, hpso (default), sd or nlopt:<NAME>[+<LOCAL>], e.g. nlopt:GN_CRS2_LM");
-  sub->add_option("--budget", a->budget, "Evaluation budget, never exceeded (default 0 = none)");
+  sub->add_option("--budget", a->budget_text, "Evaluation budget, never exceeded (default 0 = none)")->type_name("INT");
   sub->add_option("--seed", a->seed_text, "Random seed (default 1); same seed => same best_x on any thread count")
       ->type_name("UINT64");
-  sub->add_option("--threads", a->threads, "OpenMP threads for batch evaluation (default 0 = all cores)");
+  sub->add_option("--threads", a->threads_text, "OpenMP threads for batch evaluation (default 0 = all cores)")
+      ->type_name("INT");
   sub->add_option("--shift", a->shift_text, "Move the optimum to a point drawn from the central half of the box with this seed")
       ->type_name("UINT64");
-  sub->add_option("--swarm-size", a->swarm_size, "PSO/HPSO swarm size (default 100, Table 2)");
-  sub->add_option("--iterations", a->iterations,
-                  "Iteration limit, 0 = none (default 100, Table 2; none when --budget is given)");
+  sub->add_option("--swarm-size", a->swarm_size_text, "PSO/HPSO swarm size (default 100, Table 2)")->type_name("INT");
+  sub->add_option("--iterations", a->iterations_text,
+                  "Iteration limit, 0 = none (default 100, Table 2; none when --budget is given)")
+      ->type_name("INT");
   sub->add_option("--target", a->target, "Stop once the best cost is <= this");
-  sub->add_option("--stall", a->stall, "Stop after this many iterations without improvement (default 0 = off)");
+  sub->add_option("--stall", a->stall_text, "Stop after this many iterations without improvement (default 0 = off)")
+      ->type_name("INT");
   sub->add_flag("--json", a->json, "Print the summary as JSON");
   sub->callback([a, &exit_code] { exit_code = run_optimize(*a); });
 }

@@ -18,7 +18,9 @@ struct CliRun {
 };
 
 CliRun run_cli(const std::string& args) {
-  const std::string command = std::string(LADRC_CLI_PATH) + " " + args + " 2>&1";
+  // timeout: a regression that hangs (an unbounded run, a stuck NLopt) fails with 124
+  // instead of stalling the suite.
+  const std::string command = "timeout 60 " + std::string(LADRC_CLI_PATH) + " " + args + " 2>&1";
   CliRun r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -83,6 +85,60 @@ TEST(CliOptimize, PrintsAHumanSummaryWhenJsonIsNotAsked) {
   EXPECT_NE(r.out.find("pso: max_iterations"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("after 50 evaluations in 5 iterations"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("best x:"), std::string::npos) << r.out;
+}
+
+
+TEST(CliOptimize, ExitsWithTwoWhenAnIntegerOverflowsOrIsNotAnInteger) {
+  // CLI11 saturated 99999999999999999999999 to 2^63 - 1 silently: the run then had no limit.
+  for (const char* args : {"--budget 99999999999999999999999", "--budget 1e12", "--iterations 99999999999999999999999",
+                           "--dim 1.5", "--dim 99999999999999999999", "--threads 1x", "--stall -2",
+                           "--swarm-size 5.5", "--shift \"\""}) {
+    const std::string flag = std::string(args).substr(0, std::string(args).find(' '));
+    const CliRun r = run_cli(std::string("optimize --problem sphere ") + args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find(flag), std::string::npos) << args << ": " << r.out;
+  }
+}
+
+TEST(CliOptimize, ExitsWithTwoInsteadOfRunningOutOfMemoryWhenDimOrSwarmIsHuge) {
+  // --dim 100000 passed and hpso's gradient batch (2 d points of d coordinates, 160 GB) died
+  // with std::bad_alloc (exit 1); a swarm of 10^9 particles did the same.
+  CliRun r = run_cli("optimize --problem sphere --dim 100000");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--dim"), std::string::npos) << r.out;
+  r = run_cli("optimize --problem sphere --swarm-size 1000000000");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--swarm-size"), std::string::npos) << r.out;
+  r = run_cli("optimize --problem sphere --dim 1000 --swarm-size 20000");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--swarm-size"), std::string::npos) << r.out;
+  r = run_cli("optimize --problem sphere --dim 1000 --optimizer hpso --budget 4500 --threads 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["evaluations"].get<int>(), 4500);
+}
+
+TEST(CliOptimize, ExitsWithTwoAndNamesTheOptimizerWhenNloptRefusesTheProblem) {
+  // LN_NEWUOA needs d >= 2; it used to exit 0 with "best_cost": null and an empty best_x.
+  CliRun r = run_cli("optimize --problem sphere --dim 1 --optimizer nlopt:LN_NEWUOA --budget 100 --json");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--optimizer"), std::string::npos) << r.out;
+  // LN_NEWUOA_BOUND hung (NLopt's MMA subproblem); refused up front.
+  r = run_cli("optimize --problem rosenbrock --dim 10 --optimizer nlopt:LN_NEWUOA_BOUND --budget 2000");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("LN_NEWUOA_BOUND"), std::string::npos) << r.out;
+}
+
+TEST(CliOptimize, PrintsAFiniteBestCostForEveryOptimiserWhenTheBudgetIsTiny) {
+  for (const char* optimizer : {"pso", "hpso", "sd", "nlopt:GN_CRS2_LM", "nlopt:LD_LBFGS", "nlopt:G_MLSL_LDS"}) {
+    const CliRun r = run_cli(std::string("optimize --problem sphere --dim 10 --budget 3 --threads 1 --json --optimizer ") +
+                             optimizer);
+    ASSERT_EQ(r.exit_code, 0) << optimizer << ": " << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["best_cost"].is_number()) << optimizer << ": " << j["best_cost"].dump();
+    EXPECT_EQ(j["best_x"].size(), 10u) << optimizer;
+    EXPECT_LE(j["evaluations"].get<int>(), 3) << optimizer;
+    EXPECT_GE(j["evaluations"].get<int>(), 1) << optimizer;
+  }
 }
 
 }  // namespace
