@@ -13,10 +13,7 @@ std::vector<std::string> loop_names() {
 }
 
 void unknown_loop(JsonIssues& issues, const std::string& pointer, const std::string& key) {
-  std::string message = "unknown loop \"" + key + "\"";
-  if (auto s = did_you_mean(key, loop_names())) message += " (did you mean \"" + *s + "\"?)";
-  else message += "; loops are x y z vx vy vz theta phi psi";
-  issues.add(pointer, message);
+  add_unknown_name(issues, pointer, "loop", key, loop_names());
 }
 
 }  // namespace

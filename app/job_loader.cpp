@@ -23,17 +23,6 @@ std::vector<std::string> loop_names() {
   return names;
 }
 
-void unknown_name(JsonIssues& issues, const std::string& pointer, const std::string& what, const std::string& got,
-                  const std::vector<std::string>& allowed) {
-  std::string message = "unknown " + what + " \"" + got + "\"";
-  if (auto s = did_you_mean(got, allowed)) {
-    message += " (did you mean \"" + *s + "\"?)";
-  } else {
-    message += "; expected one of";
-    for (const auto& a : allowed) message += " " + a;
-  }
-  issues.add(pointer, message);
-}
 
 std::optional<std::string> embedded_config(std::string_view relative) {
   for (const auto& f : embedded::config_files) {
@@ -62,7 +51,7 @@ std::optional<std::string> read_job_file(const std::string& relative, const std:
 void parse_cost(ObjectReader& r, objectives::CostSpec& c) {
   const std::string criterion = r.string("criterion", objectives::criterion_name(c.criterion));
   if (!objectives::criterion_from_name(criterion, c.criterion))
-    unknown_name(r.issues(), r.pointer("criterion"), "criterion", criterion, {"itae", "iae", "ise", "itse"});
+    add_unknown_name(r.issues(), r.pointer("criterion"), "criterion", criterion, {"itae", "iae", "ise", "itse"});
   if (auto w = r.object("weights")) {
     // Listing weights names the channels that count: the others get 0.
     for (int i = 0; i < objectives::kChannelCount; ++i) c.weights[i] = w->non_negative(objectives::kChannelNames[i], 0.0);
@@ -82,7 +71,7 @@ void parse_cost(ObjectReader& r, objectives::CostSpec& c) {
 void parse_ensemble(ObjectReader& r, objectives::EnsembleSpec& e) {
   const std::string aggregate = r.string("aggregate", objectives::aggregate_name(e.aggregate));
   if (!objectives::aggregate_from_name(aggregate, e.aggregate))
-    unknown_name(r.issues(), r.pointer("aggregate"), "aggregate", aggregate, {"mean", "worst", "cvar"});
+    add_unknown_name(r.issues(), r.pointer("aggregate"), "aggregate", aggregate, {"mean", "worst", "cvar"});
   e.cvar_alpha = r.positive("cvar_alpha", e.cvar_alpha);
   if (e.cvar_alpha > 1.0) r.issues().add(r.pointer("cvar_alpha"), "must be in (0, 1], got " + std::to_string(e.cvar_alpha));
 }
@@ -132,7 +121,7 @@ void parse_optimizer(ObjectReader& r, optimizer::OptimizerOptions& o) {
   if (r.has("inertia")) {
     const std::string s = r.string("inertia", "");
     if (auto v = optimizer::parse_inertia_schedule(s)) o.pso.inertia = *v;
-    else unknown_name(r.issues(), r.pointer("inertia"), "inertia schedule", s, optimizer::inertia_schedule_names());
+    else add_unknown_name(r.issues(), r.pointer("inertia"), "inertia schedule", s, optimizer::inertia_schedule_names());
   }
   o.pso.inertia_start = r.non_negative("inertia_start", o.pso.inertia_start);
   o.pso.inertia_end = r.non_negative("inertia_end", o.pso.inertia_end);
@@ -140,14 +129,14 @@ void parse_optimizer(ObjectReader& r, optimizer::OptimizerOptions& o) {
   if (r.has("bounds")) {
     const std::string s = r.string("bounds", "");
     if (auto v = optimizer::parse_bound_handling(s)) o.pso.bounds = *v;
-    else unknown_name(r.issues(), r.pointer("bounds"), "bound handling", s, optimizer::bound_handling_names());
+    else add_unknown_name(r.issues(), r.pointer("bounds"), "bound handling", s, optimizer::bound_handling_names());
   }
   o.sd.initial_step = r.positive("initial_step", o.sd.initial_step);
   o.sd.max_iterations = static_cast<std::size_t>(r.integer("descent_iterations", static_cast<long long>(o.sd.max_iterations), 1, 100000));
   if (r.has("gradient")) {
     const std::string s = r.string("gradient", "");
     if (auto v = optimizer::parse_gradient_scheme(s)) o.sd.gradient = *v;
-    else unknown_name(r.issues(), r.pointer("gradient"), "gradient scheme", s, optimizer::gradient_scheme_names());
+    else add_unknown_name(r.issues(), r.pointer("gradient"), "gradient scheme", s, optimizer::gradient_scheme_names());
   }
   o.sd.fd_step = r.positive("fd_step", o.sd.fd_step);
   o.hpso_resume_descent = r.boolean("resume_descent", o.hpso_resume_descent);
@@ -160,7 +149,7 @@ void report_optimizer_issues(ObjectReader& r, const optimizer::OptimizerOptions&
       if (issue.field == dotted) key = json_key;
     }
     if (issue.field == "optimizer") {
-      unknown_name(r.issues(), r.pointer("name"), "optimizer", o.optimizer, optimizer::optimizer_names());
+      add_unknown_name(r.issues(), r.pointer("name"), "optimizer", o.optimizer, optimizer::optimizer_names());
       continue;
     }
     r.issues().add(r.pointer(key), issue.rule + ", got " + issue.value);
@@ -194,7 +183,7 @@ optimizer::Scaling parse_scale(ObjectReader& r, optimizer::Scaling fallback) {
   }
   const std::string s = r.string("scale", "");
   if (auto v = optimizer::parse_scaling(s)) return *v;
-  unknown_name(r.issues(), r.pointer("scale"), "scale", s, optimizer::scaling_names());
+  add_unknown_name(r.issues(), r.pointer("scale"), "scale", s, optimizer::scaling_names());
   return fallback;
 }
 
@@ -397,16 +386,7 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
   Job job;
   job.source = source;
   job.text = text;
-  Json json;
-  try {
-    json = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    std::ostringstream m;
-    m << source << ": not valid JSON at byte " << e.byte << ": " << e.what();
-    throw InputError(m.str());
-  } catch (const Json::exception& e) {
-    throw InputError(source + ": cannot read a value: " + e.what());
-  }
+  const Json json = parse_json_text(text, source);
   ObjectReader r(json, "", issues);
   if (!r.valid()) issues.throw_if_any();
 
@@ -418,7 +398,7 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
   }
   const std::string eso = r.string("eso", "zoh");
   if (eso == "euler") job.eso = control::EsoDiscretisation::kEuler;
-  else if (eso != "zoh") unknown_name(issues, "/eso", "ESO discretisation", eso, {"zoh", "euler"});
+  else if (eso != "zoh") add_unknown_name(issues, "/eso", "ESO discretisation", eso, {"zoh", "euler"});
   job.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, (1LL << 53)));
   job.threads = static_cast<int>(r.integer("threads", 0, 0, 1024));
   job.checkpoint_every = static_cast<int>(r.integer("checkpoint_every", job.checkpoint_every, 1, 1000000));
@@ -482,7 +462,7 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
           }
           const auto loop = control::loop_from_name(l.get<std::string>());
           if (!loop) {
-            unknown_name(issues, at, "loop", l.get<std::string>(), loop_names());
+            add_unknown_name(issues, at, "loop", l.get<std::string>(), loop_names());
             continue;
           }
           if (std::find(stage.loops.begin(), stage.loops.end(), *loop) != stage.loops.end()) {
@@ -574,7 +554,6 @@ Job load_job(const std::string& path) {
   if (!in) throw InputError(path + ": cannot open job file for reading");
   std::ostringstream text;
   text << in.rdbuf();
-  if (text.str().find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": file is empty, expected a JSON job");
   const std::string dir = std::filesystem::absolute(path).parent_path().string();
   return parse_job(text.str(), path, dir);
 }

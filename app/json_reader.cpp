@@ -9,24 +9,27 @@
 
 namespace ladrc::app {
 
+Json parse_json_text(const std::string& content, const std::string& source) {
+  if (content.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(source + ": file is empty, expected a JSON object");
+  try {
+    return Json::parse(content);
+  } catch (const Json::parse_error& e) {
+    std::ostringstream m;
+    m << source << ": not valid JSON at byte " << e.byte << ": " << e.what();
+    throw InputError(m.str());
+  } catch (const Json::exception& e) {
+    // e.g. 1e400: a number no double can hold.
+    throw InputError(source + ": cannot read a value: " + e.what());
+  }
+}
+
 Json read_json_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file for reading");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path + ": read error");
-  const std::string content = text.str();
-  if (content.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": file is empty, expected a JSON object");
-  try {
-    return Json::parse(content);
-  } catch (const Json::parse_error& e) {
-    std::ostringstream m;
-    m << path << ": not valid JSON at byte " << e.byte << ": " << e.what();
-    throw InputError(m.str());
-  } catch (const Json::exception& e) {
-    // e.g. 1e400: a number no double can hold.
-    throw InputError(path + ": cannot read a value: " + e.what());
-  }
+  return parse_json_text(text.str(), path);
 }
 
 void JsonIssues::add(const std::string& pointer, const std::string& message) {
@@ -70,6 +73,18 @@ std::optional<std::string> did_you_mean(const std::string& word, const std::vect
     }
   }
   return best;
+}
+
+void add_unknown_name(JsonIssues& issues, const std::string& pointer, const std::string& what, const std::string& got,
+                      const std::vector<std::string>& allowed) {
+  std::string message = "unknown " + what + " \"" + got + "\"";
+  if (auto s = did_you_mean(got, allowed)) {
+    message += " (did you mean \"" + *s + "\"?)";
+  } else {
+    message += "; expected one of";
+    for (const auto& a : allowed) message += " " + a;
+  }
+  issues.add(pointer, message);
 }
 
 std::string describe(const Json& value) {

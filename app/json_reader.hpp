@@ -17,6 +17,8 @@ using Json = nlohmann::json;
 
 // Parses a file; throws InputError naming the file (and the byte for a syntax error).
 Json read_json_file(const std::string& path);
+// Parses text read from `source` (a file name for messages), with the same errors.
+Json parse_json_text(const std::string& text, const std::string& source);
 
 class JsonIssues {
  public:
@@ -36,6 +38,11 @@ class JsonIssues {
 // Closest of `candidates` to `word` by edit distance, if close enough to be a likely typo.
 std::optional<std::string> did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 std::string describe(const Json& value);  // for "got ..." in messages
+
+// Records `got` as an unknown `what` at `pointer`, with a did-you-mean from `allowed` or,
+// when nothing is close, the list of what is allowed.
+void add_unknown_name(JsonIssues& issues, const std::string& pointer, const std::string& what, const std::string& got,
+                      const std::vector<std::string>& allowed);
 
 // A view on one JSON object that records which keys were read.
 class ObjectReader {

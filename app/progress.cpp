@@ -44,14 +44,14 @@ void Progress::batch(std::size_t evaluations, double best_cost, bool replayed) {
     stage_start_ = now;
   }
   const double seconds = std::chrono::duration<double>(now - stage_start_).count();
-  const double rate = live_started_ && seconds > 0.0 ? (evaluations - live_evaluations_start_) / seconds : 0.0;
+  const double rate = live_started_ && seconds > 0.0 ? static_cast<double>(evaluations - live_evaluations_start_) / seconds : 0.0;
   write_line({{"event", "batch"}, {"stage", stage_}, {"evaluations", evaluations}, {"best", best_cost},
               {"evaluations_per_second", rate}, {"replayed", replayed}});
   if (!terminal_) return;
   if (now - last_draw_ < std::chrono::milliseconds(100)) return;
   last_draw_ = now;
   char eta[32] = "?";
-  if (expected_ > evaluations && rate > 0.0) std::snprintf(eta, sizeof eta, "%.0f s", (expected_ - evaluations) / rate);
+  if (expected_ > evaluations && rate > 0.0) std::snprintf(eta, sizeof eta, "%.0f s", static_cast<double>(expected_ - evaluations) / rate);
   else if (expected_ > 0 && evaluations >= expected_) std::snprintf(eta, sizeof eta, "finishing");
   std::fprintf(stderr, "\r\033[K[%d/%d %s] evaluations %zu%s%zu  best %.6g  %.0f/s  ETA %s%s", index_ + 1, count_,
                stage_.c_str(), evaluations, expected_ ? "/~" : "", expected_, best_cost, rate, eta,

@@ -22,16 +22,6 @@ int state_index(const std::string& name) {
   return -1;
 }
 
-void unknown_name(JsonIssues& issues, const std::string& pointer, const std::string& what, const std::string& got,
-                  const std::vector<std::string>& allowed) {
-  std::string message = "unknown " + what + " \"" + got + "\"";
-  if (auto s = did_you_mean(got, allowed)) message += " (did you mean \"" + *s + "\"?)";
-  else {
-    message += "; expected one of";
-    for (const auto& a : allowed) message += " " + a;
-  }
-  issues.add(pointer, message);
-}
 
 ReferenceSignal parse_reference(const Json& json, const std::string& pointer, JsonIssues& issues, double hold) {
   ReferenceSignal ref;
@@ -88,7 +78,7 @@ plant::DisturbanceChannel parse_disturbance_channel(ObjectReader& r, bool& ok) {
   }
   ok = false;
   if (!r.has("channel")) r.issues().add(r.pointer("channel"), "is required: one of roll pitch yaw x y z");
-  else unknown_name(r.issues(), r.pointer("channel"), "disturbance channel", name, allowed);
+  else add_unknown_name(r.issues(), r.pointer("channel"), "disturbance channel", name, allowed);
   return plant::DisturbanceChannel::kRoll;
 }
 
@@ -130,7 +120,7 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
   }
   const std::string mode = r.string("mode", "position");
   if (mode == "attitude") s.attitude_mode = true;
-  else if (mode != "position") unknown_name(issues, r.pointer("mode"), "mode", mode, {"position", "attitude"});
+  else if (mode != "position") add_unknown_name(issues, r.pointer("mode"), "mode", mode, {"position", "attitude"});
 
   // Each channel holds its initial value unless told otherwise.
   for (int c = 0; c < kChannelCount; ++c) s.references[c].initial = s.initial_state[objectives::kChannelState[c]];
@@ -168,7 +158,7 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
         const std::string at = noise->pointer("signals") + "/" + std::to_string(i);
         const int idx = v.is_string() ? state_index(v.get<std::string>()) : -1;
         if (!v.is_string()) issues.add(at, "must be a state name, got " + describe(v));
-        else if (idx < 0) unknown_name(issues, at, "signal", v.get<std::string>(), names(plant::kStateNames, plant::kStateSize));
+        else if (idx < 0) add_unknown_name(issues, at, "signal", v.get<std::string>(), names(plant::kStateNames, plant::kStateSize));
         else s.noise.applies[idx] = true;
       }
     }
@@ -192,7 +182,7 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
       if (it == kinds.end()) {
         ok = false;
         if (!d.has("kind")) issues.add(d.pointer("kind"), "is required: one of constant step pulse sine");
-        else unknown_name(issues, d.pointer("kind"), "disturbance kind", kind, kinds);
+        else add_unknown_name(issues, d.pointer("kind"), "disturbance kind", kind, kinds);
       } else {
         c.kind = static_cast<plant::DisturbanceKind>(it - kinds.begin());
       }
