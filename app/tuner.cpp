@@ -9,6 +9,7 @@
 
 #include "app/input_error.hpp"
 #include "app/progress.hpp"
+#include "app/stage_setup.hpp"
 #include "objectives/noise_table.hpp"
 #include "objectives/stage_objective.hpp"
 #include "optimizer/optimizer_registry.hpp"
@@ -20,27 +21,6 @@ volatile std::sig_atomic_t g_stop_requested = 0;
 namespace {
 
 void request_stop(int) { g_stop_requested = 1; }
-
-std::vector<objectives::TunedGain> tuned_gains_of(const StageSpec& stage) {
-  std::vector<objectives::TunedGain> tuned;
-  for (control::Loop l : stage.loops) {
-    for (int f = 0; f < 3; ++f) tuned.push_back({l, static_cast<objectives::GainField>(f)});
-  }
-  return tuned;
-}
-
-optimizer::BoxScaling box_of(const StageSpec& stage) {
-  std::vector<double> lower, upper;
-  std::vector<optimizer::Scaling> scaling;
-  for (control::Loop l : stage.loops) {
-    for (const ParameterBox& b : stage.boxes[control::loop_index(l)]) {
-      lower.push_back(b.lower);
-      upper.push_back(b.upper);
-      scaling.push_back(b.scaling);
-    }
-  }
-  return optimizer::BoxScaling(lower, upper, scaling);
-}
 
 std::size_t expected_evaluations(const optimizer::OptimizerOptions& o) {
   if (o.stop.max_evaluations > 0) return o.stop.max_evaluations;
@@ -83,17 +63,7 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
     const std::size_t index = stage_indices[position];
     const StageSpec& spec = job.stages[index];
 
-    std::vector<objectives::StageScenario> scenarios;
-    try {
-      for (const StageScenarioSpec& s : spec.scenarios) {
-        scenarios.push_back({s.name, objectives::prepare_scenario(s.scenario, s.plant), s.weight});
-      }
-    } catch (const std::invalid_argument& e) {
-      throw InputError(job.source + ": stage " + spec.name + ": " + e.what());
-    }
-    objectives.push_back(std::make_unique<objectives::StageObjective>(
-        job.plant, outcome.gains, tuned_gains_of(spec), std::move(scenarios), spec.cost, spec.ensemble,
-        spec.constraints, job.eso, threads));
+    objectives.push_back(make_stage_objective(job, spec, outcome.gains, threads));
     const objectives::StageObjective& objective = *objectives.back();
 
     StageOutcome stage;
@@ -152,10 +122,10 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
       if (settings.progress) settings.progress->batch(evaluations, best, replaying);
     };
 
-    const optimizer::Problem problem(box_of(spec), batch, job.name + "/" + spec.name);
+    const optimizer::Problem problem(stage_box(spec), batch, job.name + "/" + spec.name);
     optimizer::OptimizerOptions options = spec.optimizer;
     // Each stage draws its own random streams from the job seed.
-    options.seed = objectives::mix64(job.seed ^ objectives::mix64(static_cast<std::uint64_t>(index) + 1));
+    options.seed = stage_seed(job.seed, index);
     stage.seed = options.seed;
     try {
       stage.summary = optimizer::minimize(problem, options);

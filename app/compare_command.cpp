@@ -1,0 +1,234 @@
+// `ladrc-tune compare [JOB.json] --optimizers hpso,pso,... --seeds K --budget N
+//  [--stage S] [--target COST] [--out DIR] [--threads N]`: every optimiser on the same
+// stage objective, budget and seeds; writes compare.md, compare.json, convergence.csv and,
+// with gnuplot, convergence.png.
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "app/atomic_file.hpp"
+#include "app/commands.hpp"
+#include "app/input_error.hpp"
+#include "app/job_loader.hpp"
+#include "app/number_format.hpp"
+#include "app/optimizer_comparison.hpp"
+#include "app/stage_setup.hpp"
+#include "optimizer/optimizer_registry.hpp"
+
+namespace ladrc::app {
+namespace {
+
+struct CompareOptions {
+  std::string job;
+  std::string optimizers = "hpso,pso,sd,nlopt:GN_CRS2_LM";
+  int seeds = 5;
+  long long budget = 10000;
+  std::string stage;
+  double target = std::numeric_limits<double>::quiet_NaN();
+  std::string out = "compare";
+  int threads = 0;
+  bool quiet = false;
+};
+
+std::vector<std::string> split_names(const std::string& list) {
+  std::vector<std::string> names;
+  std::stringstream in(list);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    if (name.empty()) throw InputError("--optimizers: empty name in \"" + list + "\"");
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      throw InputError("--optimizers: \"" + name + "\" listed twice");
+    names.push_back(name);
+  }
+  if (names.empty()) throw InputError("--optimizers: give at least one optimiser");
+  return names;
+}
+
+std::string cell(double v, const char* format = "%.6g") {
+  if (!std::isfinite(v)) return "-";
+  char b[64];
+  std::snprintf(b, sizeof b, format, v);
+  return b;
+}
+
+// Early costs can be divergence penalties (1e6) next to final costs of order one: show the
+// last decade of improvement, on a log axis only when the curves span more than that.
+std::string y_axis(const std::vector<std::vector<double>>& curves) {
+  double low = INFINITY, high = -INFINITY;
+  for (const auto& curve : curves) {
+    for (double v : curve) {
+      if (!std::isfinite(v)) continue;
+      low = std::min(low, v);
+      high = std::max(high, v);
+    }
+  }
+  if (!std::isfinite(low) || low <= 0.0) return "";
+  char range[160];
+  if (high > 10.0 * low) {
+    std::snprintf(range, sizeof range, "set logscale y\nset yrange [%.6g:%.6g]\n", 0.95 * low, 10.0 * low);
+  } else {
+    const double pad = 0.05 * (high - low) + 1e-12 * low;
+    std::snprintf(range, sizeof range, "set yrange [%.6g:%.6g]\n", low - pad, high + pad);
+  }
+  return range;
+}
+
+bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
+int run(const CompareOptions& o) {
+  if (o.seeds < 1 || o.seeds > 1000) throw InputError("--seeds: must be in [1, 1000], got " + std::to_string(o.seeds));
+  if (o.budget < 1 || o.budget > 100000000) throw InputError("--budget: must be in [1, 1e8], got " + std::to_string(o.budget));
+  if (o.threads < 0) throw InputError("--threads: must be >= 0, got " + std::to_string(o.threads));
+  if (!std::isnan(o.target) && !std::isfinite(o.target)) throw InputError("--target: must be finite");
+  const Job job = o.job.empty() ? builtin_job() : load_job(o.job);
+  std::size_t index = 0;
+  if (!o.stage.empty()) {
+    const auto it = std::find_if(job.stages.begin(), job.stages.end(), [&](const StageSpec& s) { return s.name == o.stage; });
+    if (it == job.stages.end()) {
+      std::string names;
+      for (const StageSpec& s : job.stages) names += " " + s.name;
+      throw InputError("--stage " + o.stage + ": no such stage in " + job.source + "; stages are" + names);
+    }
+    index = static_cast<std::size_t>(it - job.stages.begin());
+  }
+  const StageSpec& stage = job.stages[index];
+  const std::vector<std::string> names = split_names(o.optimizers);
+  // Every optimiser's options, checked before anything runs or is written.
+  std::vector<optimizer::OptimizerOptions> options;
+  for (const std::string& name : names) {
+    optimizer::OptimizerOptions opt = stage.optimizer;
+    opt.optimizer = name;
+    opt.stop.max_evaluations = static_cast<std::size_t>(o.budget);
+    opt.stop.max_iterations = 0;  // the budget is what every method gets
+    opt.stop.target_cost = -std::numeric_limits<double>::infinity();
+    const optimizer::OptionIssues issues = opt.validate();
+    if (!issues.empty()) {
+      std::string known;
+      for (const std::string& n : optimizer::optimizer_names()) known += " " + n;
+      throw InputError("--optimizers " + name + ": " + optimizer::join(issues) + " (known:" + known + ")");
+    }
+    options.push_back(opt);
+  }
+  std::error_code error;
+  std::filesystem::create_directories(o.out, error);
+  if (error) throw InputError("--out " + o.out + ": cannot create (" + error.message() + ")");
+
+  const int threads = o.threads > 0 ? o.threads : job.threads;
+  const auto objective = make_stage_objective(job, stage, job.initial_gains, threads);
+  const optimizer::Problem problem(stage_box(stage),
+                                   [&](const Eigen::MatrixXd& points, std::span<double> costs) { objective->evaluate(points, costs); },
+                                   job.name + "/" + stage.name);
+  std::vector<ComparisonRun> runs;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (int k = 0; k < o.seeds; ++k) {
+      optimizer::OptimizerOptions opt = options[i];
+      opt.seed = stage_seed(job.seed + static_cast<std::uint64_t>(k), index);
+      const optimizer::Summary summary = optimizer::minimize(problem, opt);
+      runs.push_back(make_run(names[i], opt.seed, summary));
+      if (!o.quiet) {
+        std::fprintf(stderr, "%-28s seed %d: best %.6g after %zu evaluations (%.1f s)\n", names[i].c_str(), k,
+                     summary.best_cost, summary.evaluations, summary.wall_seconds);
+      }
+    }
+  }
+
+  // Default target: the median of every run's final cost, so that the evaluations-to-target
+  // column separates the methods that get there from those that do not.
+  std::vector<double> finals;
+  for (const ComparisonRun& r : runs) finals.push_back(r.best_cost);
+  const double target = std::isnan(o.target) ? median(finals) : o.target;
+  const std::vector<OptimizerStats> stats = summarise(runs, names, target);
+  std::vector<double> grid;
+  const auto curves = median_convergence(runs, names, static_cast<std::size_t>(o.budget), 50, grid);
+
+  Json runs_json = Json::array();
+  for (const ComparisonRun& r : runs) {
+    Json conv = Json::array();
+    for (const auto& [e, c] : r.convergence) conv.push_back({e, c});
+    runs_json.push_back({{"optimizer", r.optimizer}, {"seed", r.seed}, {"best_cost", r.best_cost},
+                         {"evaluations", r.evaluations}, {"wall_seconds", r.wall_seconds},
+                         {"stop_reason", r.stop_reason}, {"convergence", conv}});
+  }
+  Json stats_json = Json::array();
+  for (const OptimizerStats& s : stats) {
+    stats_json.push_back({{"optimizer", s.optimizer}, {"median", s.median}, {"best", s.best}, {"worst", s.worst},
+                          {"median_wall_seconds", s.median_wall_seconds}, {"reached_target", s.reached},
+                          {"runs", s.runs},
+                          {"median_evaluations_to_target",
+                           s.median_evaluations_to_target < 0 ? Json(nullptr) : Json(s.median_evaluations_to_target)}});
+  }
+  const Json report = {{"job", job.source},     {"stage", stage.name},    {"budget", o.budget},
+                       {"seeds", o.seeds},      {"threads", objective->scenarios().empty() ? 0 : threads},
+                       {"target", target},      {"statistics", stats_json}, {"runs", runs_json}};
+
+  std::string csv = "evaluations";
+  for (const std::string& n : names) csv += "," + n;
+  csv += "\n";
+  for (std::size_t g = 0; g < grid.size(); ++g) {
+    append_number(csv, grid[g]);
+    for (const auto& curve : curves) {
+      csv += ",";
+      if (std::isfinite(curve[g])) append_number(csv, curve[g]);
+    }
+    csv += "\n";
+  }
+
+  std::ostringstream md;
+  md << "# Optimisers on stage `" << stage.name << "` of " << job.source << "\n\n"
+     << "Budget " << o.budget << " evaluations per run, " << o.seeds << " seeds, target "
+     << cell(target) << (std::isnan(o.target) ? " (median of all final costs)" : "") << ".\n\n"
+     << "| optimiser | median | best | worst | reached target | median evaluations to target | median wall [s] |\n"
+     << "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const OptimizerStats& s : stats) {
+    md << "| " << s.optimizer << " | " << cell(s.median) << " | " << cell(s.best) << " | " << cell(s.worst) << " | "
+       << s.reached << "/" << s.runs << " | "
+       << (s.median_evaluations_to_target < 0 ? std::string("-") : cell(s.median_evaluations_to_target, "%.0f"))
+       << " | " << cell(s.median_wall_seconds, "%.2f") << " |\n";
+  }
+
+  write_file_atomically(o.out + "/compare.json", report.dump(2) + "\n");
+  write_file_atomically(o.out + "/convergence.csv", csv);
+  bool plotted = false;
+  if (have_gnuplot()) {
+    std::ostringstream gp;
+    gp << "set terminal pngcairo size 900,560 noenhanced\nset output '" << o.out << "/convergence.png.tmp'\n"
+       << "set datafile separator ','\nset grid\nset key top right\n" << y_axis(curves)
+       << "set title 'Median best cost over " << o.seeds << " seeds, stage " << stage.name << "'\n"
+       << "set xlabel 'evaluations'\nset ylabel 'best cost'\nplot ";
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      gp << (i ? ", " : "") << "'" << o.out << "/convergence.csv' using 1:" << i + 2 << " with lines lw 2 title '"
+         << names[i] << "'";
+    }
+    gp << "\n";
+    write_file_atomically(o.out + "/convergence.gp", gp.str());
+    plotted = std::system(("gnuplot '" + o.out + "/convergence.gp' 2>/dev/null").c_str()) == 0 &&
+              std::rename((o.out + "/convergence.png.tmp").c_str(), (o.out + "/convergence.png").c_str()) == 0;
+  }
+  md << "\n" << (plotted ? "![convergence](convergence.png)\n" : "gnuplot was not found: no convergence plot; the curves are in convergence.csv.\n");
+  write_file_atomically(o.out + "/compare.md", md.str());
+  if (!o.quiet) std::cout << md.str();
+  return kExitSuccess;
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& root, int& exit_code) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* sub = root.add_subcommand("compare", "Compare optimisers on one stage of a job at equal budget over seeds");
+  sub->add_option("job", options->job, "Job file; omitted: the built-in paper job");
+  sub->add_option("--optimizers", options->optimizers, "Comma-separated: hpso, pso, sd, nlopt:NAME[+LOCAL]");
+  sub->add_option("--seeds", options->seeds, "Runs per optimiser (default 5)");
+  sub->add_option("--budget", options->budget, "Evaluations per run (default 10000)");
+  sub->add_option("--stage", options->stage, "Stage to compare on (default: the first)");
+  sub->add_option("--target", options->target, "Cost target for evaluations-to-target (default: median final cost)");
+  sub->add_option("--out", options->out, "Output directory (default ./compare)");
+  sub->add_option("--threads", options->threads, "Threads (default: the job's)");
+  sub->add_flag("--quiet", options->quiet, "Print nothing");
+  sub->callback([options, &exit_code] { exit_code = run(*options); });
+}
+
+}  // namespace ladrc::app
