@@ -1,6 +1,12 @@
-// Speed of the simulator core: one plant RK4 step, and one closed-loop period (measurement
-// noise, nine LADRC or PID loops, inverse mixer, fault schedule, plant) measured over whole
-// rollouts of the noisy rotor-fault hover. (The fault processor of issue 3 is not in yet.)
+// Speed of the simulator core (issue 6's fixed benchmark names):
+//   BM_PlantStep         one RK4 step of the plant
+//   BM_ClosedLoopStep    one control period of the nine-loop LADRC cascade with measurement
+//                        noise and the fault processor, plus the plant (noisy rotor-fault
+//                        hover, measured over whole rollouts)
+//   BM_RolloutBatch      many rollouts of one batch, ns_per_rollout_step counter (the scalar
+//                        path: there is no structure-of-arrays path yet)
+//   BM_BatchEvaluate     the tuner's batch: 100 candidate gain sets on a 20 s scenario, at 1
+//                        and 2 threads; items per second = rollouts per second
 
 #include <benchmark/benchmark.h>
 
@@ -8,10 +14,17 @@
 #include "app/scenario_loader.hpp"
 #include "objectives/closed_loop.hpp"
 #include "objectives/controller_setup.hpp"
+#include "objectives/stage_objective.hpp"
 
 namespace {
 
 using namespace ladrc;
+
+objectives::PreparedScenario prepared(const char* name, bool fault_processor) {
+  app::LoadedScenario loaded = app::load_scenario(std::string(LADRC_SOURCE_DIR "/configs/scenarios/") + name + ".json");
+  loaded.scenario.fault_processor.enabled = fault_processor;
+  return objectives::prepare_scenario(loaded.scenario, loaded.plant);
+}
 
 void BM_PlantStep(benchmark::State& state) {
   const plant::QuadrotorParams p;
@@ -33,34 +46,87 @@ void BM_PlantStep(benchmark::State& state) {
 }
 BENCHMARK(BM_PlantStep);
 
-template <class MakeController>
-void fly_per_step(benchmark::State& state, MakeController make) {
-  const app::LoadedScenario loaded = app::load_scenario(LADRC_SOURCE_DIR "/configs/scenarios/paper_rotor_fault.json");
-  const objectives::PreparedScenario p = objectives::prepare_scenario(loaded.scenario, loaded.plant);
-  const auto controller = make(loaded.plant);
-  long steps = 0;
-  for (auto _ : state) {
-    const objectives::RolloutMetrics m = objectives::fly(p, controller);
-    benchmark::DoNotOptimize(m.channels[0].itae);
-    steps += m.steps;
-  }
+void per_step_counter(benchmark::State& state, long steps) {
   state.SetItemsProcessed(steps);
-  state.counters["ns_per_step"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_rollout_step"] =
+      benchmark::Counter(static_cast<double>(steps) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_ClosedLoopStep(benchmark::State& state) {
-  fly_per_step(state, [](const plant::QuadrotorParams& p) {
-    return objectives::make_ladrc_cascade(p, app::hand_picked_gains().ladrc);
-  });
+  const objectives::PreparedScenario p = prepared("paper_rotor_fault", true);
+  const auto cascade = objectives::make_ladrc_cascade(p.nominal, app::hand_picked_gains().ladrc);
+  long steps = 0;
+  for (auto _ : state) {
+    const objectives::RolloutMetrics m = objectives::fly(p, cascade);
+    benchmark::DoNotOptimize(m.channels[0].itae);
+    steps += m.steps;
+  }
+  per_step_counter(state, steps);
 }
 BENCHMARK(BM_ClosedLoopStep)->Unit(benchmark::kMillisecond);
 
 void BM_ClosedLoopStepPid(benchmark::State& state) {
-  fly_per_step(state, [](const plant::QuadrotorParams& p) {
-    return objectives::make_pid_cascade(p, app::hand_picked_gains().pid);
-  });
+  const objectives::PreparedScenario p = prepared("paper_rotor_fault", false);
+  const auto cascade = objectives::make_pid_cascade(p.nominal, app::hand_picked_gains().pid);
+  long steps = 0;
+  for (auto _ : state) {
+    const objectives::RolloutMetrics m = objectives::fly(p, cascade);
+    benchmark::DoNotOptimize(m.channels[0].itae);
+    steps += m.steps;
+  }
+  per_step_counter(state, steps);
 }
 BENCHMARK(BM_ClosedLoopStepPid)->Unit(benchmark::kMillisecond);
+
+// 100 gain sets spread around the hand-picked ones, as a swarm would propose them.
+objectives::StageObjective batch_stage(int threads) {
+  std::vector<objectives::StageScenario> scenarios;
+  scenarios.push_back({"paper_hover_noise", prepared("paper_hover_noise", false), 1.0});
+  std::vector<objectives::TunedGain> tuned;
+  for (control::Loop l : {control::Loop::kX, control::Loop::kVx, control::Loop::kTheta}) {
+    for (int f = 0; f < 3; ++f) tuned.push_back({l, static_cast<objectives::GainField>(f)});
+  }
+  return objectives::StageObjective(plant::QuadrotorParams{}, app::hand_picked_gains().ladrc, tuned, std::move(scenarios),
+                                    objectives::CostSpec{}, objectives::EnsembleSpec{}, {},
+                                    control::EsoDiscretisation::kZeroOrderHold, threads);
+}
+
+Eigen::MatrixXd candidates(const objectives::StageObjective& stage, int n) {
+  const std::vector<double> centre = stage.point_of(app::hand_picked_gains().ladrc);
+  Eigen::MatrixXd points(static_cast<Eigen::Index>(centre.size()), n);
+  for (int j = 0; j < n; ++j) {
+    for (std::size_t i = 0; i < centre.size(); ++i) {
+      // A deterministic spread of factors in [0.7, 1.4].
+      points(static_cast<Eigen::Index>(i), j) = centre[i] * (0.7 + 0.7 * ((j * 7 + static_cast<int>(i) * 3) % 11) / 10.0);
+    }
+  }
+  return points;
+}
+
+void BM_RolloutBatch(benchmark::State& state) {
+  const objectives::StageObjective stage = batch_stage(1);
+  const Eigen::MatrixXd points = candidates(stage, static_cast<int>(state.range(0)));
+  std::vector<double> costs(static_cast<std::size_t>(points.cols()));
+  long steps = 0;
+  for (auto _ : state) {
+    stage.evaluate(points, costs);
+    benchmark::DoNotOptimize(costs.data());
+    steps += points.cols() * stage.scenarios()[0].prepared.steps;  // an upper bound if any diverged
+  }
+  per_step_counter(state, steps);
+}
+BENCHMARK(BM_RolloutBatch)->Arg(8)->Unit(benchmark::kMillisecond);
+
+void BM_BatchEvaluate(benchmark::State& state) {
+  const objectives::StageObjective stage = batch_stage(static_cast<int>(state.range(0)));
+  const Eigen::MatrixXd points = candidates(stage, 100);
+  std::vector<double> costs(100);
+  for (auto _ : state) {
+    stage.evaluate(points, costs);
+    benchmark::DoNotOptimize(costs.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 100);
+}
+BENCHMARK(BM_BatchEvaluate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -46,8 +46,7 @@ struct NullRecorder {
   void record(const Record&) {}
 };
 
-inline control::Setpoint<double> setpoint_at(const Scenario& s, double t, ChannelValues& r) {
-  for (int c = 0; c < kChannelCount; ++c) r[c] = s.references[c].value(t);
+inline control::Setpoint<double> setpoint_from(const Scenario& s, const ChannelValues& r) {
   control::Setpoint<double> sp;
   sp.x = r[static_cast<int>(Channel::kX)];
   sp.y = r[static_cast<int>(Channel::kY)];
@@ -86,7 +85,8 @@ RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Reco
   for (int k = 0; k < p.steps; ++k) {
     const double t = k * ts;
     if (k > 0) measure(k);
-    const control::Setpoint<double> sp = setpoint_at(s, t, r);
+    r = p.references[static_cast<std::size_t>(k)];
+    const control::Setpoint<double> sp = setpoint_from(s, r);
     const control::CascadeCommand<double> command = controller.step(controller_state, y, sp);
 
     const std::array<double, 4> mixer_command =

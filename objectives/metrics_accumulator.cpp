@@ -59,6 +59,8 @@ void MetricsAccumulator::add(double t, const ChannelValues& r, const ChannelValu
   const double dt = ts_;
   for (int c = 0; c < kChannelCount; ++c) {
     ChannelMetrics& ch = m_.channels[c];
+    // Untracked channels are never scored or reported (x, y in attitude mode, ...).
+    if (!ch.tracked) continue;
     const double e = r[c] - y[c];
     const double ae = std::abs(e);
     ch.iae += ae * dt;

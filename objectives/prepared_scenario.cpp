@@ -23,10 +23,14 @@ PreparedScenario prepare_scenario(const Scenario& scenario, const plant::Quadrot
   throw_if_any(nominal.validate(), "plant parameters");
   throw_if_any(scenario.validate(), "scenario '" + scenario.name + "'");
 
-  PreparedScenario p{scenario, nominal, plant::QuadrotorPlant(nominal, scenario.variation), {}, {}, {}, {}, 0.0, 0};
+  PreparedScenario p{scenario, nominal, plant::QuadrotorPlant(nominal, scenario.variation), {}, {}, {}, {}, 0.0, 0, {}, {}};
   p.steps = static_cast<int>(std::llround(scenario.duration / nominal.sample_time));
   if (p.steps < 1) throw std::invalid_argument("scenario '" + scenario.name + "': duration is shorter than one sample");
   p.hover_rotor_speed = nominal.hover_rotor_speed();
+  p.references.resize(static_cast<std::size_t>(p.steps));
+  for (int k = 0; k < p.steps; ++k) {
+    for (int c = 0; c < kChannelCount; ++c) p.references[k][c] = scenario.references[c].value(k * nominal.sample_time);
+  }
   p.mixer = {nominal.thrust_coeff, nominal.torque_coeff, nominal.arm_length, nominal.max_rotor_speed()};
 
   for (int c = 0; c < kChannelCount; ++c) {

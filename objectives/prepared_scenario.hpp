@@ -24,6 +24,9 @@ struct PreparedScenario {
   control::MixerGeometry<double> mixer{};                     // nominal allocation geometry
   double hover_rotor_speed = 0.0;                             // nominal [rad/s]
   int steps = 0;                                              // control periods to fly
+  // r(t_k) per channel for every period, evaluated once: a reference is a pure function of
+  // time, and evaluating steps, waves and sines in every rollout cost 4 % of its instructions.
+  std::vector<std::array<double, kChannelCount>> references;
   // Configured iff the flight uses the fault processor (scenario.fault_processor.enabled);
   // fly() puts it between the cascade and the mixer. Built from the nominal model.
   control::FaultProcessor<double> fault_processor{};
