@@ -42,3 +42,6 @@ if(LADRC_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# Install rules and the CMake package config of the controller runtime (ladrc::runtime).
+include(cmake/LadrcInstall.cmake)

@@ -1,0 +1,57 @@
+#pragma once
+// The controller's nominal model of the aircraft: what the cascade's actuator limits, the vz
+// loop's hover equilibrium, the inverse mixer and the fault processor are computed from. It
+// is the model the gains were tuned against (a generated gains.hpp carries it as kAirframe),
+// never the true plant a scenario flies.
+//
+// Header-only, standard library only, no allocation, no exceptions.
+
+#include <cmath>
+
+#include "control/cascade_limits.hpp"
+#include "control/mixer_inverse.hpp"
+
+namespace ladrc::control {
+
+template <class T>
+struct Airframe {
+  T mass{};             // m [kg]
+  T gravity{};          // g [m/s^2]
+  T arm_length{};       // l [m], rotor to centre
+  T thrust_coeff{};     // b = C_T [N s^2/rad^2]
+  T torque_coeff{};     // d = C_M [N m s^2/rad^2]
+  T inertia_x{};        // Jx [kg m^2]
+  T inertia_y{};        // Jy [kg m^2]
+  T inertia_z{};        // Jz [kg m^2]
+  T rotor_speed_max{};  // w_max [rad/s], the clamp of the inverse mixer
+
+  // Any struct with the same field names (the generated header's Airframe is in double and
+  // in the job's namespace, so it is a different type), converted field by field to T.
+  template <class Other>
+  static constexpr Airframe from(const Other& a) {
+    return {T(a.mass),      T(a.gravity),   T(a.arm_length), T(a.thrust_coeff), T(a.torque_coeff),
+            T(a.inertia_x), T(a.inertia_y), T(a.inertia_z),  T(a.rotor_speed_max)};
+  }
+
+  // True when every field is finite and > 0.
+  bool valid() const {
+    for (const T v : {mass, gravity, arm_length, thrust_coeff, torque_coeff, inertia_x, inertia_y,
+                      inertia_z, rotor_speed_max}) {
+      if (!(std::isfinite(v) && v > T(0))) return false;
+    }
+    return true;
+  }
+
+  // U1 that balances gravity level [N]: the vz loop's equilibrium input.
+  T hover_thrust() const { return mass * gravity; }
+
+  MixerGeometry<T> mixer() const { return {thrust_coeff, torque_coeff, arm_length, rotor_speed_max}; }
+
+  // Envelope defaults of CascadeLimits, actuator limits from this airframe.
+  CascadeLimits<T> limits() const {
+    return CascadeLimits<T>::from_airframe(mass, gravity, thrust_coeff, torque_coeff, arm_length,
+                                           rotor_speed_max);
+  }
+};
+
+}  // namespace ladrc::control

@@ -1,0 +1,110 @@
+#pragma once
+// From a generated gains.hpp to configured runtime objects in one call.
+//
+// `ladrc-tune tune` writes gains.hpp with no include (so any build can read it), holding
+//   kTuned.sample_time     Ts the gains were tuned at [s]
+//   kTuned.euler_observer  false: exact ZOH observer (the default); true: forward Euler
+//   kTuned.airframe        the nominal model the job flew (fields of control::Airframe)
+//   kTuned.loops[9]        {order, b0, w0, wc} per loop in control::Loop order
+// These helpers read any struct of that shape, in double, and build the configuration in
+// the scalar T the target runs (float on a microcontroller):
+//
+//   #include "gains.hpp"
+//   #include "control/tuned_cascade.hpp"
+//   ladrc::control::LadrcCascade<float> cascade;
+//   if (!ladrc::control::configure_tuned(cascade, tuned_gains::kTuned)) { /* refuse to arm */ }
+//
+// The same CascadeConfig the simulator builds (objectives/controller_setup.cpp) follows:
+// limits and hover thrust from the airframe, the envelope defaults of CascadeLimits. The
+// observers are discretised at the sample time given, the tuned one unless the caller
+// passes its own rate (docs/integration.md: what changes then).
+//
+// Header-only, standard library only, no allocation, no exceptions: configuration fails by
+// returning nullopt / false.
+
+#include <cmath>
+#include <optional>
+
+#include "control/airframe.hpp"
+#include "control/fault_processor.hpp"
+#include "control/ladrc_cascade.hpp"
+#include "control/ladrc_gains.hpp"
+#include "control/loops.hpp"
+
+namespace ladrc::control {
+
+// The cascade configuration at the target's own sample time [s]. nullopt when a loop's
+// order is not the one control::loop_order expects (a header from another layout), the
+// airframe or the sample time is not finite and > 0, or a gain is refused by the cascade.
+template <class T, class Tuned>
+std::optional<CascadeConfig<T>> tuned_cascade_config(const Tuned& tuned, T sample_time) {
+  const Airframe<T> airframe = Airframe<T>::from(tuned.airframe);
+  if (!airframe.valid() || !(std::isfinite(sample_time) && sample_time > T(0))) return std::nullopt;
+  CascadeConfig<T> config;
+  for (const Loop l : kAllLoops) {
+    const auto& g = tuned.loops[loop_index(l)];
+    if (g.order != loop_order(l)) return std::nullopt;
+    config.gains[loop_index(l)] = {T(g.b0), T(g.w0), T(g.wc)};
+  }
+  config.limits = airframe.limits();
+  config.sample_time = sample_time;
+  config.hover_thrust = airframe.hover_thrust();
+  config.discretisation =
+      tuned.euler_observer ? EsoDiscretisation::kEuler : EsoDiscretisation::kZeroOrderHold;
+  // Validate here too, so that nullopt means "this cascade would refuse it".
+  LadrcCascade<T> probe;
+  if (!probe.configure(config)) return std::nullopt;
+  return config;
+}
+
+// At the sample time the gains were tuned for.
+template <class T, class Tuned>
+std::optional<CascadeConfig<T>> tuned_cascade_config(const Tuned& tuned) {
+  return tuned_cascade_config<T>(tuned, T(tuned.sample_time));
+}
+
+// Configures `cascade` (all or nothing: on false it keeps its previous configuration).
+template <class T, class Tuned>
+bool configure_tuned(LadrcCascade<T>& cascade, const Tuned& tuned) {
+  const std::optional<CascadeConfig<T>> config = tuned_cascade_config<T>(tuned);
+  return config && cascade.configure(*config);
+}
+
+template <class T, class Tuned>
+bool configure_tuned(LadrcCascade<T>& cascade, const Tuned& tuned, T sample_time) {
+  const std::optional<CascadeConfig<T>> config = tuned_cascade_config<T>(tuned, sample_time);
+  return config && cascade.configure(*config);
+}
+
+// The inverse mixer's geometry of the tuned airframe (nominal: what the simulator allocates
+// with).
+template <class T, class Tuned>
+MixerGeometry<T> tuned_mixer(const Tuned& tuned) {
+  return Airframe<T>::from(tuned.airframe).mixer();
+}
+
+// The fault processor (control/fault_processor.hpp) on the tuned airframe with its default
+// filter, at the sample time given; nullopt when the processor refuses it.
+template <class T, class Tuned>
+std::optional<FaultProcessorConfig<T>> tuned_fault_processor_config(const Tuned& tuned, T sample_time) {
+  const Airframe<T> a = Airframe<T>::from(tuned.airframe);
+  FaultProcessorConfig<T> c;
+  c.sample_time = sample_time;
+  c.mass = a.mass;
+  c.gravity = a.gravity;
+  c.inertia_x = a.inertia_x;
+  c.inertia_y = a.inertia_y;
+  c.inertia_z = a.inertia_z;
+  c.mixer = a.mixer();
+  c.limits = a.limits();
+  FaultProcessor<T> probe;
+  if (!probe.configure(c)) return std::nullopt;
+  return c;
+}
+
+template <class T, class Tuned>
+std::optional<FaultProcessorConfig<T>> tuned_fault_processor_config(const Tuned& tuned) {
+  return tuned_fault_processor_config<T>(tuned, T(tuned.sample_time));
+}
+
+}  // namespace ladrc::control

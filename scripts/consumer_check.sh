@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The integration check of docs/integration.md, as a firmware developer would do it:
+#   1. install the built project to a temporary prefix;
+#   2. check that the installed runtime headers include nothing but the standard library
+#      and each other;
+#   3. tune configs/quick.json with the installed ladrc-tune to get a fresh gains.hpp;
+#   4. copy examples/consumer out of the tree, configure it against the prefix alone
+#      (find_package(ladrc CONFIG REQUIRED)), build it warning-free as C++17 without
+#      exceptions, with the controller in float and in double;
+#   5. fly the hover and fail unless the final position error is below LADRC_CONSUMER_TOL
+#      (default 0.01 m).
+# Usage: scripts/consumer_check.sh [BUILD_DIR]   (default: $LADRC_BUILD_DIR or build/)
+set -euo pipefail
+LADRC_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${1:-${LADRC_BUILD_DIR:-$LADRC_ROOT/build}}"
+TOL="${LADRC_CONSUMER_TOL:-0.01}"
+WORK="$(mktemp -d "${TMPDIR:-/tmp}/ladrc-consumer-XXXXXX")"
+trap 'rm -rf "$WORK"' EXIT
+fail() { echo "consumer_check: FAIL: $*" >&2; exit 1; }
+
+PREFIX="$WORK/prefix"
+cmake --install "$BUILD_DIR" --prefix "$PREFIX" >/dev/null
+[ -f "$PREFIX/share/ladrc/cmake/ladrcConfig.cmake" ] || fail "no package config installed"
+
+# Every include of an installed header is <standard> (lower-case, no folder, no extension)
+# or "control/<file>.hpp" that is itself installed.
+bad=0
+while IFS= read -r line; do
+  file="${line%%:*}"; inc="${line#*:}"
+  if [[ "$inc" =~ \#[[:space:]]*include[[:space:]]*\<([a-z_]+)\> ]]; then continue; fi
+  if [[ "$inc" =~ \#[[:space:]]*include[[:space:]]*\"(control/[a-z_]+\.hpp)\" ]] &&
+     [ -f "$PREFIX/include/ladrc/${BASH_REMATCH[1]}" ]; then continue; fi
+  echo "  $file: $inc" >&2; bad=1
+done < <(grep -rh --include='*.hpp' -H '^[[:space:]]*#[[:space:]]*include' "$PREFIX/include")
+[ "$bad" -eq 0 ] || fail "an installed runtime header includes something beyond the standard library"
+
+"$PREFIX/bin/ladrc-tune" tune "$LADRC_ROOT/configs/quick.json" --quiet --threads 2 --out "$WORK/gains" \
+  || fail "tuning configs/quick.json"
+[ -f "$WORK/gains/gains.hpp" ] || fail "tune wrote no gains.hpp"
+
+cp -r "$LADRC_ROOT/examples/consumer" "$WORK/consumer"
+for scalar in float double; do
+  build="$WORK/build-$scalar"
+  cmake -S "$WORK/consumer" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$PREFIX" \
+    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DLADRC_GAINS_DIR="$WORK/gains" \
+    -DLADRC_CONSUMER_SCALAR="$scalar" -DLADRC_CONSUMER_STRICT=ON -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
+    >"$WORK/configure-$scalar.log" 2>&1 || { cat "$WORK/configure-$scalar.log" >&2; fail "configuring the consumer"; }
+  # The consumer must see the installed copy, never this source tree.
+  if grep -q "$LADRC_ROOT" "$build/compile_commands.json"; then
+    fail "the consumer's compile command refers to the source tree $LADRC_ROOT"
+  fi
+  cmake --build "$build" >"$WORK/build-$scalar.log" 2>&1 || { cat "$WORK/build-$scalar.log" >&2; fail "building the consumer"; }
+  out="$("$build/hover")" || fail "the consumer ($scalar) exited with $?"
+  echo "$out" | sed 's/^/  consumer: /'
+  err="$(echo "$out" | sed -n 's/^final position error: //p' | sed 's/ m$//')"
+  [ -n "$err" ] || fail "the consumer printed no final position error"
+  awk -v e="$err" -v t="$TOL" 'BEGIN { exit !(e == e + 0 && e < t) }' \
+    || fail "final position error $err m ($scalar) is not below $TOL m"
+done
+echo "consumer_check: OK (installed package, fresh gains.hpp, float and double consumers within $TOL m)"
