@@ -9,3 +9,4 @@ BUILD_DIR="${LADRC_BUILD_DIR:-$LADRC_ROOT/build}"
 ladrc_build "$BUILD_DIR"
 cd "$BUILD_DIR"
 ctest --output-on-failure -j"$(nproc)" --timeout 600
+bash "$LADRC_ROOT/scripts/consumer_check.sh" "$BUILD_DIR"  # installed package + fresh gains.hpp + examples/consumer (docs/integration.md)
