@@ -11,5 +11,6 @@ void add_optimize_command(CLI::App& root, int& exit_code);
 void add_tune_command(CLI::App& root, int& exit_code);
 void add_validate_command(CLI::App& root, int& exit_code);
 void add_compare_command(CLI::App& root, int& exit_code);
+void add_report_command(CLI::App& root, int& exit_code);
 
 }  // namespace ladrc::app

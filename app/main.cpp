@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   add_tune_command(root, exit_code);
   add_validate_command(root, exit_code);
   add_compare_command(root, exit_code);
+  add_report_command(root, exit_code);
   for (CLI::App* sub : root.get_subcommands({})) {
     sub->set_version_flag("--version", std::string("ladrc-tune ") + kToolVersion);
   }

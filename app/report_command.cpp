@@ -1,0 +1,315 @@
+// `ladrc-tune report [--gains G] [--out DIR] [--retune] [--history H] [--markdown FILE]
+// [--gnuplot PATH] [--scenarios DIR] [--traces] [--threads N] [--quiet]`: re-runs the
+// paper's section-4 experiments (Figures 6-13, app/report_experiments.hpp) on a gain set,
+// LADRC (+ fault processor) against the PID baseline, and writes report.md with one PNG per
+// figure (gnuplot) and the claims table. Everything computed is written before gnuplot runs,
+// so a missing or failing gnuplot costs the pictures only, and the report says so.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "app/atomic_file.hpp"
+#include "app/checkpoint.hpp"
+#include "app/commands.hpp"
+#include "app/gains_file.hpp"
+#include "app/input_error.hpp"
+#include "app/job_loader.hpp"
+#include "app/report_experiments.hpp"
+#include "app/report_history.hpp"
+#include "app/report_plot.hpp"
+#include "app/tune_outputs.hpp"
+#include "app/tuner.hpp"
+#include "app/version.hpp"
+
+namespace ladrc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kShippedGains = "configs/gains/paper_tuned.json";
+
+struct ReportOptions {
+  std::string gains;
+  std::string out = "report";
+  bool retune = false;
+  std::string history;
+  std::string markdown;  // default OUT/report.md
+  std::string gnuplot = "gnuplot";
+  std::string scenarios;  // default: the built-in copies
+  bool traces = false;
+  int threads = 0;
+  bool quiet = false;
+};
+
+// The shipped gains, from the working directory (a checkout) or else the source tree the
+// binary was built from, so `build/bin/ladrc-tune report` works from anywhere in a clone.
+std::string default_gains_path() {
+  std::error_code error;
+  if (fs::exists(kShippedGains, error)) return kShippedGains;
+  const fs::path built = fs::path(LADRC_SOURCE_DIR) / kShippedGains;
+  if (fs::exists(built, error)) return built.string();
+  throw InputError(std::string("--gains: the default ") + kShippedGains + " is neither in the working directory nor in " +
+                   LADRC_SOURCE_DIR + "; give --gains FILE or --retune");
+}
+
+// history.csv beside a gains file: `<stem>.history.csv` (the shipped one), else the
+// `history.csv` that `tune --out DIR` writes next to gains.json.
+std::string default_history_for(const std::string& gains) {
+  std::error_code error;
+  const fs::path g(gains);
+  const fs::path sibling = g.parent_path() / (g.stem().string() + ".history.csv");
+  if (fs::exists(sibling, error)) return sibling.string();
+  const fs::path plain = g.parent_path() / "history.csv";
+  if (fs::exists(plain, error)) return plain.string();
+  return "";
+}
+
+void prepare_dir(const std::string& dir, const std::string& flag) {
+  std::error_code error;
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) throw InputError(flag + " " + dir + ": exists and is not a directory");
+  fs::create_directories(dir, error);
+  if (error) throw InputError(flag + " " + dir + ": cannot create (" + error.message() + ")");
+  if (::access(dir.c_str(), W_OK) != 0) throw InputError(flag + " " + dir + ": directory is not writable");
+}
+
+std::string provenance_line(const GainsFile& g) {
+  if (!g.provenance.is_object()) return "no provenance recorded";
+  std::ostringstream s;
+  const char* keys[] = {"tool_version", "seed", "threads", "evaluations", "wall_seconds", "job"};
+  bool first = true;
+  for (const char* k : keys) {
+    if (!g.provenance.contains(k)) continue;
+    s << (first ? "" : ", ") << k << " " << (g.provenance[k].is_string() ? g.provenance[k].get<std::string>() : g.provenance[k].dump());
+    first = false;
+  }
+  return first ? g.provenance.dump() : s.str();
+}
+
+std::string command_line(const ReportOptions& o, bool gains_given, bool history_given, bool markdown_given,
+                         bool gnuplot_given, bool scenarios_given) {
+  std::string c = "ladrc-tune report";
+  if (gains_given) c += " --gains " + o.gains;
+  if (o.retune) c += " --retune";
+  if (history_given) c += " --history " + o.history;
+  c += " --out " + o.out;
+  if (markdown_given) c += " --markdown " + o.markdown;
+  if (gnuplot_given) c += " --gnuplot " + o.gnuplot;
+  if (scenarios_given) c += " --scenarios " + o.scenarios;
+  if (o.traces) c += " --traces";
+  return c;
+}
+
+// Gains the report flies: for --retune, the paper job is run first into OUT/tune. Empty
+// when interrupted (the checkpoint is written; the caller exits 130 as `tune` does).
+std::string retune(const ReportOptions& o) {
+  const std::string dir = (fs::path(o.out) / "tune").string();
+  prepare_dir(dir, "--out");
+  const Job job = builtin_job();
+  Checkpoint checkpoint;
+  checkpoint.job_text = job.text;
+  checkpoint.job_source = job.source;
+  TuneSettings settings;
+  settings.out_dir = dir;
+  settings.threads = o.threads;
+  if (!o.quiet) std::cerr << "ladrc-tune report: --retune: running the paper job into " << dir << " (minutes)\n";
+  install_stop_handlers();
+  TuneOutcome outcome;
+  try {
+    outcome = run_tune(job, settings, checkpoint);
+  } catch (const Interrupted& e) {
+    // Same contract as `tune`: the checkpoint is written, resume finishes the job.
+    std::cerr << "ladrc-tune: " << e.what() << "; resume with: ladrc-tune tune --resume " << dir
+              << ", then ladrc-tune report --gains " << dir << "/gains.json\n";
+    return "";
+  }
+  write_tune_outputs(dir, job, outcome);
+  return (fs::path(dir) / "gains.json").string();
+}
+
+std::string image_link(const std::string& markdown_path, const std::string& png_path) {
+  const fs::path md_dir = fs::absolute(markdown_path).parent_path();
+  return fs::relative(fs::absolute(png_path), md_dir).generic_string();
+}
+
+int run_report(ReportOptions o, bool gains_given, bool history_given, bool markdown_given, bool gnuplot_given,
+               bool scenarios_given) {
+  const auto started = std::chrono::steady_clock::now();
+  if (o.retune && gains_given) throw InputError("--retune: reports on the gains it tunes; do not also give --gains " + o.gains);
+  if (o.threads < 0) throw InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
+  if (o.out.empty()) throw InputError("--out: must name a directory");
+  if (scenarios_given && !fs::is_directory(o.scenarios)) throw InputError("--scenarios " + o.scenarios + ": not a directory");
+  if (o.gnuplot.empty()) throw InputError("--gnuplot: must name a program");
+  if (!markdown_given) o.markdown = (fs::path(o.out) / "report.md").string();
+  if (markdown_given) {
+    const fs::path parent = fs::path(o.markdown).parent_path();
+    if (!parent.empty() && !fs::is_directory(parent)) throw InputError("--markdown " + o.markdown + ": directory " + parent.string() + " does not exist");
+  }
+
+  // Every input is read and checked before anything is written.
+  std::string gains_path = o.gains;
+  if (!o.retune && !gains_given) gains_path = default_gains_path();
+  GainsFile tuned;
+  std::vector<HistoryRow> history;
+  std::string history_path = o.history;
+  if (!o.retune) {
+    try {
+      tuned = overlay(hand_picked_gains(), load_gains_file(gains_path));
+    } catch (const InputError& e) {
+      throw InputError(std::string("--gains: ") + e.what());
+    }
+    if (!history_given) history_path = default_history_for(gains_path);
+    if (!history_path.empty()) history = load_history_csv(history_path);
+  } else if (history_given) {
+    history = load_history_csv(history_path);  // checked now, although --retune makes its own
+  }
+  prepare_dir(o.out, "--out");
+  if (o.retune) {
+    gains_path = retune(o);
+    if (gains_path.empty()) return kExitInterrupted;
+    tuned = overlay(hand_picked_gains(), load_gains_file(gains_path));
+    if (!history_given) {
+      history_path = (fs::path(gains_path).parent_path() / "history.csv").string();
+      history = load_history_csv(history_path);
+    }
+  }
+  tuned.source = gains_path;
+
+  ReportInputs inputs;
+  inputs.tuned = &tuned;
+  inputs.initial = &hand_picked_gains();
+  inputs.gains_argument = gains_path;
+  inputs.history = history;
+  inputs.history_source = history_path;
+  inputs.scenarios = ScenarioSource(scenarios_given ? o.scenarios : "");
+  const ReportContent content = build_report(inputs);
+
+  // The computed results first: tables, figure data and scripts, traces.
+  const fs::path out(o.out);
+  prepare_dir((out / "data").string(), "--out");
+  prepare_dir((out / "plots").string(), "--out");
+  write_file_atomically((out / "claims.csv").string(), claims_csv(content.claims));
+  write_file_atomically((out / "claims.md").string(), claims_markdown(content.claims));
+  for (const FigureSection& s : content.figures) {
+    write_file_atomically((out / "data" / (s.figure.stem + ".dat")).string(), figure_data(s.figure));
+    write_file_atomically((out / "plots" / (s.figure.stem + ".gp")).string(),
+                          figure_script(s.figure, "../data/" + s.figure.stem + ".dat", "../" + s.figure.stem + ".png.tmp"));
+  }
+  if (o.traces) {
+    prepare_dir((out / "traces").string(), "--out");
+    for (const Flight& f : content.flights) {
+      std::string name = f.spec.id;
+      for (char& c : name) c = c == '/' ? '_' : c;
+      std::ostringstream csv;
+      for (std::size_t i = 0; i < f.columns.size(); ++i) csv << (i ? "," : "") << f.columns[i];
+      csv << "\n";
+      char buffer[32];
+      for (int r = 0; r < f.rows; ++r) {
+        for (std::size_t i = 0; i < f.columns.size(); ++i) {
+          std::snprintf(buffer, sizeof buffer, "%.17g", f.values[static_cast<std::size_t>(r) * f.columns.size() + i]);
+          csv << (i ? "," : "") << buffer;
+        }
+        csv << "\n";
+      }
+      write_file_atomically((out / "traces" / (name + ".csv")).string(), csv.str());
+    }
+  }
+
+  // Then the pictures.
+  std::string gnuplot_version;
+  const bool have_gnuplot = gnuplot_available(o.gnuplot, &gnuplot_version);
+  std::vector<PlotRun> runs(content.figures.size());
+  for (std::size_t i = 0; i < content.figures.size() && have_gnuplot; ++i) {
+    const std::string& stem = content.figures[i].figure.stem;
+    runs[i] = run_gnuplot(o.gnuplot, (out / "plots").string(), stem + ".gp", "../" + stem + ".png.tmp", "../" + stem + ".png",
+                          stem + ".log");
+  }
+  int drawn = 0;
+  for (const PlotRun& r : runs) drawn += r.drawn;
+
+  std::ostringstream md;
+  md << "# Reproduction of the paper's section 4 (Figures 6-13)\n\n"
+     << "Generated by `ladrc-tune " << kToolVersion << "` with\n\n    " << command_line(o, gains_given, history_given, markdown_given, gnuplot_given, scenarios_given)
+     << "\n\nfrom the repository root. Do not edit by hand: re-run the command.\n\n"
+     << "- Gains under test: `" << gains_path << "` (" << provenance_line(tuned)
+     << "); loops it does not list fly the hand-picked gains.\n"
+     << "- Before optimisation (Fig. 6): the hand-picked set `configs/gains/hand_picked.json`, the paper job's "
+        "`initial_gains`.\n"
+     << "- Tuning history (Fig. 6 b): " << (history_path.empty() ? std::string("none") : "`" + history_path + "`") << ".\n"
+     << "- Scenarios: " << (scenarios_given ? "`" + o.scenarios + "`" : std::string("the built-in copies of `configs/scenarios/paper_*.json`"))
+     << "; " << content.flights.size() << " flights.\n";
+  if (!have_gnuplot) {
+    md << "- **Plots: gnuplot was not found (`" << o.gnuplot << "` could not be started), so no PNG was drawn.** "
+          "Every table below is complete; the figure data (`data/*.dat`) and gnuplot scripts (`plots/*.gp`) are "
+          "written. Install gnuplot (Debian: `gnuplot-nox`, scripts/deps.sh) and re-run, or run `gnuplot NAME.gp` "
+          "in `plots/`.\n";
+  } else {
+    md << "- Plots: " << drawn << " of " << content.figures.size() << " drawn with " << gnuplot_version << " (pngcairo).\n";
+  }
+  if (!content.warnings_markdown.empty()) md << "\n## Read this first\n\n" << content.warnings_markdown;
+  md << "\n## Claims, paper against ours\n\n" << claims_markdown(content.claims) << "\n## How the numbers are measured\n\n"
+     << content.definitions_markdown << "\n";
+  for (std::size_t i = 0; i < content.figures.size(); ++i) {
+    const FigureSection& s = content.figures[i];
+    md << "## " << s.heading << "\n\n";
+    if (runs[i].drawn) {
+      md << "![" << s.heading << "](" << image_link(o.markdown, (out / (s.figure.stem + ".png")).string()) << ")\n\n";
+    } else {
+      md << "*(not drawn: " << (have_gnuplot ? runs[i].message : std::string("gnuplot not found")) << "; data in `data/"
+         << s.figure.stem << ".dat`, script `plots/" << s.figure.stem << ".gp`)*\n\n";
+    }
+    md << s.markdown << "\n";
+  }
+  md << "## Every flight\n\n" << content.flights_markdown;
+  write_file_atomically(o.markdown, md.str());
+
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (!o.quiet) {
+    int reproduced = 0, partly = 0, not_reproduced = 0;
+    for (const ClaimRow& c : content.claims) {
+      reproduced += c.verdict == Verdict::kReproduced;
+      partly += c.verdict == Verdict::kPartly;
+      not_reproduced += c.verdict == Verdict::kNotReproduced;
+    }
+    std::cout << "report: " << content.claims.size() << " claims: " << reproduced << " reproduced, " << partly << " partly, "
+              << not_reproduced << " not reproduced; " << content.flights.size() << " flights; ";
+    if (have_gnuplot) std::cout << drawn << " of " << content.figures.size() << " figures drawn";
+    else std::cout << "gnuplot not found (" << o.gnuplot << "): tables only, no figures";
+    std::cout << "; " << std::fixed;
+    std::cout.precision(2);
+    std::cout << seconds << " s\nwrote " << o.markdown << " and " << (out / "claims.csv").string() << "\n";
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      if (have_gnuplot && !runs[i].drawn) std::cout << "  " << content.figures[i].figure.stem << ": " << runs[i].message << "\n";
+    }
+  }
+  return kExitSuccess;
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& root, int& exit_code) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* sub = root.add_subcommand(
+      "report", "Re-run the paper's section-4 experiments (Figures 6-13) on a gain set and write report.md with plots and a claims table");
+  sub->add_option("--gains", o->gains, std::string("Gains file under test (default ") + kShippedGains + ")");
+  sub->add_option("--out", o->out, "Output directory (default ./report)");
+  sub->add_flag("--retune", o->retune, "Run the paper's tuning job first (minutes) and report on its gains");
+  sub->add_option("--history", o->history,
+                  "Tuning history.csv for Fig. 6 (default: <gains stem>.history.csv or history.csv beside the gains file)");
+  sub->add_option("--markdown", o->markdown, "Where report.md goes (default OUT/report.md); image links are relative to it");
+  sub->add_option("--gnuplot", o->gnuplot, "gnuplot program (default: gnuplot on PATH); when it cannot run, tables only");
+  sub->add_option("--scenarios", o->scenarios, "Directory of the paper_*.json scenarios (default: the built-in copies)");
+  sub->add_flag("--traces", o->traces, "Also write every flight's full trace CSV to OUT/traces/");
+  sub->add_option("--threads", o->threads, "--retune: OpenMP threads (default 0 = the job's)");
+  sub->add_flag("--quiet", o->quiet, "Print nothing on success");
+  sub->callback([o, sub, &exit_code] {
+    exit_code = run_report(*o, sub->count("--gains") > 0, sub->count("--history") > 0, sub->count("--markdown") > 0,
+                           sub->count("--gnuplot") > 0, sub->count("--scenarios") > 0);
+  });
+}
+
+}  // namespace ladrc::app

@@ -1,0 +1,103 @@
+#include "app/report_flight.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+#include "app/embedded_config_files.hpp"
+#include "app/fault_recovery.hpp"
+#include "app/input_error.hpp"
+#include "objectives/closed_loop.hpp"
+#include "objectives/controller_setup.hpp"
+#include "objectives/prepared_scenario.hpp"
+#include "objectives/trace_recorder.hpp"
+
+namespace ladrc::app {
+
+std::vector<double> Flight::column(const std::string& name) const {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it == columns.end()) throw std::out_of_range("flight " + spec.id + " has no trace column " + name);
+  const std::size_t c = static_cast<std::size_t>(it - columns.begin());
+  std::vector<double> out(static_cast<std::size_t>(rows));
+  for (std::size_t r = 0; r < out.size(); ++r) out[r] = values[r * columns.size() + c];
+  return out;
+}
+
+bool Flight::has_column(const std::string& name) const {
+  return std::find(columns.begin(), columns.end(), name) != columns.end();
+}
+
+Json ScenarioSource::json(const std::string& stem) const {
+  if (!directory_.empty()) return read_json_file(describe(stem));
+  const std::string key = "scenarios/" + stem + ".json";
+  for (const auto& f : embedded::config_files) {
+    if (f.path == key) return parse_json_text(std::string(f.content), describe(stem));
+  }
+  throw InputError(describe(stem) + ": not among the built-in scenarios");
+}
+
+std::string ScenarioSource::describe(const std::string& stem) const {
+  if (directory_.empty()) return "built-in configs/scenarios/" + stem + ".json";
+  return (std::filesystem::path(directory_) / (stem + ".json")).string();
+}
+
+Flight fly_report_flight(const FlightSpec& spec, const ScenarioSource& source) {
+  if (spec.gains == nullptr) throw std::logic_error("fly_report_flight: no gains for " + spec.id);
+  Json json = source.json(spec.scenario);
+  // Edits at the JSON level, before parsing, so the twin is exactly the file minus a key;
+  // the name stays, so the noise realisation (keyed by name and seed) is the same.
+  if (json.is_object()) {
+    if (spec.remove_faults) json.erase("faults");
+    if (spec.remove_plant_variation) json.erase("plant_variation");
+  }
+  const std::string where = source.describe(spec.scenario);
+  JsonIssues issues(where);
+  Flight flight;
+  flight.spec = spec;
+  flight.scenario = parse_scenario(json, "", issues, spec.scenario);
+  if (json.is_object() && json.contains("plant")) {
+    ObjectReader plant_reader(json["plant"], "/plant", issues);
+    if (plant_reader.valid()) {
+      flight.plant = parse_plant_params(plant_reader, flight.plant);
+      plant_reader.finish();
+    }
+  }
+  issues.throw_if_any();
+  flight.scenario.fault_processor.enabled = spec.fault_processor;
+
+  const objectives::PreparedScenario prepared = [&] {
+    try {
+      return objectives::prepare_scenario(flight.scenario, flight.plant);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(where + ": " + e.what());
+    }
+  }();
+  const bool ladrc = spec.controller == ReportController::kLadrc;
+  objectives::TraceRecorder trace(prepared.steps, ladrc);
+  try {
+    if (ladrc) {
+      const auto cascade = objectives::make_ladrc_cascade(flight.plant, spec.gains->ladrc);
+      flight.metrics = objectives::fly(prepared, cascade, trace);
+    } else {
+      const auto cascade = objectives::make_pid_cascade(flight.plant, spec.gains->pid);
+      flight.metrics = objectives::fly(prepared, cascade, trace);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw InputError(spec.gains->source + ": " + e.what());
+  }
+  flight.columns = trace.columns();
+  flight.values = trace.values();
+  flight.rows = trace.rows();
+  return flight;
+}
+
+std::string simulate_command_for(const FlightSpec& spec, const std::string& gains_argument) {
+  std::string command = "ladrc-tune simulate configs/scenarios/" + spec.scenario + ".json --gains " + gains_argument +
+                        " --controller " + (spec.controller == ReportController::kLadrc ? "ladrc" : "pid") +
+                        " --fault-processor " + (spec.fault_processor ? "on" : "off");
+  if (spec.remove_faults) command += "   (with the file's \"faults\" removed)";
+  if (spec.remove_plant_variation) command += "   (with the file's \"plant_variation\" removed)";
+  return command;
+}
+
+}  // namespace ladrc::app
