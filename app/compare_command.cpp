@@ -3,6 +3,7 @@
 // stage objective, budget and seeds; writes compare.md, compare.json, convergence.csv and,
 // with gnuplot, convergence.png.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -84,6 +85,10 @@ int run(const CompareOptions& o) {
   if (o.budget < 1 || o.budget > 100000000) throw InputError("--budget: must be in [1, 1e8], got " + std::to_string(o.budget));
   if (o.threads < 0) throw InputError("--threads: must be >= 0, got " + std::to_string(o.threads));
   if (!std::isnan(o.target) && !std::isfinite(o.target)) throw InputError("--target: must be finite");
+  // --out is spliced into the gnuplot script ('...' strings) and the shell command that runs
+  // it: a quote would end the string and the rest would run as gnuplot or shell commands.
+  if (std::any_of(o.out.begin(), o.out.end(), [](char c) { return c == '\'' || c == '\\' || static_cast<unsigned char>(c) < 0x20; }))
+    throw InputError("--out " + o.out + ": must not contain a quote, a backslash or a control character (it is passed to gnuplot)");
   const Job job = o.job.empty() ? builtin_job() : load_job(o.job);
   std::size_t index = 0;
   if (!o.stage.empty()) {
@@ -195,8 +200,8 @@ int run(const CompareOptions& o) {
   bool plotted = false;
   if (have_gnuplot()) {
     std::ostringstream gp;
-    gp << "set terminal pngcairo size 900,560 noenhanced\nset output '" << o.out << "/convergence.png.tmp'\n"
-       << "set datafile separator ','\nset grid\nset key top right\n" << y_axis(curves)
+    gp << "set terminal pngcairo size 1000,560 noenhanced\nset output '" << o.out << "/convergence.png.tmp'\n"
+       << "set datafile separator ','\nset grid\nset key outside right top\n" << y_axis(curves)
        << "set title 'Median best cost over " << o.seeds << " seeds, stage " << stage.name << "'\n"
        << "set xlabel 'evaluations'\nset ylabel 'best cost'\nplot ";
     for (std::size_t i = 0; i < names.size(); ++i) {

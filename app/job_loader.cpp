@@ -290,9 +290,9 @@ void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIss
     }
     Json json;
     try {
-      json = Json::parse(*text);
-    } catch (const Json::exception& e) {
-      issues.add(at, "scenario file \"" + file + "\" is not valid JSON: " + e.what());
+      json = parse_json_text(*text, file);  // names the line and field of a syntax error
+    } catch (const InputError& e) {
+      issues.add(at, std::string("scenario file is not valid JSON: ") + e.what());
       if (entry) entry->finish();
       continue;
     }
@@ -308,6 +308,7 @@ void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIss
         pr.finish();
       }
     }
+    if (scenario_issues.empty()) check_control_periods(scenario, plant, "", scenario_issues);
     for (const std::string& m : scenario_issues.messages()) issues.add(at, "in " + file + ": " + m);
     if (!scenario_issues.empty()) {
       if (entry) entry->finish();
@@ -340,7 +341,7 @@ void parse_initial_gains(ObjectReader& r, Job& job, const std::string& base_dir)
     return;
   }
   try {
-    const GainsFile g = overlay(hand_picked_gains(), parse_gains(Json::parse(*text), file));
+    const GainsFile g = overlay(hand_picked_gains(), parse_gains(parse_json_text(*text, file), file));
     job.initial_gains = g.ladrc;
     job.initial_gains_source = file;
   } catch (const InputError& e) {
@@ -550,12 +551,9 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
 }
 
 Job load_job(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open job file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_text_file(path);  // names a missing, unreadable or directory job
   const std::string dir = std::filesystem::absolute(path).parent_path().string();
-  return parse_job(text.str(), path, dir);
+  return parse_job(text, path, dir);
 }
 
 Job builtin_job() {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -9,28 +10,130 @@
 
 namespace ladrc::app {
 
+namespace {
+
+// Escapes a key for a JSON pointer (RFC 6901: "~" -> "~0", "/" -> "~1").
+std::string pointer_token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+// Re-reads text that failed to parse, only to say where: the JSON pointer of the value being
+// read when the parser gave up ("/stages/0/optimizer/budget" for a 1e400 there), and the line
+// and column of the byte. A syntax error alone tells the user a byte offset in a file they
+// edit by lines and keys.
+class ErrorLocator : public nlohmann::json_sax<Json> {
+ public:
+  std::string pointer() const {
+    std::string p;
+    for (const Frame& f : frames_) {
+      if (f.array) p += "/" + std::to_string(f.index);
+      else if (f.has_key && !(&f == &frames_.back() && f.done)) p += "/" + pointer_token(f.key);
+    }
+    return p;
+  }
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    frames_.push_back({});
+    return true;
+  }
+  bool key(string_t& k) override {
+    frames_.back().key = k;
+    frames_.back().has_key = true;
+    frames_.back().done = false;
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override {
+    Frame array;
+    array.array = true;
+    frames_.push_back(array);
+    return true;
+  }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;
+    bool has_key = false;
+    bool done = false;  // the value of `key` is complete: an error now is between members
+    std::string key;
+  };
+  // A finished value moves its array to the next index; an object keeps the key until the
+  // next one, so an error right after a value still points at it.
+  bool value() {
+    if (frames_.empty()) return true;
+    if (frames_.back().array) ++frames_.back().index;
+    else frames_.back().done = true;
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return value();
+  }
+  std::vector<Frame> frames_;
+};
+
+// `byte`: nlohmann's 1-based position of the offending byte, 0 when it gives none.
+std::string where(const std::string& content, std::size_t byte) {
+  ErrorLocator locator;
+  (void)Json::sax_parse(content, &locator, Json::input_format_t::json, /*strict=*/true);
+  const std::string pointer = locator.pointer();
+  const std::string at = "at " + (pointer.empty() ? std::string("/") : pointer);
+  if (byte == 0) return at;
+  const std::size_t end = std::min(byte - 1, content.size());
+  const auto first = content.begin();
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(first, first + static_cast<std::ptrdiff_t>(end), '\n'));
+  const std::size_t line_start = end == 0 ? std::string::npos : content.rfind('\n', end - 1);
+  const std::size_t column = line_start == std::string::npos ? end + 1 : end - line_start;
+  return "line " + std::to_string(line) + ", column " + std::to_string(column) + ", " + at;
+}
+
+}  // namespace
+
 Json parse_json_text(const std::string& content, const std::string& source) {
   if (content.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(source + ": file is empty, expected a JSON object");
   try {
     return Json::parse(content);
   } catch (const Json::parse_error& e) {
     std::ostringstream m;
-    m << source << ": not valid JSON at byte " << e.byte << ": " << e.what();
+    m << source << ": not valid JSON at byte " << e.byte << ", " << where(content, e.byte) << ": " << e.what();
     throw InputError(m.str());
   } catch (const Json::exception& e) {
-    // e.g. 1e400: a number no double can hold.
-    throw InputError(source + ": cannot read a value: " + e.what());
+    // e.g. 1e400: a number no double can hold. nlohmann reports no byte for it; the locator
+    // stops at the same value, so it still names the field.
+    throw InputError(source + ": cannot read a value at " + where(content, 0) + ": " + e.what());
   }
 }
 
-Json read_json_file(const std::string& path) {
+std::string read_text_file(const std::string& path) {
+  std::error_code ignored;
+  // An ifstream opens a directory and then reads nothing, which would be reported as an
+  // empty file.
+  if (std::filesystem::is_directory(path, ignored)) throw InputError(path + ": is a directory, expected a JSON file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file for reading");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path + ": read error");
-  return parse_json_text(text.str(), path);
+  return text.str();
 }
+
+Json read_json_file(const std::string& path) { return parse_json_text(read_text_file(path), path); }
 
 void JsonIssues::add(const std::string& pointer, const std::string& message) {
   messages_.push_back((pointer.empty() ? std::string("/") : pointer) + ": " + message);

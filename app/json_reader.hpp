@@ -15,6 +15,9 @@ namespace ladrc::app {
 
 using Json = nlohmann::json;
 
+// A file's bytes; throws InputError naming the file when it is missing, unreadable or a
+// directory.
+std::string read_text_file(const std::string& path);
 // Parses a file; throws InputError naming the file (and the byte for a syntax error).
 Json read_json_file(const std::string& path);
 // Parses text read from `source` (a file name for messages), with the same errors.

@@ -1,7 +1,9 @@
 #include "app/scenario_loader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "app/input_error.hpp"
 
@@ -263,11 +265,26 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
   return s;
 }
 
-LoadedScenario load_scenario(const std::string& path) {
-  const Json json = read_json_file(path);
-  JsonIssues issues(path);
+void check_control_periods(const objectives::Scenario& s, const plant::QuadrotorParams& p, const std::string& pointer,
+                           JsonIssues& issues) {
+  if (!(s.duration > 0.0) || !(p.sample_time > 0.0)) return;  // already reported
+  // prepare_scenario stores a reference per period and the noise table a sample per state
+  // and period: a tiny sample_time over a long duration would ask for terabytes (and the
+  // period count would not fit an int) instead of failing with a message.
+  const double periods = std::round(s.duration / p.sample_time);
+  if (periods < 1.0 || periods > static_cast<double>(kMaxControlPeriods)) {
+    std::ostringstream m;
+    m << "flies round(duration / sample_time) = round(" << s.duration << " / " << p.sample_time << ") = " << periods
+      << " control periods; must be in [1, " << kMaxControlPeriods << "]";
+    issues.add(pointer + "/duration", m.str());
+  }
+}
+
+LoadedScenario load_scenario_text(const std::string& text, const std::string& source) {
+  const Json json = parse_json_text(text, source);
+  JsonIssues issues(source);
   LoadedScenario loaded;
-  const std::string stem = std::filesystem::path(path).stem().string();
+  const std::string stem = std::filesystem::path(source).stem().string();
   loaded.scenario = parse_scenario(json, "", issues, stem);
   if (json.is_object() && json.contains("plant")) {
     ObjectReader plant_reader(json["plant"], "/plant", issues);
@@ -276,8 +293,13 @@ LoadedScenario load_scenario(const std::string& path) {
       plant_reader.finish();
     }
   }
+  if (issues.empty()) check_control_periods(loaded.scenario, loaded.plant, "", issues);
   issues.throw_if_any();
   return loaded;
+}
+
+LoadedScenario load_scenario(const std::string& path) {
+  return load_scenario_text(read_text_file(path), path);
 }
 
 }  // namespace ladrc::app

@@ -19,6 +19,15 @@ struct LoadedScenario {
 
 // Throws InputError naming the file and every bad field.
 LoadedScenario load_scenario(const std::string& path);
+// The same from a file's text; `source` names it in messages.
+LoadedScenario load_scenario_text(const std::string& text, const std::string& source);
+
+// Most control periods one flight may have (1e6: 10^4 s at Ts = 0.01 s, ~100 MB of noise).
+inline constexpr long long kMaxControlPeriods = 1000000;
+// Records a problem at `pointer`/duration unless the scenario flies 1..kMaxControlPeriods
+// periods of the plant's sample time.
+void check_control_periods(const objectives::Scenario& s, const plant::QuadrotorParams& p, const std::string& pointer,
+                           JsonIssues& issues);
 
 // For embedding a scenario inside another document (jobs): problems go to `issues`.
 objectives::Scenario parse_scenario(const Json& json, const std::string& pointer, JsonIssues& issues,

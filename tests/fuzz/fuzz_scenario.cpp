@@ -1,0 +1,7 @@
+// libFuzzer target: arbitrary bytes as a scenario file (fuzz_entry.hpp states the contract).
+#include "tests/fuzz/fuzz_entry.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  (void)ladrc::fuzz::scenario_text(ladrc::fuzz::as_text(data, size));
+  return 0;
+}

@@ -1,0 +1,160 @@
+// Numeric safety (issue 10, item 4): whatever gains an optimiser proposes — unstable loops,
+// bandwidths from 1e-6 to 1e6, the aircraft flown into the ground — a rollout ends with a
+// finite cost and the optimiser never receives NaN or Inf. Gains the cascade cannot be
+// built from (b0, w0 or wc zero, negative, not finite) are refused at the door; the loaders
+// already refuse them in files (tests/bad_input_test.cpp), so they are tested here at the
+// objectives layer the loaders feed.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "app/gains_file.hpp"
+#include "app/job_loader.hpp"
+#include "app/scenario_loader.hpp"
+#include "app/stage_setup.hpp"
+#include "objectives/closed_loop.hpp"
+#include "objectives/controller_setup.hpp"
+#include "objectives/cost.hpp"
+#include "objectives/prepared_scenario.hpp"
+#include "optimizer/optimizer_registry.hpp"
+#include "test_support.hpp"
+
+namespace ladrc {
+namespace {
+
+using control::Loop;
+using objectives::LadrcGainSet;
+
+const plant::QuadrotorParams kNominal{};
+
+app::Job quick_job() { return app::load_job(testing::source_path("configs/quick.json")); }
+
+TEST(NumericSafety, CascadeRefusesZeroNegativeAndNonFiniteGainsOfEveryLoop) {
+  const double bad[] = {0.0, -1.0, -0.0, std::numeric_limits<double>::quiet_NaN(),
+                        std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (Loop loop : control::kAllLoops) {
+    for (int field = 0; field < 3; ++field) {
+      for (double v : bad) {
+        LadrcGainSet gains = app::hand_picked_gains().ladrc;
+        control::LadrcGains<double>& g = gains[control::loop_index(loop)];
+        (field == 0 ? g.b0 : field == 1 ? g.w0 : g.wc) = v;
+        EXPECT_THROW((void)objectives::make_ladrc_cascade(kNominal, gains), std::invalid_argument)
+            << control::loop_name(loop) << " field " << field << " = " << v;
+      }
+    }
+  }
+}
+
+TEST(NumericSafety, ExtremeBandwidthsAndTinyB0FlyToAFiniteCost) {
+  const app::LoadedScenario loaded = app::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
+  const objectives::PreparedScenario prepared = objectives::prepare_scenario(loaded.scenario, loaded.plant);
+  const objectives::CostSpec spec;
+  // Every loop at once at each extreme, and each loop alone, for both observers.
+  const double extremes[] = {1e-6, 1e-3, 1e3, 1e6};
+  int flights = 0;
+  for (auto eso : {control::EsoDiscretisation::kZeroOrderHold, control::EsoDiscretisation::kEuler}) {
+    for (int field = 0; field < 3; ++field) {
+      for (double v : extremes) {
+        for (int only = -1; only < control::kLoopCount; ++only) {
+          LadrcGainSet gains = app::hand_picked_gains().ladrc;
+          for (int l = 0; l < control::kLoopCount; ++l) {
+            if (only >= 0 && l != only) continue;
+            (field == 0 ? gains[l].b0 : field == 1 ? gains[l].w0 : gains[l].wc) = v;
+          }
+          const auto cascade = objectives::make_ladrc_cascade(loaded.plant, gains, eso);
+          const objectives::RolloutMetrics m = objectives::fly(prepared, cascade);
+          const double cost = objectives::rollout_cost(spec, m);
+          ASSERT_TRUE(std::isfinite(cost)) << "field " << field << " = " << v << " loop " << only;
+          if (m.diverged) {
+            EXPECT_GE(cost, spec.divergence_penalty);
+            EXPECT_LE(cost, 2.0 * spec.divergence_penalty);
+          }
+          ++flights;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(flights, 2 * 3 * 4 * (control::kLoopCount + 1));
+}
+
+TEST(NumericSafety, FlyingIntoTheGroundEndsEarlyWithAFinitePenalty) {
+  app::LoadedScenario loaded = app::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
+  loaded.scenario.references[static_cast<int>(objectives::Channel::kZ)] = {};
+  loaded.scenario.references[static_cast<int>(objectives::Channel::kZ)].initial = -20.0;
+  const auto prepared = objectives::prepare_scenario(loaded.scenario, loaded.plant);
+  for (const LadrcGainSet& gains : {app::hand_picked_gains().ladrc, [] {
+         LadrcGainSet g = app::hand_picked_gains().ladrc;
+         for (auto& l : g) l.wc *= 50.0;  // aggressive: hits harder
+         return g;
+       }()}) {
+    const objectives::RolloutMetrics m = objectives::fly(prepared, objectives::make_ladrc_cascade(loaded.plant, gains));
+    ASSERT_TRUE(m.diverged);
+    EXPECT_LT(m.flown_time, loaded.scenario.duration);
+    const double cost = objectives::rollout_cost(objectives::CostSpec{}, m);
+    EXPECT_TRUE(std::isfinite(cost));
+    EXPECT_GE(cost, objectives::CostSpec{}.divergence_penalty);
+  }
+}
+
+// Every corner of the stage's box (the optimiser's walls, where particles pile up with
+// "clamp"), and points far outside it, cost a finite number in the batch evaluator.
+TEST(NumericSafety, StageObjectiveGivesFiniteCostsAtEveryCornerOfTheBoxAndFarOutsideIt) {
+  const app::Job job = quick_job();
+  for (const app::StageSpec& stage : job.stages) {
+    if (stage.name != "altitude" && stage.name != "yaw") continue;  // 6 and 3 dimensions: 64 + 8 corners
+    const auto objective = app::make_stage_objective(job, stage, job.initial_gains, 2);
+    const optimizer::BoxScaling box = app::stage_box(stage);
+    const std::size_t d = box.dim();
+    const std::size_t corners = std::size_t{1} << d;
+    Eigen::MatrixXd points(static_cast<Eigen::Index>(d), static_cast<Eigen::Index>(corners + 2 * d));
+    for (std::size_t c = 0; c < corners; ++c) {
+      for (std::size_t i = 0; i < d; ++i) points(Eigen::Index(i), Eigen::Index(c)) = (c >> i) & 1 ? box.upper()[i] : box.lower()[i];
+    }
+    // One dimension at a time pushed to 1e-6 and to 1e6, the others mid-box.
+    for (std::size_t i = 0; i < d; ++i) {
+      for (int s = 0; s < 2; ++s) {
+        const Eigen::Index col = Eigen::Index(corners + 2 * i + std::size_t(s));
+        for (std::size_t k = 0; k < d; ++k) points(Eigen::Index(k), col) = std::sqrt(box.lower()[k] * box.upper()[k]);
+        points(Eigen::Index(i), col) = s == 0 ? 1e-6 : 1e6;
+      }
+    }
+    std::vector<double> costs(static_cast<std::size_t>(points.cols()), std::nan(""));
+    objective->evaluate(points, costs);
+    for (std::size_t j = 0; j < costs.size(); ++j) {
+      EXPECT_TRUE(std::isfinite(costs[j])) << stage.name << " point " << j << ": " << points.col(Eigen::Index(j)).transpose();
+      EXPECT_GE(costs[j], 0.0);
+    }
+  }
+}
+
+// An optimiser let loose on a box from 1e-6 to 1e6 in every gain only ever receives finite
+// costs (the problem's objective is the batch function it is handed).
+TEST(NumericSafety, OptimiserOnAHugeBoxNeverReceivesNanOrInf) {
+  const app::Job job = quick_job();
+  app::StageSpec stage = job.stages.back();  // yaw: psi alone, the cheapest stage
+  for (auto& boxes : stage.boxes) {
+    for (app::ParameterBox& b : boxes) b = {1e-6, 1e6, optimizer::Scaling::kLog};
+  }
+  const auto objective = app::make_stage_objective(job, stage, job.initial_gains, 2);
+  std::size_t seen = 0, non_finite = 0;
+  const optimizer::Problem problem(app::stage_box(stage), [&](const Eigen::MatrixXd& points, std::span<double> costs) {
+    objective->evaluate(points, costs);
+    for (double c : costs) {
+      ++seen;
+      non_finite += !std::isfinite(c);
+    }
+  });
+  optimizer::OptimizerOptions options = stage.optimizer;
+  options.stop.max_evaluations = 240;
+  options.pso.bounds = optimizer::BoundHandling::kClamp;  // particles pile up on the walls
+  const optimizer::Summary summary = optimizer::minimize(problem, options);
+  EXPECT_GT(seen, 100u);
+  EXPECT_EQ(non_finite, 0u);
+  EXPECT_TRUE(std::isfinite(summary.best_cost));
+}
+
+}  // namespace
+}  // namespace ladrc
