@@ -45,3 +45,7 @@ endif()
 
 # Install rules and the CMake package config of the controller runtime (ladrc::runtime).
 include(cmake/LadrcInstall.cmake)
+
+# Sanitizer (LADRC_SANITIZE=address,undefined) and libFuzzer (LADRC_FUZZ) builds of the
+# project's own targets; last, so that it sees every target (docs/hardening.md).
+include(cmake/LadrcSanitizers.cmake)
