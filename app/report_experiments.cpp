@@ -304,7 +304,7 @@ FigureSection figure7(const FlightBook& book, const ReportInputs& in, std::vecto
     c.figure = "Fig. 7";
     c.claim = std::string(axis_names[k]) + " overshoot on the rectangular wave (the paper lists 10.02, 7.56, 7.48 % "
               "'respectively'; we read yaw, roll, pitch, the order of the steps)";
-    c.paper = pct(paper[k]);
+    c.paper = cell(paper[k], 4) + " %";
     const double ours = channel(tdc, axes[k]).overshoot_percent;
     c.ladrc_tdc = pct(ours);
     c.ladrc = pct(channel(plain, axes[k]).overshoot_percent);
@@ -681,10 +681,22 @@ FigureSection figure10(const FlightBook& book, const ReportInputs& in, std::vect
     c2.pid = text(kPid);
     c2.verdict = at_most(diff[kTdc][k], kCoincideFraction * 0.5, (kCoincidePartlyFraction - kCoincideFraction) * 0.5);
     c2.rule = "reproduced if max |Δψ| ≤ 2 % of the 0.5 rad step; partly if ≤ 5 %";
-    c2.note = diff[kLadrc][k] > kCoincideFraction * 0.5
-                  ? "Plain LADRC differs by " + pct(100 * diff[kLadrc][k] / 0.5) + " of the step: the TDC, not the ESO alone, makes the curves coincide."
-                  : "Plain LADRC coincides as well: the ESO alone absorbs the variation.";
-    if (k == 0) c2.note += " Mass does not enter the yaw dynamics except through the hover thrust's rotor speeds (yaw torque d·Σ±w²), so a small difference is expected.";
+    const bool tdc_ok = diff[kTdc][k] <= kCoincideFraction * 0.5;
+    const bool plain_ok = diff[kLadrc][k] <= kCoincideFraction * 0.5;
+    c2.note = tdc_ok && !plain_ok ? "Plain LADRC differs by " + pct(100 * diff[kLadrc][k] / 0.5) + " of the step: the TDC, not the ESO alone, makes the curves coincide. "
+              : tdc_ok ? std::string("Plain LADRC coincides as well: the ESO alone absorbs the variation. ")
+                       : "Neither LADRC variant coincides (the difference is " + pct(100 * diff[kTdc][k] / 0.5) + " of the step with TDC, " +
+                             pct(100 * diff[kLadrc][k] / 0.5) + " without) and PID differs less (" + pct(100 * diff[kPid][k] / 0.5) + "). ";
+    const Flight& nominal = book.get(id("yaw_nominal", kTdc));
+    const Flight& varied = book.get(id(plants[k + 1], kTdc));
+    c2.note += std::string("The differences sit in the first second of the step (panel c), where the tuned yaw loop (wc ") +
+               cell(in.tuned->ladrc[control::loop_index(control::Loop::kPsi)].wc, 3) + " rad/s) acts hardest " +
+               "(saturated periods with TDC: nominal " + pct(100 * nominal.metrics.saturation_fraction) + ", varied " +
+               pct(100 * varied.metrics.saturation_fraction) + "). ";
+    c2.note += k == 0 ? "Mass enters yaw only through the rotor limits: a heavier aircraft hovers at faster rotors, leaving less "
+                        "yaw-torque authority below w_max."
+                      : "Inertia -30 % makes the true yaw gain 1/Jz 43 % larger than the controller assumes, and the "
+                        "tuned b0 already differs from the nominal 1/Jz.";
     claims.push_back(c2);
   }
   return s;
@@ -903,9 +915,12 @@ FigureSection figure12(const FlightBook& book, const ReportInputs& in, std::vect
   c1.verdict = smaller && not_worse ? Verdict::kReproduced : (smaller || not_worse ? Verdict::kPartly : Verdict::kNotReproduced);
   c1.rule = "reproduced if the TDC shrinks the fault-induced deviation and the tracking error after the fault is no "
             "worse (within 1 %) than without it";
-  c1.note = "The TDC divides the fault's peak effect by " + cell(peak[kLadrc] / std::max(peak[kTdc], 1e-12), 3) +
-            "; the total tracking error is dominated by the position loops' lag, which the TDC does not change, so the "
-            "two paths look alike at the scale of the ellipse, as the fault's effect is millimetres.";
+  c1.note = (smaller ? "The TDC divides the fault's peak effect by " + cell(peak[kLadrc] / std::max(peak[kTdc], 1e-12), 3) + "; "
+                     : "The TDC does not shrink the fault's effect here (peak " + mm(peak[kTdc]) + " with, " + mm(peak[kLadrc]) +
+                           " without): with rotors saturated most of the time (see 'Read this first') it has no authority "
+                           "left to cancel the deficit. ") +
+            "The total tracking error is dominated by the position loops' lag, which the TDC does not change, so the "
+            "two paths look alike at the scale of the ellipse: the fault's effect is millimetres.";
   claims.push_back(c1);
   return s;
 }
