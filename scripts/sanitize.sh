@@ -20,10 +20,13 @@ FUZZ_SECONDS="${LADRC_FUZZ_SECONDS:-20}"
 ASAN_DIR="${LADRC_ASAN_DIR:-$LADRC_ROOT/build-asan}"
 FUZZ_DIR="${LADRC_FUZZ_DIR:-$LADRC_ROOT/build-fuzz}"
 
-# detect_leaks: our code must not leak; the suppressions cover the OpenMP runtime's
-# per-thread pools, which libgomp frees only at exit. halt_on_error with
-# -fno-sanitize-recover makes every finding a failing test.
+# detect_leaks: our code must not leak; the one suppression is the OpenMP runtime's thread
+# pool, which libgomp keeps until exit by design. halt_on_error with -fno-sanitize-recover
+# makes every finding a failing test.
+mkdir -p "$ASAN_DIR"
+printf 'leak:libgomp.so\n' >"$ASAN_DIR/lsan.supp"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$ASAN_DIR/lsan.supp}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 
 if [[ " $PARTS " == *" asan "* ]]; then
