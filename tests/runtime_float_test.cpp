@@ -155,7 +155,9 @@ TEST(RuntimeFloat, FloatCascadeScoresLikeTheDoubleOneWithFastTunedGains) {
     // apart; attitude steps and disturbance 1e-4 and 3e-7 apart. The noisy hover is the
     // loosest because float position observers near 2 m resolve 2.4e-7 m per step, and
     // high-gain loops (vx b0 = 82) turn that into a different noise response.
-    if (std::string(scenario).find("hover") != std::string::npos) EXPECT_LT(c.largest_position_gap, 0.03);
+    if (std::string(scenario).find("hover") != std::string::npos) {
+      EXPECT_LT(c.largest_position_gap, 0.03);
+    }
     EXPECT_NEAR(total_itae(c.as_float), total_itae(c.as_double), 0.02 * total_itae(c.as_double)) << scenario;
   }
 }
