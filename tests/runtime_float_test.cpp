@@ -117,8 +117,9 @@ Comparison fly_both(const std::string& scenario_file, const LadrcGainSet& gains)
   return c;
 }
 
-// The README's tuned table (scripts/tune.sh, seed 1): bandwidths up to w0 Ts = 2.1, where
-// the observer's correction gains are furthest from 1 and rounding matters most.
+// What the ITAE-only paper job tuned (seed 1; the README's table until the jobs gained a
+// saturation penalty): bandwidths up to w0 Ts = 2.1, where the observer's correction gains
+// are furthest from 1 and rounding matters most.
 LadrcGainSet readme_tuned_gains() {
   LadrcGainSet g{};
   using control::Loop;
