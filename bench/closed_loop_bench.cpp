@@ -52,29 +52,26 @@ void per_step_counter(benchmark::State& state, long steps) {
       benchmark::Counter(static_cast<double>(steps) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_ClosedLoopStep(benchmark::State& state) {
-  const objectives::PreparedScenario p = prepared("paper_rotor_fault", true);
-  const auto cascade = objectives::make_ladrc_cascade(p.nominal, app::hand_picked_gains().ladrc);
+template <class Controller>
+void fly_repeatedly(benchmark::State& state, const objectives::PreparedScenario& p, const Controller& controller) {
   long steps = 0;
   for (auto _ : state) {
-    const objectives::RolloutMetrics m = objectives::fly(p, cascade);
+    const objectives::RolloutMetrics m = objectives::fly(p, controller);
     benchmark::DoNotOptimize(m.channels[0].itae);
     steps += m.steps;
   }
   per_step_counter(state, steps);
 }
+
+void BM_ClosedLoopStep(benchmark::State& state) {
+  const objectives::PreparedScenario p = prepared("paper_rotor_fault", true);
+  fly_repeatedly(state, p, objectives::make_ladrc_cascade(p.nominal, app::hand_picked_gains().ladrc));
+}
 BENCHMARK(BM_ClosedLoopStep)->Unit(benchmark::kMillisecond);
 
 void BM_ClosedLoopStepPid(benchmark::State& state) {
   const objectives::PreparedScenario p = prepared("paper_rotor_fault", false);
-  const auto cascade = objectives::make_pid_cascade(p.nominal, app::hand_picked_gains().pid);
-  long steps = 0;
-  for (auto _ : state) {
-    const objectives::RolloutMetrics m = objectives::fly(p, cascade);
-    benchmark::DoNotOptimize(m.channels[0].itae);
-    steps += m.steps;
-  }
-  per_step_counter(state, steps);
+  fly_repeatedly(state, p, objectives::make_pid_cascade(p.nominal, app::hand_picked_gains().pid));
 }
 BENCHMARK(BM_ClosedLoopStepPid)->Unit(benchmark::kMillisecond);
 
