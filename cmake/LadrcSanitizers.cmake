@@ -38,7 +38,10 @@ if(LADRC_SANITIZE)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     list(APPEND _ladrc_instrument_flags -gline-tables-only)
   else()
-    list(APPEND _ladrc_instrument_flags -g1)
+    # GCC 12's -Wmaybe-uninitialized misfires inside libstdc++'s <regex> once ASan is on
+    # (std::function moves in regex_automaton.h); with warnings as errors that stops the
+    # build, so it is off for the sanitizer build only.
+    list(APPEND _ladrc_instrument_flags -g1 -Wno-maybe-uninitialized)
   endif()
 endif()
 
