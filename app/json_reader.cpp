@@ -265,11 +265,11 @@ long long ObjectReader::integer(const char* key, long long fallback, long long m
   long long n = 0;
   if (v->is_number_unsigned()) {
     const auto u = v->get<unsigned long long>();
-    n = u > static_cast<unsigned long long>(max) ? max + 1 : static_cast<long long>(u);
     if (u > static_cast<unsigned long long>(max)) {
       issues_.add(pointer(key), "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + v->dump());
       return fallback;
     }
+    n = static_cast<long long>(u);
   } else {
     n = v->is_number_integer() ? v->get<long long>() : static_cast<long long>(v->get<double>());
   }
