@@ -61,6 +61,9 @@ struct Job {
   std::uint64_t seed = 1;
   int threads = 0;              // 0: every core OpenMP reports
   int checkpoint_every = 5;     // optimiser batches between checkpoints
+  // Weight of the penalty on any flight of the job ending worse than with the initial gains
+  // (objectives/regression_guard.hpp); 0 switches the guard off.
+  double no_regression_weight = 1000.0;
   std::string header_namespace = "tuned_gains";  // C++ namespace of gains.hpp
   std::vector<StageSpec> stages;
 };

@@ -283,7 +283,14 @@ void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIss
       std::vector<std::string> known;
       for (const auto& f : embedded::config_files) known.emplace_back(f.path);
       std::string message = "scenario file \"" + file + "\" not found" + (base_dir.empty() ? " among the built-in configs" : " (relative to " + base_dir + ")");
-      if (auto s = did_you_mean(file, known)) message += " (did you mean \"" + *s + "\"?)";
+      if (auto s = did_you_mean(file, known)) {
+        // A job copied out of configs/ names the shipped scenarios by their relative paths:
+        // suggesting the same name back would not help.
+        if (*s == file && !base_dir.empty())
+          message += " (the built-in configs have a file of that name, but paths in a job file are relative to the job file: give the scenario's path)";
+        else
+          message += " (did you mean \"" + *s + "\"?)";
+      }
       issues.add(entry ? entry->pointer("file") : at, message);
       if (entry) entry->finish();
       continue;
@@ -407,6 +414,15 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
   if (!valid_identifier(job.header_namespace))
     issues.add("/header_namespace", "must be a C++ identifier (letters, digits, _; not starting with a digit; at most 64), got \"" + job.header_namespace + "\"");
   parse_initial_gains(r, job, base_dir);
+  if (auto g = r.object("no_regression")) {
+    job.no_regression_weight = g->non_negative("weight", job.no_regression_weight);
+    // Bounded so that weight x stage cost x regression stays far from overflow.
+    if (job.no_regression_weight > 1e9) {
+      g->issues().add(g->pointer("weight"), "must be in [0, 1e9] (0: off), got " + std::to_string(job.no_regression_weight));
+      job.no_regression_weight = 0.0;
+    }
+    g->finish();
+  }
 
   // Job-level defaults every stage starts from.
   objectives::CostSpec cost;

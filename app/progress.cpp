@@ -1,5 +1,6 @@
 #include "app/progress.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -33,30 +34,46 @@ void Progress::begin_stage(const std::string& name, int index, int count, std::s
   stage_start_ = std::chrono::steady_clock::now();
   last_draw_ = {};
   live_started_ = false;
+  iteration_ = iterations_total_ = 0;
   write_line({{"event", "stage_start"}, {"stage", name}, {"index", index}, {"stages", count}});
 }
 
 void Progress::batch(std::size_t evaluations, double best_cost, bool replayed) {
+  // Done so far: the larger of the iteration and evaluation fractions, as the optimisers'
+  // own schedules count it (a stage often ends on its iteration limit, not its budget).
+  double done = 0.0;
+  if (iterations_total_ > 0) done = static_cast<double>(iteration_) / static_cast<double>(iterations_total_);
+  if (expected_ > 0) done = std::max(done, static_cast<double>(evaluations) / static_cast<double>(expected_));
   const auto now = std::chrono::steady_clock::now();
   if (!replayed && !live_started_) {
     live_started_ = true;
     live_evaluations_start_ = evaluations;
+    live_done_start_ = done;
     stage_start_ = now;
   }
   const double seconds = std::chrono::duration<double>(now - stage_start_).count();
   const double rate = live_started_ && seconds > 0.0 ? static_cast<double>(evaluations - live_evaluations_start_) / seconds : 0.0;
-  write_line({{"event", "batch"}, {"stage", stage_}, {"evaluations", evaluations}, {"best", best_cost},
+  write_line({{"event", "batch"}, {"stage", stage_}, {"iteration", iteration_}, {"evaluations", evaluations}, {"best", best_cost},
               {"evaluations_per_second", rate}, {"replayed", replayed}});
   if (!terminal_) return;
   if (now - last_draw_ < std::chrono::milliseconds(100)) return;
   last_draw_ = now;
   char eta[32] = "?";
-  if (expected_ > evaluations && rate > 0.0) std::snprintf(eta, sizeof eta, "%.0f s", static_cast<double>(expected_ - evaluations) / rate);
-  else if (expected_ > 0 && evaluations >= expected_) std::snprintf(eta, sizeof eta, "finishing");
-  std::fprintf(stderr, "\r\033[K[%d/%d %s] evaluations %zu%s%zu  best %.6g  %.0f/s  ETA %s%s", index_ + 1, count_,
-               stage_.c_str(), evaluations, expected_ ? "/~" : "", expected_, best_cost, rate, eta,
+  if (done >= 1.0) std::snprintf(eta, sizeof eta, "finishing");
+  else if (done > live_done_start_ && live_started_ && seconds > 0.0)
+    std::snprintf(eta, sizeof eta, "%.0f s", seconds * (1.0 - done) / (done - live_done_start_));
+  char iteration[48] = "";
+  if (iterations_total_ > 0) std::snprintf(iteration, sizeof iteration, "iteration %zu/%zu  ", iteration_, iterations_total_);
+  else std::snprintf(iteration, sizeof iteration, "iteration %zu  ", iteration_);
+  std::fprintf(stderr, "\r\033[K[%d/%d %s] %sevaluations %zu%s%zu  best %.6g  %.0f/s  ETA %s%s", index_ + 1, count_,
+               stage_.c_str(), iteration, evaluations, expected_ ? "/~" : "", expected_, best_cost, rate, eta,
                replayed ? "  (replaying checkpoint)" : "");
   std::fflush(stderr);
+}
+
+void Progress::iteration(std::size_t completed, std::size_t total) {
+  iteration_ = completed;
+  iterations_total_ = total;
 }
 
 void Progress::end_stage(const Json& summary) {

@@ -11,6 +11,7 @@
 #include "app/progress.hpp"
 #include "app/stage_setup.hpp"
 #include "objectives/noise_table.hpp"
+#include "objectives/regression_guard.hpp"
 #include "objectives/stage_objective.hpp"
 #include "optimizer/optimizer_registry.hpp"
 
@@ -57,6 +58,24 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
   }
   checkpoint.stage_batches.resize(job.stages.size());
 
+  // The flights of every stage that runs, each with its cost under the job's initial gains:
+  // a stage may not end any flight of itself or of an earlier stage worse than that
+  // (objectives/regression_guard.hpp). Later stages' flights are theirs to guard.
+  std::vector<std::unique_ptr<objectives::StageObjective>> guarded_stages;
+  std::vector<objectives::GuardedFlight> flights;
+  std::vector<std::size_t> flights_up_to;  // flights of stage_indices[0..p], for each p
+  if (job.no_regression_weight > 0.0) {
+    for (std::size_t index : stage_indices) {
+      guarded_stages.push_back(make_stage_objective(job, job.stages[index], job.initial_gains, threads));
+      const objectives::StageObjective& stage = *guarded_stages.back();
+      const std::vector<double> references = stage.scenario_costs(job.initial_gains);
+      for (std::size_t s = 0; s < references.size(); ++s)
+        flights.push_back({&stage, s, references[s], job.stages[index].name + "/" + stage.scenarios()[s].name});
+      flights_up_to.push_back(flights.size());
+    }
+  }
+  outcome.guarded_flights = flights.size();
+
   std::vector<std::unique_ptr<objectives::StageObjective>> objectives;
   auto last_save = std::chrono::steady_clock::now();
   for (std::size_t position = 0; position < stage_indices.size(); ++position) {
@@ -77,12 +96,34 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
     stage.cost_before = objective.cost(stage.before);
     stage.scenario_costs_before = objective.scenario_costs(stage.before);
     stage.metrics_before = objective.metrics(stage.before);
+    // No regression (objectives/regression_guard.hpp): the stage's own flights are scored
+    // from the costs the stage objective computes anyway; earlier stages' flights lazily.
+    const auto stage_flights_begin = static_cast<std::ptrdiff_t>(position == 0 || flights_up_to.empty() ? 0 : flights_up_to[position - 1]);
+    const auto stage_flights_end = static_cast<std::ptrdiff_t>(flights_up_to.empty() ? 0 : flights_up_to[position]);
+    std::vector<double> own_references;
+    for (auto f = flights.begin() + stage_flights_begin; f != flights.begin() + stage_flights_end; ++f) own_references.push_back(f->reference);
+    const objectives::RegressionGuard guard(
+        std::vector<objectives::GuardedFlight>(flights.begin(), flights.begin() + stage_flights_begin), job.no_regression_weight,
+        threads);
+    // Penalties are in units of the stage's own cost at its start.
+    const double guard_scale = stage.cost_before;
+    auto own_penalty = [&](std::span<const double> scenario_costs) {
+      return own_references.empty() ? 0.0
+                                    : objectives::regression_penalty(scenario_costs, own_references, job.no_regression_weight, guard_scale);
+    };
+    auto guarded_cost = [&](const objectives::LadrcGainSet& g, double stage_cost) {
+      if (objective.constraint_violation(g) > 0.0) return stage_cost;
+      return stage_cost + own_penalty(objective.scenario_costs(g)) + guard.penalty(g, guard_scale);
+    };
+    const double guarded_before = guarded_cost(stage.before, stage.cost_before);
+    std::vector<double> flight_costs;
 
     std::vector<BatchRecord>& log = checkpoint.stage_batches[index];
     std::size_t replay_position = 0;
     const std::size_t replay_length = log.size();
     std::size_t evaluations = 0, live_batches = 0;
-    double best = std::numeric_limits<double>::infinity();
+    // Lowest guarded cost so far: candidates whose stage cost misses it need no guard flights.
+    double best = guarded_before;
     if (settings.progress) settings.progress->begin_stage(spec.name, static_cast<int>(position),
                                                           static_cast<int>(stage_indices.size()),
                                                           expected_evaluations(spec.optimizer));
@@ -104,7 +145,16 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
           throw Interrupted("interrupted during stage " + spec.name + " after " + std::to_string(evaluations) +
                             " evaluations");
         }
-        objective.evaluate(points, costs);
+        if (own_references.empty()) {
+          objective.evaluate(points, costs);
+        } else {
+          const std::size_t per_candidate = objective.scenarios().size();
+          flight_costs.resize(costs.size() * per_candidate);
+          objective.evaluate(points, costs, flight_costs);
+          for (std::size_t j = 0; j < costs.size(); ++j)
+            costs[j] += own_penalty(std::span<const double>(flight_costs.data() + j * per_candidate, per_candidate));
+        }
+        guard.apply_to_batch(objective, points, costs, best, guard_scale);
         log.push_back({hash, std::vector<double>(costs.begin(), costs.end())});
         ++live_batches;
         const auto now = std::chrono::steady_clock::now();
@@ -126,6 +176,10 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
     optimizer::OptimizerOptions options = spec.optimizer;
     // Each stage draws its own random streams from the job seed.
     options.seed = stage_seed(job.seed, index);
+    if (settings.progress) {
+      const std::size_t total = options.stop.max_iterations;
+      options.stop.on_iteration = [&settings, total](std::size_t completed) { settings.progress->iteration(completed, total); };
+    }
     stage.seed = options.seed;
     try {
       stage.summary = optimizer::minimize(problem, options);
@@ -135,7 +189,7 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
 
     const objectives::LadrcGainSet candidate = objective.gains_at(stage.summary.best_x);
     const double candidate_cost = objective.cost(candidate);
-    stage.improved = candidate_cost < stage.cost_before;
+    stage.improved = guarded_cost(candidate, candidate_cost) < guarded_before;
     stage.after = stage.improved ? candidate : stage.before;
     stage.cost_after = stage.improved ? candidate_cost : stage.cost_before;
     stage.scenario_costs_after = objective.scenario_costs(stage.after);

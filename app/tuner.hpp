@@ -56,6 +56,7 @@ struct TuneOutcome {
   double wall_seconds = 0.0;
   std::size_t evaluations = 0;
   int threads = 1;
+  std::size_t guarded_flights = 0;  // flights no stage may regress on (0: guard off)
 };
 
 struct TuneSettings {

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <sstream>
@@ -107,7 +108,7 @@ double StageObjective::constraint_violation(const LadrcGainSet& g) const {
   return violation;
 }
 
-double StageObjective::fly_one(const LadrcGainSet& gains, std::size_t scenario) const {
+double StageObjective::scenario_cost(const LadrcGainSet& gains, std::size_t scenario) const {
   const PreparedScenario& p = scenarios_[scenario].prepared;
   const control::LadrcCascade<double> cascade = make_ladrc_cascade(p.nominal, gains, eso_);
   return rollout_cost(cost_, fly(p, cascade));
@@ -115,7 +116,7 @@ double StageObjective::fly_one(const LadrcGainSet& gains, std::size_t scenario) 
 
 std::vector<double> StageObjective::scenario_costs(const LadrcGainSet& gains) const {
   std::vector<double> costs;
-  for (std::size_t s = 0; s < scenarios_.size(); ++s) costs.push_back(fly_one(gains, s));
+  for (std::size_t s = 0; s < scenarios_.size(); ++s) costs.push_back(scenario_cost(gains, s));
   return costs;
 }
 
@@ -132,7 +133,7 @@ std::vector<RolloutMetrics> StageObjective::metrics(const LadrcGainSet& gains) c
   return out;
 }
 
-void StageObjective::evaluate(const Eigen::MatrixXd& points, std::span<double> costs) const {
+void StageObjective::evaluate(const Eigen::MatrixXd& points, std::span<double> costs, std::span<double> scenario_costs_out) const {
   const Eigen::Index n = points.cols();
   const std::size_t scenario_count = scenarios_.size();
   std::vector<LadrcGainSet> candidates(static_cast<std::size_t>(n));
@@ -152,7 +153,7 @@ void StageObjective::evaluate(const Eigen::MatrixXd& points, std::span<double> c
     const std::size_t s = static_cast<std::size_t>(task) % scenario_count;
     if (violation[j] > 0.0) continue;
     try {
-      per_scenario[static_cast<std::size_t>(task)] = fly_one(candidates[j], s);
+      per_scenario[static_cast<std::size_t>(task)] = scenario_cost(candidates[j], s);
     } catch (...) {
       // Exceptions never leave the parallel region: keep the first by task index, so the
       // error reported does not depend on thread timing.
@@ -164,6 +165,10 @@ void StageObjective::evaluate(const Eigen::MatrixXd& points, std::span<double> c
     }
   }
   if (failure) std::rethrow_exception(failure);
+  if (!scenario_costs_out.empty()) {
+    if (scenario_costs_out.size() != per_scenario.size()) throw std::invalid_argument("scenario_costs_out: wrong size");
+    std::copy(per_scenario.begin(), per_scenario.end(), scenario_costs_out.begin());
+  }
   for (Eigen::Index j = 0; j < n; ++j) {
     if (violation[j] > 0.0) {
       costs[j] = cost_.divergence_penalty * (2.0 + violation[j]);

@@ -65,18 +65,20 @@ class StageObjective {
 
   // Sum of relative violations of the constraints; 0 when all hold.
   double constraint_violation(const LadrcGainSet& gains) const;
+  // Cost of one scenario (index into scenarios()), constraints ignored.
+  double scenario_cost(const LadrcGainSet& gains, std::size_t scenario) const;
   // Cost per scenario (serial), constraints ignored.
   std::vector<double> scenario_costs(const LadrcGainSet& gains) const;
   // The stage cost: constraint penalty, else the ensemble aggregate of scenario_costs().
   double cost(const LadrcGainSet& gains) const;
   std::vector<RolloutMetrics> metrics(const LadrcGainSet& gains) const;
 
-  // One cost per column of `points` (dim() x n, user coordinates), in parallel.
-  void evaluate(const Eigen::MatrixXd& points, std::span<double> costs) const;
+  // One cost per column of `points` (dim() x n, user coordinates), in parallel. If
+  // `scenario_costs_out` is not empty (n x scenarios().size(), candidate-major) it receives
+  // each flight's cost; candidates that break a constraint are not flown and get 0 there.
+  void evaluate(const Eigen::MatrixXd& points, std::span<double> costs, std::span<double> scenario_costs_out = {}) const;
 
  private:
-  double fly_one(const LadrcGainSet& gains, std::size_t scenario) const;
-
   plant::QuadrotorParams nominal_;
   LadrcGainSet base_;
   std::vector<TunedGain> tuned_;

@@ -43,6 +43,7 @@ std::optional<StopReason> RunRecorder::end_iteration_with_mean(double mean_cost)
   const double best = objective_.best_cost();
   history_.push_back({iterations_, objective_.evaluations(), best, mean_cost, elapsed_seconds()});
   ++iterations_;
+  if (stop_.on_iteration) stop_.on_iteration(iterations_);
 
   if (have_last_best_) {
     const double threshold = stop_.stall_tolerance * std::max(1.0, std::abs(last_best_));

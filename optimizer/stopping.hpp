@@ -6,6 +6,7 @@
 // evaluations for NLopt. The evaluation budget is the comparable one across methods.
 
 #include <cstddef>
+#include <functional>
 #include <limits>
 
 #include "optimizer/option_issue.hpp"
@@ -27,6 +28,9 @@ struct StoppingCriteria {
   // Relative improvement below which an iteration counts as stalled; 0 = only an exactly
   // unchanged best is a stall.
   double stall_tolerance = 0.0;
+  // Not a criterion: told the number of iterations completed after each one, so that a
+  // caller (the tuner's progress line) can show iteration k of max_iterations. May be empty.
+  std::function<void(std::size_t completed_iterations)> on_iteration;
 
   OptionIssues validate() const {
     OptionIssues issues;

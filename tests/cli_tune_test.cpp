@@ -59,26 +59,45 @@ TEST(CliTune, SameSeedGivesBitIdenticalGainsOnOneAndTwoThreads) {
   EXPECT_EQ(read_text(dir.file("one/table.csv")), read_text(dir.file("two/table.csv")));
 }
 
-TEST(CliTune, TunedGainsBeatHandPickedOnEveryStageTheyWereTunedOn) {
+TEST(CliTune, TunedGainsBeatHandPickedOnEveryScenarioTheyWereTunedOn) {
   TempDir dir;
   ASSERT_EQ(run_cli("tune " + quick_job() + " --quiet --out " + dir.file("out")).exit_code, 0);
   const Json metrics = Json::parse(read_text(dir.file("out/metrics.json")));
   ASSERT_EQ(metrics["stages"].size(), 4u);
-  int scenarios = 0, improved = 0;
   for (const Json& stage : metrics["stages"]) {
     // Each stage improves on what it was handed, and the final gains beat the job's
-    // initial, hand-picked gains on every stage's cost.
+    // initial, hand-picked gains on every stage's cost and on every scenario of every
+    // stage, although later stages retune loops that earlier stages' flights use.
     EXPECT_LT(stage["cost_after"].get<double>(), stage["cost_before"].get<double>()) << stage["stage"];
     EXPECT_LT(stage["cost_final"].get<double>(), stage["cost_job_initial"].get<double>()) << stage["stage"];
     for (const Json& s : stage["scenarios"]) {
       EXPECT_FALSE(s["final"]["diverged"].get<bool>()) << stage["stage"] << " / " << s["scenario"];
-      ++scenarios;
-      improved += s["final"]["cost"].get<double>() < s["job_initial"]["cost"].get<double>();
+      EXPECT_LT(s["final"]["cost"].get<double>(), s["job_initial"]["cost"].get<double>())
+          << stage["stage"] << " / " << s["scenario"];
     }
   }
-  // Scenario by scenario the final gains win nearly everywhere, but not by construction: a
-  // later stage retunes loops an earlier stage's scenarios depend on (docs/jobs.md).
-  EXPECT_GE(improved, scenarios - 1) << improved << " of " << scenarios;
+}
+
+TEST(CliTune, ValidateNamesABadRegressionGuardWeight) {
+  TempDir dir;
+  for (const char* bad : {"-1", "\"heavy\"", "1e12"}) {
+    Json job = Json::parse(read_text(quick_job()));
+    job["no_regression"] = Json::parse(std::string("{\"weight\": ") + bad + ", \"wieght\": 1}");
+    dir.write("job.json", job.dump());
+    const auto r = run_cli("validate " + dir.file("job.json"));
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.output.find("/no_regression/weight"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("/no_regression/wieght"), std::string::npos) << r.output;
+  }
+}
+
+TEST(CliTune, CopiedJobWithShippedScenarioPathsIsToldPathsAreRelativeToTheJob) {
+  TempDir dir;
+  dir.write("job.json", read_text(quick_job()));  // names "scenarios/paper_...json", absent beside the copy
+  const auto r = run_cli("validate " + dir.file("job.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("relative to the job file"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("did you mean \"scenarios/paper_hover_noise.json\""), std::string::npos) << r.output;
 }
 
 TEST(CliTune, StageOptionRunsOneStageAlone) {
@@ -270,16 +289,20 @@ TEST(CliTune, VariantsExpandIntoAnEnsembleAndLogJsonlRecordsProgress) {
   std::istringstream log(read_text(dir.file("log.jsonl")));
   std::string line;
   int batches = 0, ends = 0;
-  std::size_t last_evaluations = 0;
+  std::size_t last_evaluations = 0, last_iteration = 0;
   while (std::getline(log, line)) {
     const Json event = Json::parse(line);
     if (event["event"] == "batch") {
       ++batches;
       last_evaluations = event["evaluations"].get<std::size_t>();
+      // The optimiser's iteration count rides along, never going back.
+      EXPECT_GE(event["iteration"].get<std::size_t>(), last_iteration);
+      last_iteration = event["iteration"].get<std::size_t>();
     }
     if (event["event"] == "stage_end") ++ends;
   }
   EXPECT_GT(batches, 3);
+  EXPECT_GT(last_iteration, 0u);
   EXPECT_EQ(ends, 1);
   EXPECT_LE(last_evaluations, 300u);
 }

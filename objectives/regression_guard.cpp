@@ -1,0 +1,91 @@
+#include "objectives/regression_guard.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <stdexcept>
+
+namespace ladrc::objectives {
+
+double relative_regression(double cost, double reference) {
+  const double floor = std::max(reference, std::numeric_limits<double>::min());
+  return std::max(0.0, cost / floor - 1.0);
+}
+
+double regression_penalty(std::span<const double> costs, std::span<const double> references, double weight, double scale) {
+  if (costs.size() != references.size()) throw std::invalid_argument("regression_penalty: one reference per cost");
+  double excess = 0.0;
+  for (std::size_t i = 0; i < costs.size(); ++i) excess += relative_regression(costs[i], references[i]);
+  return weight * scale * excess;
+}
+
+RegressionGuard::RegressionGuard(std::vector<GuardedFlight> flights, double weight, int threads)
+    : flights_(std::move(flights)), weight_(weight), threads_(threads > 0 ? threads : omp_get_max_threads()) {
+  if (!std::isfinite(weight) || weight < 0.0) throw std::invalid_argument("regression guard weight must be finite and >= 0");
+  for (const GuardedFlight& f : flights_) {
+    if (f.objective == nullptr || f.scenario >= f.objective->scenarios().size())
+      throw std::invalid_argument("regression guard flight " + f.label + " names no scenario");
+  }
+}
+
+std::vector<double> RegressionGuard::flight_costs(const LadrcGainSet& gains) const {
+  std::vector<double> costs;
+  costs.reserve(flights_.size());
+  for (const GuardedFlight& f : flights_) costs.push_back(f.objective->scenario_cost(gains, f.scenario));
+  return costs;
+}
+
+double RegressionGuard::penalty(const LadrcGainSet& gains, double scale) const {
+  if (!enabled()) return 0.0;
+  const std::vector<double> costs = flight_costs(gains);
+  double excess = 0.0;
+  for (std::size_t i = 0; i < flights_.size(); ++i) excess += relative_regression(costs[i], flights_[i].reference);
+  return weight_ * scale * excess;
+}
+
+double RegressionGuard::parallel_penalty(const LadrcGainSet& gains, double scale) const {
+  const long tasks = static_cast<long>(flights_.size());
+  std::vector<double> excess(flights_.size(), 0.0);
+  std::exception_ptr failure;
+  long failed_task = tasks;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
+  for (long task = 0; task < tasks; ++task) {
+    const GuardedFlight& f = flights_[static_cast<std::size_t>(task)];
+    try {
+      excess[static_cast<std::size_t>(task)] = relative_regression(f.objective->scenario_cost(gains, f.scenario), f.reference);
+    } catch (...) {
+#pragma omp critical(ladrc_guard_failure)
+      if (task < failed_task) {
+        failed_task = task;
+        failure = std::current_exception();
+      }
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  // Summed in flight order after the loop, so the result does not depend on the threads.
+  double sum = 0.0;
+  for (double e : excess) sum += e;
+  return weight_ * scale * sum;
+}
+
+void RegressionGuard::apply_to_batch(const StageObjective& stage, const Eigen::MatrixXd& points, std::span<double> costs,
+                                     double best, double scale) const {
+  if (!enabled()) return;
+  // Branch and bound: in ascending order of the lower bounds, guard candidates until the next
+  // bound exceeds the best guarded cost found. Usually the batch's leader holds no
+  // regression and is the only one flown.
+  std::vector<std::size_t> order(costs.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return costs[a] < costs[b]; });
+  for (std::size_t j : order) {
+    if (!(costs[j] <= best)) break;
+    const LadrcGainSet gains = stage.gains_at(std::span<const double>(points.col(static_cast<Eigen::Index>(j)).data(), stage.dim()));
+    costs[j] += parallel_penalty(gains, scale);
+    best = std::min(best, costs[j]);
+  }
+}
+
+}  // namespace ladrc::objectives
