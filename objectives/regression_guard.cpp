@@ -11,8 +11,11 @@
 namespace ladrc::objectives {
 
 double relative_regression(double cost, double reference) {
-  const double floor = std::max(reference, std::numeric_limits<double>::min());
-  return std::max(0.0, cost / floor - 1.0);
+  // A flight the initial gains fly perfectly (no noise, starting on its reference) has a
+  // reference of exactly 0: measure regressions against a tiny cost instead, and cap them,
+  // so the penalty stays finite for any weight the job may set.
+  constexpr double kSmallestReference = 1e-9, kLargestRegression = 1e9;
+  return std::clamp(cost / std::max(reference, kSmallestReference) - 1.0, 0.0, kLargestRegression);
 }
 
 double regression_penalty(std::span<const double> costs, std::span<const double> references, double weight, double scale) {

@@ -36,7 +36,8 @@ struct GuardedFlight {
   std::string label;                // "stage/scenario", for reports
 };
 
-// max(0, cost / reference - 1), with a reference of 0 read as the smallest positive cost.
+// max(0, cost / reference - 1), against a reference of at least 1e-9 and at most 1e9, so
+// that it is finite for any finite cost.
 double relative_regression(double cost, double reference);
 // weight * scale * sum_i relative_regression(costs[i], references[i]), summed in order.
 double regression_penalty(std::span<const double> costs, std::span<const double> references, double weight, double scale);

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "app/gains_file.hpp"
 #include "app/scenario_loader.hpp"
 #include "test_support.hpp"
@@ -39,8 +41,12 @@ TEST(RegressionGuard, RelativeRegressionCountsOnlyWorseCosts) {
   EXPECT_EQ(relative_regression(0.5, 1.0), 0.0);
   EXPECT_EQ(relative_regression(1.0, 1.0), 0.0);
   EXPECT_DOUBLE_EQ(relative_regression(1.25, 1.0), 0.25);
-  EXPECT_GT(relative_regression(1e-300, 0.0), 0.0);  // a zero reference stays finite
-  EXPECT_TRUE(std::isfinite(relative_regression(1e-300, 0.0)));
+  // A flight flown perfectly by the initial gains: a cost above 1e-9 is a regression, and
+  // it stays finite even for the largest finite cost.
+  EXPECT_EQ(relative_regression(1e-300, 0.0), 0.0);
+  EXPECT_GT(relative_regression(1e-6, 0.0), 0.0);
+  EXPECT_TRUE(std::isfinite(relative_regression(std::numeric_limits<double>::max(), 0.0)));
+  EXPECT_TRUE(std::isfinite(relative_regression(2e6, 1e-300)));
 }
 
 TEST(RegressionGuard, PenaltyIsZeroAtTheReferenceGainsAndGrowsWithARegression) {
