@@ -14,6 +14,10 @@ option(LADRC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LADRC_BUILD_BENCH "Build the Google Benchmark benches" ON)
 option(LADRC_NATIVE "Compile for this machine's CPU (-march=native); results stay deterministic per machine" OFF)
 option(LADRC_WARNINGS_AS_ERRORS "Treat warnings in the project's own code as errors" OFF)
+# The MPI evaluator (docs/distributed.md): AUTO builds it when an MPI is found, ON requires
+# one, OFF leaves it out. Without it everything else builds and runs the same.
+set(LADRC_WITH_MPI AUTO CACHE STRING "Build the MPI evaluator: AUTO, ON or OFF")
+set_property(CACHE LADRC_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -24,6 +28,17 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(NLopt REQUIRED)
+set(LADRC_HAVE_MPI OFF)
+if(NOT LADRC_WITH_MPI STREQUAL "OFF")
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only; the C++ bindings are deprecated and unused
+  if(LADRC_WITH_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS CXX)
+  else()
+    find_package(MPI COMPONENTS CXX)
+  endif()
+  set(LADRC_HAVE_MPI ${MPI_CXX_FOUND})
+endif()
+message(STATUS "ladrc: MPI evaluator ${LADRC_HAVE_MPI} (LADRC_WITH_MPI=${LADRC_WITH_MPI})")
 
 include(cmake/LadrcWarnings.cmake)
 
@@ -31,6 +46,9 @@ add_subdirectory(control)
 add_subdirectory(plant)
 add_subdirectory(objectives)
 add_subdirectory(optimizer)
+if(LADRC_HAVE_MPI)
+  add_subdirectory(distributed)
+endif()
 add_subdirectory(app)
 
 if(LADRC_BUILD_TESTS)

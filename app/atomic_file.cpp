@@ -11,7 +11,7 @@
 
 namespace ladrc::app {
 
-void write_file_atomically(const std::string& path, std::string_view content) {
+void write_file_atomically(const std::string& path, std::string_view content, bool sync) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.filename().empty()) throw InputError(path + ": is a directory, expected a file name");
@@ -19,7 +19,7 @@ void write_file_atomically(const std::string& path, std::string_view content) {
   std::FILE* f = std::fopen(temp.c_str(), "wb");
   if (!f) throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
   const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size();
-  const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+  const bool flushed = std::fflush(f) == 0 && (!sync || ::fsync(::fileno(f)) == 0);
   const bool closed = std::fclose(f) == 0;
   if (!written || !flushed || !closed) {
     const std::string reason = std::strerror(errno);

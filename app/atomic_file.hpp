@@ -9,6 +9,10 @@
 namespace ladrc::app {
 
 // Throws InputError naming the path when the directory is missing or not writable.
-void write_file_atomically(const std::string& path, std::string_view content);
+// sync: fsync before the rename, so the file also survives a crash of the machine. Without
+// it the write still survives the process being killed, and it never waits for a busy disk
+// (an fsync can take seconds on a shared one, longer than mpirun's 1 s between SIGTERM and
+// SIGKILL).
+void write_file_atomically(const std::string& path, std::string_view content, bool sync = true);
 
 }  // namespace ladrc::app

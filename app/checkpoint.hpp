@@ -18,8 +18,9 @@ struct Checkpoint {
   bool complete = false;
 
   static std::string path_in(const std::string& dir) { return dir + "/checkpoint.json"; }
-  // Atomic: the previous checkpoint survives a crash during the write.
-  void save(const std::string& dir) const;
+  // Atomic: the previous checkpoint survives a crash during the write. sync as for
+  // write_file_atomically: off when the process is about to be killed.
+  void save(const std::string& dir, bool sync = true) const;
   // Throws InputError naming the file when it is missing or not a checkpoint.
   static Checkpoint load(const std::string& dir);
 };

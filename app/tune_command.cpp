@@ -1,9 +1,12 @@
 // `ladrc-tune tune [JOB.json] [--out DIR] [--stage NAME] [--threads N] [--quiet]
-//  [--log-jsonl FILE] | tune --resume DIR`: runs a tuning job (the built-in paper job when
-// none is given), prints the tuned table, and writes the outputs of tune_outputs.hpp.
+//  [--log-jsonl FILE] [--rank-timeout S] | tune --resume DIR`: runs a tuning job (the
+// built-in paper job when none is given), prints the tuned table, and writes the outputs of
+// tune_outputs.hpp. Under an MPI launcher, rank 0 does all of that and the other ranks fly
+// rollouts for it (tune_cluster.hpp).
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -12,6 +15,7 @@
 #include "app/input_error.hpp"
 #include "app/job_loader.hpp"
 #include "app/progress.hpp"
+#include "app/tune_cluster.hpp"
 #include "app/tune_outputs.hpp"
 #include "app/tuner.hpp"
 
@@ -25,6 +29,7 @@ struct TuneOptions {
   std::string stage;
   std::string log_jsonl;
   int threads = 0;
+  double rank_timeout = 60.0;
   bool quiet = false;
 };
 
@@ -37,8 +42,24 @@ void prepare_out_dir(const std::string& dir) {
   if (::access(dir.c_str(), W_OK) != 0) throw InputError("--out " + dir + ": directory is not writable");
 }
 
+// Said in one write before the checkpoint is saved, and saved without fsync: after a rank
+// ends, mpirun kills the others 1 s after its SIGTERM and may drop what they print late
+// (docs/distributed.md).
+void report_cluster_stop(const std::string& what, const std::string& out_dir) {
+  const std::string message = "ladrc-tune: " + what + "; writing the checkpoint " + Checkpoint::path_in(out_dir) +
+                              "\nresume with: ladrc-tune tune --resume " + out_dir +
+                              " (on any number of ranks, or without mpirun: the result is the same)\n";
+  std::cerr << message << std::flush;
+}
+
 int run(const TuneOptions& o) {
   if (o.threads < 0) throw InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
+  if (!std::isfinite(o.rank_timeout) || o.rank_timeout <= 0.0)
+    throw InputError("--rank-timeout: must be a number of seconds > 0, got " + std::to_string(o.rank_timeout));
+  // Every rank parsed the same command line; from here on only rank 0 reads files and
+  // writes outputs, the others fly what it hands them.
+  const std::unique_ptr<TuneCluster> cluster = join_tune_cluster(o.rank_timeout);
+  if (cluster && cluster->rank() != 0) return cluster->serve(o.threads);
   Checkpoint checkpoint;
   Job job;
   std::string out_dir = o.out;
@@ -69,6 +90,7 @@ int run(const TuneOptions& o) {
     }
   }
   prepare_out_dir(out_dir);
+  if (cluster) cluster->share_job(checkpoint, job, o.threads);
 
   const bool terminal = !o.quiet && ::isatty(STDERR_FILENO);
   Progress progress(terminal, o.log_jsonl);
@@ -77,14 +99,33 @@ int run(const TuneOptions& o) {
   settings.threads = o.threads;
   settings.only_stage = only_stage;
   settings.progress = &progress;
+  settings.distributor = cluster ? cluster->distributor() : nullptr;
   install_stop_handlers();
   TuneOutcome outcome;
   try {
     outcome = run_tune(job, settings, checkpoint);
   } catch (const Interrupted& e) {
-    std::cerr << "ladrc-tune: " << e.what() << "; checkpoint written to " << Checkpoint::path_in(out_dir)
-              << "\nresume with: ladrc-tune tune --resume " << out_dir << "\n";
-    return kExitInterrupted;
+    if (!cluster) {
+      std::cerr << "ladrc-tune: " << e.what() << "; checkpoint written to " << Checkpoint::path_in(out_dir)
+                << "\nresume with: ladrc-tune tune --resume " << out_dir << "\n";
+      return kExitInterrupted;
+    }
+    // A distributed batch stops mid-way (its ranks may be gone), before the tuner could
+    // save: the checkpoint holds the completed batches only, the state it saves anyway.
+    report_cluster_stop(std::string(e.what()) + ": mpirun sends SIGTERM to every rank when one of them ends, so a rank "
+                        "may have died", out_dir);
+    checkpoint.save(out_dir, false);
+    std::cerr << "ladrc-tune: checkpoint written\n";
+    cluster->abort(kExitInterrupted);
+  } catch (const ClusterFailure& e) {
+    report_cluster_stop(std::string("error: ") + e.what(), out_dir);
+    checkpoint.save(out_dir, false);
+    std::cerr << "ladrc-tune: checkpoint written\n";
+    cluster->abort(kExitInternalError);
+  }
+  if (cluster) {
+    outcome.ranks = cluster->size();
+    outcome.layout = cluster->layout();
   }
   write_tune_outputs(out_dir, job, outcome);
   if (!o.quiet) {
@@ -105,6 +146,8 @@ void add_tune_command(CLI::App& root, int& exit_code) {
   sub->add_option("--stage", options->stage, "Run this stage alone, from the job's initial gains");
   sub->add_option("--threads", options->threads, "Threads (default: the job's, 0 = every core)");
   sub->add_option("--log-jsonl", options->log_jsonl, "Write progress as one JSON object per line to FILE");
+  sub->add_option("--rank-timeout", options->rank_timeout,
+                  "Under MPI: seconds rank 0 waits for a rank's rollouts before ending the job as lost (default 60)");
   sub->add_flag("--quiet", options->quiet, "No progress and no table on stdout");
   sub->callback([options, &exit_code] { exit_code = run(*options); });
 }

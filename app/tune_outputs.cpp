@@ -84,9 +84,10 @@ Json gains_json(const Job& job, const TuneOutcome& outcome) {
           {"provenance",
            {{"tool_version", kToolVersion},
             {"seed", job.seed},
-            {"threads", outcome.threads},
-            {"evaluations", outcome.evaluations},
-            {"wall_seconds", outcome.wall_seconds}}}};
+            // The setting, not the count, and no wall time: the file is the result of the
+            // job and seed, byte-identical however many threads or ranks computed it.
+            {"threads", outcome.threads_setting},
+            {"evaluations", outcome.evaluations}}}};
 }
 
 std::string table_markdown(const Job& job, const TuneOutcome& outcome) {
@@ -104,7 +105,13 @@ std::string table_markdown(const Job& job, const TuneOutcome& outcome) {
       out << line;
     }
   }
-  out << "\n" << outcome.evaluations << " evaluations on " << outcome.threads << " thread(s) in ";
+  out << "\n" << outcome.evaluations << " evaluations on ";
+  if (outcome.ranks > 1) {
+    out << outcome.layout;
+  } else {
+    out << outcome.threads << " thread(s)";
+  }
+  out << " in ";
   std::snprintf(line, sizeof line, "%.2f", outcome.wall_seconds);
   out << line << " s; seed " << job.seed << "; ladrc-tune " << kToolVersion << ".\n";
   return out.str();

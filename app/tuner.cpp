@@ -9,6 +9,7 @@
 
 #include "app/input_error.hpp"
 #include "app/progress.hpp"
+#include "app/stage_distributor.hpp"
 #include "app/stage_setup.hpp"
 #include "objectives/noise_table.hpp"
 #include "objectives/regression_guard.hpp"
@@ -46,6 +47,7 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
   outcome.gains = job.initial_gains;
   const int threads = settings.threads > 0 ? settings.threads : (job.threads > 0 ? job.threads : omp_get_max_threads());
   outcome.threads = threads;
+  outcome.threads_setting = settings.threads > 0 ? settings.threads : job.threads;
 
   std::vector<std::size_t> stage_indices;
   for (std::size_t i = 0; i < job.stages.size(); ++i) {
@@ -84,6 +86,7 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
 
     objectives.push_back(make_stage_objective(job, spec, outcome.gains, threads));
     const objectives::StageObjective& objective = *objectives.back();
+    if (settings.distributor) settings.distributor->begin_stage(index, outcome.gains, objective);
 
     StageOutcome stage;
     stage.name = spec.name;
@@ -128,6 +131,14 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
                                                           static_cast<int>(stage_indices.size()),
                                                           expected_evaluations(spec.optimizer));
 
+    // In this process, or spread over MPI ranks (app/stage_distributor.hpp): the same costs.
+    auto evaluate = [&](const Eigen::MatrixXd& points, std::span<double> costs, std::span<double> per_flight) {
+      if (settings.distributor) {
+        settings.distributor->evaluate(objective, points, costs, per_flight);
+      } else {
+        objective.evaluate(points, costs, per_flight);
+      }
+    };
     const optimizer::BatchObjective batch = [&](const Eigen::MatrixXd& points, std::span<double> costs) {
       const std::uint64_t hash = hash_points(points);
       const bool replaying = replay_position < replay_length;
@@ -146,11 +157,11 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
                             " evaluations");
         }
         if (own_references.empty()) {
-          objective.evaluate(points, costs);
+          evaluate(points, costs, {});
         } else {
           const std::size_t per_candidate = objective.scenarios().size();
           flight_costs.resize(costs.size() * per_candidate);
-          objective.evaluate(points, costs, flight_costs);
+          evaluate(points, costs, flight_costs);
           for (std::size_t j = 0; j < costs.size(); ++j)
             costs[j] += own_penalty(std::span<const double>(flight_costs.data() + j * per_candidate, per_candidate));
         }

@@ -17,6 +17,7 @@
 namespace ladrc::app {
 
 class Progress;
+class StageDistributor;
 
 // Raised at a batch boundary after SIGINT or SIGTERM, once the checkpoint is written.
 class Interrupted : public std::runtime_error {
@@ -55,7 +56,13 @@ struct TuneOutcome {
   std::array<std::string, control::kLoopCount> tuned_by{};  // stage that tuned each loop, "" if none
   double wall_seconds = 0.0;
   std::size_t evaluations = 0;
-  int threads = 1;
+  int threads = 1;  // per process
+  // What was asked for: --threads, else the job's `threads` (0: every core). Unlike the
+  // count above it does not depend on the machine, so gains.json can record it and still be
+  // byte-identical across machines, thread counts and rank counts.
+  int threads_setting = 0;
+  int ranks = 1;    // processes (MPI ranks) that flew the rollouts
+  std::string layout;  // ranks, threads and hosts in words when ranks > 1
   std::size_t guarded_flights = 0;  // flights no stage may regress on (0: guard off)
 };
 
@@ -64,6 +71,7 @@ struct TuneSettings {
   int threads = 0;          // 0: the job's value (whose 0 means every core)
   std::string only_stage;   // run this stage alone, from the job's initial gains
   Progress* progress = nullptr;
+  StageDistributor* distributor = nullptr;  // spreads batches over processes; null: this one alone
 };
 
 // `checkpoint` holds the logs to replay (empty for a fresh run) and receives the new ones.

@@ -134,26 +134,45 @@ std::vector<RolloutMetrics> StageObjective::metrics(const LadrcGainSet& gains) c
 }
 
 void StageObjective::evaluate(const Eigen::MatrixXd& points, std::span<double> costs, std::span<double> scenario_costs_out) const {
-  const Eigen::Index n = points.cols();
+  const std::size_t pairs = static_cast<std::size_t>(points.cols()) * scenarios_.size();
+  if (!scenario_costs_out.empty() && scenario_costs_out.size() != pairs) throw std::invalid_argument("scenario_costs_out: wrong size");
+  std::vector<double> own;
+  if (scenario_costs_out.empty()) own.resize(pairs);
+  const std::span<double> pair_costs = scenario_costs_out.empty() ? std::span<double>(own) : scenario_costs_out;
+  fly_pairs(points, 0, pairs, pair_costs);
+  aggregate(points, pair_costs, costs);
+}
+
+void StageObjective::fly_pairs(const Eigen::MatrixXd& points, std::size_t first, std::size_t last,
+                               std::span<double> out) const {
   const std::size_t scenario_count = scenarios_.size();
-  std::vector<LadrcGainSet> candidates(static_cast<std::size_t>(n));
-  std::vector<double> violation(static_cast<std::size_t>(n));
-  for (Eigen::Index j = 0; j < n; ++j) {
-    candidates[j] = gains_at(std::span<const double>(points.col(j).data(), dim()));
-    violation[j] = constraint_violation(candidates[j]);
+  if (first > last || last > static_cast<std::size_t>(points.cols()) * scenario_count || out.size() < last - first)
+    throw std::invalid_argument("fly_pairs: pair range out of the batch");
+  if (first == last) return;
+  // Only the candidates the range touches are set up; constraints are checked once each.
+  const std::size_t first_candidate = first / scenario_count;
+  const std::size_t candidate_count = (last - 1) / scenario_count - first_candidate + 1;
+  std::vector<LadrcGainSet> candidates(candidate_count);
+  std::vector<double> violation(candidate_count);
+  for (std::size_t c = 0; c < candidate_count; ++c) {
+    const auto column = static_cast<Eigen::Index>(first_candidate + c);
+    candidates[c] = gains_at(std::span<const double>(points.col(column).data(), dim()));
+    violation[c] = constraint_violation(candidates[c]);
   }
-  // One task per (candidate, scenario); candidates that break a constraint are not flown.
-  std::vector<double> per_scenario(static_cast<std::size_t>(n) * scenario_count, 0.0);
-  const long tasks = static_cast<long>(n) * static_cast<long>(scenario_count);
+  const long tasks = static_cast<long>(last - first);
   std::exception_ptr failure;
   long failed_task = tasks;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
   for (long task = 0; task < tasks; ++task) {
-    const std::size_t j = static_cast<std::size_t>(task) / scenario_count;
-    const std::size_t s = static_cast<std::size_t>(task) % scenario_count;
-    if (violation[j] > 0.0) continue;
+    const std::size_t pair = first + static_cast<std::size_t>(task);
+    const std::size_t c = pair / scenario_count - first_candidate;
+    const std::size_t s = pair % scenario_count;
+    if (violation[c] > 0.0) {
+      out[static_cast<std::size_t>(task)] = 0.0;
+      continue;
+    }
     try {
-      per_scenario[static_cast<std::size_t>(task)] = scenario_cost(candidates[j], s);
+      out[static_cast<std::size_t>(task)] = scenario_cost(candidates[c], s);
     } catch (...) {
       // Exceptions never leave the parallel region: keep the first by task index, so the
       // error reported does not depend on thread timing.
@@ -165,17 +184,22 @@ void StageObjective::evaluate(const Eigen::MatrixXd& points, std::span<double> c
     }
   }
   if (failure) std::rethrow_exception(failure);
-  if (!scenario_costs_out.empty()) {
-    if (scenario_costs_out.size() != per_scenario.size()) throw std::invalid_argument("scenario_costs_out: wrong size");
-    std::copy(per_scenario.begin(), per_scenario.end(), scenario_costs_out.begin());
-  }
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (violation[j] > 0.0) {
-      costs[j] = cost_.divergence_penalty * (2.0 + violation[j]);
+}
+
+void StageObjective::aggregate(const Eigen::MatrixXd& points, std::span<const double> pair_costs,
+                               std::span<double> costs) const {
+  const std::size_t scenario_count = scenarios_.size();
+  const auto n = static_cast<std::size_t>(points.cols());
+  if (pair_costs.size() != n * scenario_count || costs.size() != n)
+    throw std::invalid_argument("aggregate: " + std::to_string(pair_costs.size()) + " pair costs for " +
+                                std::to_string(n) + " points of " + std::to_string(scenario_count) + " scenarios");
+  for (std::size_t j = 0; j < n; ++j) {
+    const double violation = constraint_violation(gains_at(std::span<const double>(points.col(static_cast<Eigen::Index>(j)).data(), dim())));
+    if (violation > 0.0) {
+      costs[j] = cost_.divergence_penalty * (2.0 + violation);
       continue;
     }
-    costs[j] = aggregate_costs(ensemble_, std::span<const double>(&per_scenario[static_cast<std::size_t>(j) * scenario_count], scenario_count),
-                               weights_);
+    costs[j] = aggregate_costs(ensemble_, pair_costs.subspan(j * scenario_count, scenario_count), weights_);
   }
 }
 

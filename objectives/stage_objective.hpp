@@ -78,6 +78,16 @@ class StageObjective {
   // each flight's cost; candidates that break a constraint are not flown and get 0 there.
   void evaluate(const Eigen::MatrixXd& points, std::span<double> costs, std::span<double> scenario_costs_out = {}) const;
 
+  // evaluate() in two halves, so that the rollouts of one batch can be flown by several
+  // processes (app/mpi_*) and still aggregated exactly as here. Pair p of a batch of n
+  // points is (candidate p / S, scenario p % S), S = scenarios().size(): the layout of
+  // scenario_costs_out. fly_pairs writes the rollout cost of pairs [first, last) to
+  // out[0 .. last - first), in parallel (0 for a candidate that breaks a constraint: it is
+  // not flown); the exception of the lowest failing pair is rethrown after the parallel loop.
+  void fly_pairs(const Eigen::MatrixXd& points, std::size_t first, std::size_t last, std::span<double> out) const;
+  // The n batch costs from all n * S pair costs, in a fixed order.
+  void aggregate(const Eigen::MatrixXd& points, std::span<const double> pair_costs, std::span<double> costs) const;
+
  private:
   plant::QuadrotorParams nominal_;
   LadrcGainSet base_;

@@ -1,0 +1,213 @@
+#include "distributed/work_farm.hpp"
+
+#include <algorithm>
+#include <deque>
+#include <limits>
+
+namespace ladrc::distributed {
+namespace {
+
+// kFailure's job field for a failed command (no job).
+constexpr std::uint64_t kNoJob = std::numeric_limits<std::uint64_t>::max();
+
+std::string range_text(std::size_t first, std::size_t last) {
+  return "[" + std::to_string(first) + ", " + std::to_string(last) + ")";
+}
+
+RemoteFailure read_failure(int rank, Packet& body, std::uint64_t* job, std::size_t* first) {
+  *job = body.u64();
+  *first = body.u64();
+  const std::uint64_t kind = body.u64();
+  return RemoteFailure(rank, kind, body.string());
+}
+
+}  // namespace
+
+Farm::Farm(Link& link, std::vector<FarmWorker> workers) : link_(link), workers_(std::move(workers)) {
+  for (const FarmWorker& w : workers_) {
+    if (w.rank <= 0 || w.rank >= link_.size()) throw std::invalid_argument("farm worker rank " + std::to_string(w.rank) + " is not a worker");
+  }
+}
+
+void Farm::set_threads(std::size_t worker, std::size_t threads) { workers_.at(worker).threads = std::max<std::size_t>(threads, 1); }
+
+std::size_t Farm::worker_index(int rank) const {
+  for (std::size_t i = 0; i < workers_.size(); ++i) {
+    if (workers_[i].rank == rank) return i;
+  }
+  throw std::runtime_error("message from rank " + std::to_string(rank) + ", which is not a worker of this farm");
+}
+
+std::vector<Packet> Farm::command_all(const Packet& body, bool want_replies, const WaitCallback& while_waiting) {
+  Packet message;
+  message.put_u64(want_replies ? 1 : 0).put_packet(body);
+  for (const FarmWorker& w : workers_) link_.post(w.rank, kCommand, message);
+  std::vector<Packet> replies;
+  if (!want_replies) return replies;
+  std::vector<std::optional<Packet>> by_worker(workers_.size());
+  for (std::size_t received = 0; received < workers_.size(); ++received) {
+    Envelope e = link_.receive(Link::kAnySource, link_.timeout_seconds(), while_waiting);
+    const std::size_t w = worker_index(e.source);
+    if (e.tag == kFailure) {
+      std::uint64_t job = 0;
+      std::size_t first = 0;
+      throw read_failure(e.source, e.body, &job, &first);
+    }
+    if (e.tag != kReply || by_worker[w]) throw std::runtime_error("unexpected message (tag " + std::to_string(e.tag) + ") from rank " + std::to_string(e.source));
+    by_worker[w] = std::move(e.body);
+  }
+  for (auto& r : by_worker) replies.push_back(std::move(*r));
+  return replies;
+}
+
+void Farm::run(std::uint64_t job, std::span<double> results, std::size_t local_threads, const ChunkFunction& compute_local,
+               const WaitCallback& while_waiting) {
+  struct Range {
+    std::size_t first, last;
+  };
+  const std::size_t count = results.size();
+  local_threads = std::max<std::size_t>(local_threads, 1);
+  std::size_t all_threads = local_threads;
+  for (const FarmWorker& w : workers_) all_threads += w.threads;
+  std::vector<std::deque<Range>> held(workers_.size());
+  std::vector<Clock::time_point> heard(workers_.size(), Clock::now());
+  std::size_t next = 0, done = 0;
+  std::size_t failed_first = std::numeric_limits<std::size_t>::max();
+  std::exception_ptr failure;
+  auto record_failure = [&](std::size_t first, std::exception_ptr e) {
+    if (first < failed_first) {
+      failed_first = first;
+      failure = std::move(e);
+    }
+  };
+  // The next guided chunk for a rank with `threads` threads (header comment).
+  auto next_chunk = [&](std::size_t threads) {
+    const std::size_t remaining = count - next;
+    const std::size_t guided = (remaining * threads + 2 * all_threads - 1) / (2 * all_threads);
+    const Range r{next, next + std::min(remaining, std::max(threads, guided))};
+    next = r.last;
+    return r;
+  };
+  auto hand_out = [&](std::size_t w) {
+    if (next >= count) return;
+    const Range r = next_chunk(workers_[w].threads);
+    if (held[w].empty()) heard[w] = Clock::now();
+    held[w].push_back(r);
+    link_.post(workers_[w].rank, kChunk, Packet().put_u64(job).put_u64(r.first).put_u64(r.last));
+  };
+  auto take = [&](Envelope& e) {
+    const std::size_t w = worker_index(e.source);
+    std::uint64_t their_job = 0;
+    std::size_t first = 0, last = 0;
+    if (e.tag == kResult) {
+      their_job = e.body.u64();
+      first = e.body.u64();
+      last = e.body.u64();
+      const std::vector<double> values = e.body.f64s();
+      if (their_job == job && values.size() == last - first && !held[w].empty() && held[w].front().first == first &&
+          held[w].front().last == last) {
+        std::copy(values.begin(), values.end(), results.begin() + static_cast<std::ptrdiff_t>(first));
+      } else {
+        throw std::runtime_error("rank " + std::to_string(e.source) + " returned items " + range_text(first, last) +
+                                 " of job " + std::to_string(their_job) + ", which it was not computing");
+      }
+    } else if (e.tag == kFailure) {
+      RemoteFailure f = read_failure(e.source, e.body, &their_job, &first);
+      if (their_job != job || held[w].empty() || held[w].front().first != first) throw f;  // a failed command
+      last = held[w].front().last;
+      record_failure(first, std::make_exception_ptr(f));
+    } else {
+      throw std::runtime_error("unexpected message (tag " + std::to_string(e.tag) + ") from rank " + std::to_string(e.source));
+    }
+    done += last - first;
+    held[w].pop_front();
+    heard[w] = Clock::now();
+    hand_out(w);
+  };
+
+  for (int round = 0; round < 2; ++round) {
+    for (std::size_t w = 0; w < workers_.size(); ++w) hand_out(w);
+  }
+  Backoff backoff;
+  while (done < count) {
+    link_.progress();
+    bool took = false;
+    while (auto e = link_.try_receive()) {
+      take(*e);
+      took = true;
+    }
+    if (while_waiting) while_waiting();
+    // Only after draining every waiting message: a result that arrived while this rank
+    // computed is not a late one.
+    const auto now = Clock::now();
+    for (std::size_t w = 0; w < workers_.size(); ++w) {
+      if (held[w].empty()) continue;
+      const double silent = std::chrono::duration<double>(now - heard[w]).count();
+      if (silent > link_.timeout_seconds()) {
+        char text[64];
+        std::snprintf(text, sizeof text, "%g s", link_.timeout_seconds());
+        throw RankLost(workers_[w].rank, "rank " + std::to_string(workers_[w].rank) + " did not return items " +
+                                             range_text(held[w].front().first, held[w].front().last) + " within " + text +
+                                             " (the process died, hangs, or its host is unreachable)");
+      }
+    }
+    if (next < count) {
+      const Range r = next_chunk(local_threads);
+      try {
+        compute_local(r.first, r.last, results.subspan(r.first, r.last - r.first));
+      } catch (...) {
+        record_failure(r.first, std::current_exception());
+      }
+      done += r.last - r.first;
+      backoff.reset();
+      continue;
+    }
+    if (took) {
+      backoff.reset();
+    } else {
+      backoff.pause();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+void Farm::shutdown() {
+  for (const FarmWorker& w : workers_) link_.post(w.rank, kShutdown, Packet());
+  link_.flush();
+}
+
+void serve(Link& link, FarmHandler& handler, const WaitCallback& while_waiting) {
+  for (;;) {
+    Envelope e = link.receive(0, 0.0, while_waiting);
+    if (e.tag == kShutdown) {
+      link.flush();
+      return;
+    }
+    if (e.tag == kCommand) {
+      const bool wants_reply = e.body.u64() != 0;
+      try {
+        std::optional<Packet> reply = handler.command(e.body);
+        if (wants_reply) link.post(0, kReply, reply ? std::move(*reply) : Packet());
+      } catch (const std::exception& x) {
+        link.post(0, kFailure, Packet().put_u64(kNoJob).put_u64(0).put_u64(handler.failure_kind(x)).put_string(x.what()));
+      }
+    } else if (e.tag == kChunk) {
+      const std::uint64_t job = e.body.u64();
+      const std::size_t first = e.body.u64();
+      const std::size_t last = e.body.u64();
+      try {
+        if (last < first) throw std::runtime_error("chunk " + range_text(first, last) + " is empty or reversed");
+        std::vector<double> out(last - first);
+        handler.compute(job, first, last, out);
+        link.post(0, kResult, Packet().put_u64(job).put_u64(first).put_u64(last).put_f64s(out));
+      } catch (const std::exception& x) {
+        link.post(0, kFailure, Packet().put_u64(job).put_u64(first).put_u64(handler.failure_kind(x)).put_string(x.what()));
+      }
+    } else {
+      throw std::runtime_error("unexpected message (tag " + std::to_string(e.tag) + ") from rank 0");
+    }
+    link.progress();
+  }
+}
+
+}  // namespace ladrc::distributed
