@@ -67,7 +67,8 @@ void Link::progress() {
       continue;
     }
     if (std::chrono::duration<double>(now - it->posted).count() > timeout_)
-      throw RankLost(it->to, "rank " + std::to_string(it->to) + " did not take a message within " + seconds_text(timeout_));
+      throw RankLost(it->to, "rank " + std::to_string(it->to) + " did not take a message within " + seconds_text(timeout_) +
+                                 " (the process died, hangs, or its host is unreachable)");
     ++it;
   }
 }
@@ -104,8 +105,9 @@ Envelope Link::receive(int source, double timeout_seconds, const std::function<v
     if (auto e = try_receive(source)) return std::move(*e);
     if (while_waiting) while_waiting();
     if (timeout_seconds > 0.0 && std::chrono::duration<double>(Clock::now() - start).count() > timeout_seconds) {
-      throw RankLost(source, (source == kAnySource ? std::string("no rank") : "rank " + std::to_string(source)) +
-                                 " answered within " + seconds_text(timeout_seconds));
+      throw RankLost(source, (source == kAnySource ? std::string("a rank") : "rank " + std::to_string(source)) +
+                                 " did not answer within " + seconds_text(timeout_seconds) +
+                                 " (the process died, hangs, or its host is unreachable)");
     }
     backoff.pause();
   }

@@ -1,6 +1,7 @@
 #include "distributed/work_farm.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <deque>
 #include <limits>
 
@@ -9,6 +10,12 @@ namespace {
 
 // kFailure's job field for a failed command (no job).
 constexpr std::uint64_t kNoJob = std::numeric_limits<std::uint64_t>::max();
+
+std::string seconds_text(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g s", s);
+  return text;
+}
 
 std::string range_text(std::size_t first, std::size_t last) {
   return "[" + std::to_string(first) + ", " + std::to_string(last) + ")";
@@ -45,16 +52,33 @@ std::vector<Packet> Farm::command_all(const Packet& body, bool want_replies, con
   std::vector<Packet> replies;
   if (!want_replies) return replies;
   std::vector<std::optional<Packet>> by_worker(workers_.size());
-  for (std::size_t received = 0; received < workers_.size(); ++received) {
-    Envelope e = link_.receive(Link::kAnySource, link_.timeout_seconds(), while_waiting);
-    const std::size_t w = worker_index(e.source);
-    if (e.tag == kFailure) {
-      std::uint64_t job = 0;
-      std::size_t first = 0;
-      throw read_failure(e.source, e.body, &job, &first);
+  const auto start = Clock::now();
+  Backoff backoff;
+  for (std::size_t received = 0; received < workers_.size();) {
+    link_.progress();
+    if (auto e = link_.try_receive()) {
+      const std::size_t w = worker_index(e->source);
+      if (e->tag == kFailure) {
+        std::uint64_t job = 0;
+        std::size_t first = 0;
+        throw read_failure(e->source, e->body, &job, &first);
+      }
+      if (e->tag != kReply || by_worker[w])
+        throw std::runtime_error("unexpected message (tag " + std::to_string(e->tag) + ") from rank " + std::to_string(e->source));
+      by_worker[w] = std::move(e->body);
+      ++received;
+      backoff.reset();
+      continue;
     }
-    if (e.tag != kReply || by_worker[w]) throw std::runtime_error("unexpected message (tag " + std::to_string(e.tag) + ") from rank " + std::to_string(e.source));
-    by_worker[w] = std::move(e.body);
+    if (while_waiting) while_waiting();
+    if (std::chrono::duration<double>(Clock::now() - start).count() > link_.timeout_seconds()) {
+      std::size_t w = 0;
+      while (by_worker[w]) ++w;
+      throw RankLost(workers_[w].rank, "rank " + std::to_string(workers_[w].rank) + " did not answer within " +
+                                           seconds_text(link_.timeout_seconds()) +
+                                           " (the process died, hangs, or its host is unreachable)");
+    }
+    backoff.pause();
   }
   for (auto& r : by_worker) replies.push_back(std::move(*r));
   return replies;
@@ -144,10 +168,9 @@ void Farm::run(std::uint64_t job, std::span<double> results, std::size_t local_t
       if (held[w].empty()) continue;
       const double silent = std::chrono::duration<double>(now - heard[w]).count();
       if (silent > link_.timeout_seconds()) {
-        char text[64];
-        std::snprintf(text, sizeof text, "%g s", link_.timeout_seconds());
         throw RankLost(workers_[w].rank, "rank " + std::to_string(workers_[w].rank) + " did not return items " +
-                                             range_text(held[w].front().first, held[w].front().last) + " within " + text +
+                                             range_text(held[w].front().first, held[w].front().last) + " within " +
+                                             seconds_text(link_.timeout_seconds()) +
                                              " (the process died, hangs, or its host is unreachable)");
       }
     }

@@ -2,12 +2,28 @@
 # picked up here without editing this file.
 include(GoogleTest)
 file(GLOB LADRC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# mpi_*_test.cpp run `mpirun --allow-run-as-root --oversubscribe`: only with Open MPI's.
+set(LADRC_MPI_TESTS OFF)
+if(LADRC_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpiexec_version ERROR_QUIET)
+  if(mpiexec_version MATCHES "Open MPI|OpenRTE|open-mpi")
+    set(LADRC_MPI_TESTS ON)
+  else()
+    message(STATUS "ladrc: MPI tests skipped: ${MPIEXEC_EXECUTABLE} is not Open MPI's mpirun")
+  endif()
+endif()
+if(NOT LADRC_MPI_TESTS)
+  list(FILTER LADRC_TEST_SOURCES EXCLUDE REGEX "/mpi_[^/]*_test\\.cpp$")
+endif()
 add_executable(ladrc_tests ${LADRC_TEST_SOURCES})
 target_link_libraries(ladrc_tests PRIVATE ladrc::app_lib ladrc::objectives ladrc::plant
                                           ladrc::control ladrc::optimizer GTest::gtest_main)
 target_compile_definitions(ladrc_tests PRIVATE
   LADRC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LADRC_CLI_PATH="$<TARGET_FILE:ladrc-tune>")
+if(LADRC_MPI_TESTS)
+  target_compile_definitions(ladrc_tests PRIVATE LADRC_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 ladrc_target_defaults(ladrc_tests)
 add_dependencies(ladrc_tests ladrc-tune)
 gtest_discover_tests(ladrc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

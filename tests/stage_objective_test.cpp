@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
+
 #include "app/gains_file.hpp"
 #include "app/scenario_loader.hpp"
 #include "test_support.hpp"
@@ -50,6 +53,39 @@ TEST(StageObjective, BatchCostsEqualSingleCostsOnAnyThreadCount) {
     EXPECT_EQ(a[j], b[j]);
     EXPECT_EQ(a[j], one.cost(one.gains_at(std::span<const double>(points.col(j).data(), 4))));
   }
+}
+
+TEST(StageObjective, PairsFlownInAnySplitAggregateToTheBatchCostsBitForBit) {
+  // What the MPI evaluator relies on: pairs flown in pieces (by different ranks) and
+  // aggregated give evaluate()'s costs exactly, also for a candidate that breaks a constraint.
+  StageConstraints constraints;
+  constraints.w0_over_wc_min = 2.0;
+  const StageObjective stage = make_stage(2, constraints);
+  Eigen::MatrixXd points(4, 3);
+  points << 60.3, 40.0, 60.3, 18.0, 10.0, 10.0, 6.0, 3.0, 10.0, 15.0, 10.0, 15.0;  // column 2: w0 < 2 wc
+  std::vector<double> whole(3);
+  stage.evaluate(points, whole);
+  ASSERT_EQ(stage.scenarios().size(), 2u);
+  std::vector<double> pairs(6, -1.0);
+  for (auto [first, last] : {std::pair<std::size_t, std::size_t>{3, 6}, {0, 1}, {1, 3}, {2, 2}}) {
+    stage.fly_pairs(points, first, last, std::span<double>(pairs).subspan(first, last - first));
+  }
+  EXPECT_EQ(pairs[4], 0.0);  // not flown
+  EXPECT_EQ(pairs[5], 0.0);
+  std::vector<double> pieces(3);
+  stage.aggregate(points, pairs, pieces);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(std::bit_cast<std::uint64_t>(pieces[j]), std::bit_cast<std::uint64_t>(whole[j])) << j;
+  EXPECT_GT(whole[2], CostSpec{}.divergence_penalty);
+}
+
+TEST(StageObjective, FlyPairsRefusesARangeOutsideTheBatch) {
+  const StageObjective stage = make_stage(1);
+  Eigen::MatrixXd points = Eigen::MatrixXd::Constant(4, 1, 10.0);
+  std::vector<double> out(3);
+  EXPECT_THROW(stage.fly_pairs(points, 0, 3, out), std::invalid_argument);  // 1 point x 2 scenarios
+  EXPECT_THROW(stage.fly_pairs(points, 2, 1, out), std::invalid_argument);
+  std::vector<double> costs(1);
+  EXPECT_THROW(stage.aggregate(points, std::vector<double>(3), costs), std::invalid_argument);
 }
 
 TEST(StageObjective, BrokenConstraintCostsMoreThanAnyDivergenceWithoutFlying) {
