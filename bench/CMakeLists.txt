@@ -1,7 +1,14 @@
 file(GLOB LADRC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+# mpi_*_bench.cpp run under mpirun, one program each (docs/distributed.md).
+list(FILTER LADRC_BENCH_SOURCES EXCLUDE REGEX "/mpi_[^/]*_bench\\.cpp$")
 if(LADRC_BENCH_SOURCES)
   add_executable(ladrc_bench ${LADRC_BENCH_SOURCES})
   target_link_libraries(ladrc_bench PRIVATE ladrc::app_lib ladrc::objectives ladrc::plant ladrc::control
                                             ladrc::optimizer benchmark::benchmark_main)
   ladrc_target_defaults(ladrc_bench)
+endif()
+if(LADRC_HAVE_MPI)
+  add_executable(ladrc_mpi_farm_bench mpi_farm_bench.cpp)
+  target_link_libraries(ladrc_mpi_farm_bench PRIVATE ladrc::distributed)
+  ladrc_target_defaults(ladrc_mpi_farm_bench)
 endif()

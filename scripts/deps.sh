@@ -7,6 +7,7 @@ LADRC_PACKAGES=(
   cmake g++ make
   libeigen3-dev nlohmann-json3-dev libcli11-dev libnlopt-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  openmpi-bin libopenmpi-dev
   gnuplot-nox
 )
 
