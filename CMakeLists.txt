@@ -39,6 +39,16 @@ if(NOT LADRC_WITH_MPI STREQUAL "OFF")
   set(LADRC_HAVE_MPI ${MPI_CXX_FOUND})
 endif()
 message(STATUS "ladrc: MPI evaluator ${LADRC_HAVE_MPI} (LADRC_WITH_MPI=${LADRC_WITH_MPI})")
+# The MPI tests run `mpirun --allow-run-as-root --oversubscribe`: Open MPI's options.
+set(LADRC_MPI_TESTS OFF)
+if(LADRC_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpiexec_version ERROR_QUIET)
+  if(mpiexec_version MATCHES "Open MPI|OpenRTE|open-mpi")
+    set(LADRC_MPI_TESTS ON)
+  else()
+    message(STATUS "ladrc: MPI tests left out: ${MPIEXEC_EXECUTABLE} is not Open MPI's mpirun")
+  endif()
+endif()
 
 include(cmake/LadrcWarnings.cmake)
 

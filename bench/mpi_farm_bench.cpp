@@ -3,10 +3,12 @@
 // Rank 0 times (1) a round trip of one small message to each worker, and (2) B batches of P
 // items run through distributed::Farm exactly as `tune` runs a batch (a command carrying
 // 16 x 9 doubles of points to every worker, then the items in guided chunks), each item a
-// busy wait of U microseconds standing in for a rollout. With U = 0 the batch time is the
+// busy wait of U microseconds of CPU time standing in for a rollout. With U = 0 the batch time is the
 // communication cost per batch; with U > 0 it can be set against the model
 //   T_batch = ceil(P / K) * U + c(K)   (one thread per rank).
 // A plain program, not a Google Benchmark: it must run under mpirun, as every rank.
+
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -27,25 +29,36 @@ namespace {
 namespace dist = ladrc::distributed;
 using Clock = std::chrono::steady_clock;
 
+double thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
+}
+
+// Burns `microseconds` of this thread's CPU time, as a rollout does: on a shared machine it
+// takes longer in wall time, like the real thing.
 void busy_wait(double microseconds) {
-  const auto end = Clock::now() + std::chrono::duration<double, std::micro>(microseconds);
-  while (Clock::now() < end) {
+  const double end = thread_cpu_us() + microseconds;
+  while (thread_cpu_us() < end) {
   }
 }
 
 class SpinHandler final : public dist::FarmHandler {
  public:
   explicit SpinHandler(double item_us) : item_us_(item_us) {}
-  std::optional<dist::Packet> command(dist::Packet&) override { return dist::Packet(); }
+  // Every command is answered with the number of items computed so far.
+  std::optional<dist::Packet> command(dist::Packet&) override { return dist::Packet().put_u64(computed_); }
   void compute(std::uint64_t, std::size_t first, std::size_t last, std::span<double> out) override {
     for (std::size_t i = first; i < last; ++i) {
       busy_wait(item_us_);
       out[i - first] = static_cast<double>(i);
     }
+    computed_ += last - first;
   }
 
  private:
   double item_us_;
+  std::uint64_t computed_ = 0;
 };
 
 double option(int argc, char** argv, const char* name, double fallback) {
@@ -111,6 +124,15 @@ int main(int argc, char** argv) {
   }
   std::printf("batch: %.1f us, of which ceil(P/K) * item = %.1f us, the rest %.1f us\n", per_batch_us, ideal_us,
               per_batch_us - ideal_us);
+  if (!workers.empty()) {
+    // Counts include the round trips' zero items and chunks rank 0 took over (computed twice).
+    std::vector<dist::Packet> counts = farm.command_all(dist::Packet().put_u64(0), true);
+    std::printf("items computed by rank 1..%d:", runtime.size() - 1);
+    for (dist::Packet& c : counts) std::printf(" %.1f%%", 100.0 * static_cast<double>(c.u64()) / (static_cast<double>(items) * batches));
+    std::printf(" of %zu\n", items * static_cast<std::size_t>(batches));
+    std::printf("chunks rank 0 took over from a worker: %zu, of which the worker's copy was checked: %zu\n",
+                farm.chunks_taken_over(), farm.chunks_confirmed());
+  }
   farm.shutdown();
   return 0;
 }

@@ -1,5 +1,7 @@
 #include "distributed/link.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -19,14 +21,19 @@ std::string seconds_text(double s) {
 }  // namespace
 
 void Backoff::pause() {
-  constexpr int kSpinPolls = 64;
-  if (polls_ < kSpinPolls) {
-    ++polls_;
+  constexpr auto kSpin = std::chrono::milliseconds(1);
+  const auto now = Clock::now();
+  if (!started_) {
+    started_ = true;
+    since_ = now;
+    sleeps_ = 0;
+  }
+  if (now - since_ < kSpin) {
+    sched_yield();
     return;
   }
-  const int doublings = std::min(polls_ - kSpinPolls, 4);  // 20 us * 2^4 = 320 us, capped at 250 us
-  const auto sleep = std::min(std::chrono::microseconds(20 << doublings), std::chrono::microseconds(250));
-  ++polls_;
+  const auto sleep = std::min(std::chrono::microseconds(50 << std::min(sleeps_, 5)), std::chrono::microseconds(1000));
+  ++sleeps_;
   std::this_thread::sleep_for(sleep);
 }
 

@@ -37,16 +37,20 @@ struct Envelope {
 
 using Clock = std::chrono::steady_clock;
 
-// Sleeps between polls: none for the first polls (an answer is often microseconds away),
-// then 20 us doubling to 250 us, so that a rank waiting for a long time costs little CPU
-// and still picks up the next batch soon after it is sent.
+// Paces a polling loop: for the first millisecond it polls back to back, yielding the core
+// between polls (an answer is usually microseconds away, and a sleep of any length costs a
+// wake-up that takes 0.1-1 ms on a loaded machine, on both sides of every round trip);
+// after that it sleeps 50 us doubling to 1 ms, so that a rank waiting for long (rank 0 in
+// serial work between stages) costs next to no CPU.
 class Backoff {
  public:
-  void reset() { polls_ = 0; }
+  void reset() { started_ = false; }
   void pause();
 
  private:
-  int polls_ = 0;
+  bool started_ = false;
+  std::chrono::steady_clock::time_point since_{};
+  int sleeps_ = 0;
 };
 
 class Link {

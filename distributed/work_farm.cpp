@@ -1,6 +1,7 @@
 #include "distributed/work_farm.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstdio>
 #include <deque>
 #include <limits>
@@ -30,7 +31,8 @@ RemoteFailure read_failure(int rank, Packet& body, std::uint64_t* job, std::size
 
 }  // namespace
 
-Farm::Farm(Link& link, std::vector<FarmWorker> workers) : link_(link), workers_(std::move(workers)) {
+Farm::Farm(Link& link, std::vector<FarmWorker> workers)
+    : link_(link), workers_(std::move(workers)), stale_(workers_.size(), 0) {
   for (const FarmWorker& w : workers_) {
     if (w.rank <= 0 || w.rank >= link_.size()) throw std::invalid_argument("farm worker rank " + std::to_string(w.rank) + " is not a worker");
   }
@@ -58,6 +60,7 @@ std::vector<Packet> Farm::command_all(const Packet& body, bool want_replies, con
     link_.progress();
     if (auto e = link_.try_receive()) {
       const std::size_t w = worker_index(e->source);
+      if (drop_stale(w, *e)) continue;
       if (e->tag == kFailure) {
         std::uint64_t job = 0;
         std::size_t first = 0;
@@ -88,6 +91,7 @@ void Farm::run(std::uint64_t job, std::span<double> results, std::size_t local_t
                const WaitCallback& while_waiting) {
   struct Range {
     std::size_t first, last;
+    bool stolen = false;  // computed here meanwhile: the worker's answer is only a check
   };
   const std::size_t count = results.size();
   local_threads = std::max<std::size_t>(local_threads, 1);
@@ -98,6 +102,10 @@ void Farm::run(std::uint64_t job, std::span<double> results, std::size_t local_t
   std::size_t next = 0, done = 0;
   std::size_t failed_first = std::numeric_limits<std::size_t>::max();
   std::exception_ptr failure;
+  std::vector<std::size_t> local_failures;  // first items of chunks that failed here
+  auto failed_here = [&](std::size_t first) {
+    return std::find(local_failures.begin(), local_failures.end(), first) != local_failures.end();
+  };
   auto record_failure = [&](std::size_t first, std::exception_ptr e) {
     if (first < failed_first) {
       failed_first = first;
@@ -108,7 +116,7 @@ void Farm::run(std::uint64_t job, std::span<double> results, std::size_t local_t
   auto next_chunk = [&](std::size_t threads) {
     const std::size_t remaining = count - next;
     const std::size_t guided = (remaining * threads + 2 * all_threads - 1) / (2 * all_threads);
-    const Range r{next, next + std::min(remaining, std::max(threads, guided))};
+    const Range r{next, next + std::min(remaining, std::max(threads, guided)), false};
     next = r.last;
     return r;
   };
@@ -121,32 +129,69 @@ void Farm::run(std::uint64_t job, std::span<double> results, std::size_t local_t
   };
   auto take = [&](Envelope& e) {
     const std::size_t w = worker_index(e.source);
+    if (drop_stale(w, e)) return;
     std::uint64_t their_job = 0;
     std::size_t first = 0, last = 0;
+    const bool known = !held[w].empty();
+    const Range front = known ? held[w].front() : Range{0, 0, false};
     if (e.tag == kResult) {
       their_job = e.body.u64();
       first = e.body.u64();
       last = e.body.u64();
       const std::vector<double> values = e.body.f64s();
-      if (their_job == job && values.size() == last - first && !held[w].empty() && held[w].front().first == first &&
-          held[w].front().last == last) {
-        std::copy(values.begin(), values.end(), results.begin() + static_cast<std::ptrdiff_t>(first));
-      } else {
+      if (their_job != job || values.size() != last - first || !known || front.first != first || front.last != last) {
         throw std::runtime_error("rank " + std::to_string(e.source) + " returned items " + range_text(first, last) +
                                  " of job " + std::to_string(their_job) + ", which it was not computing");
       }
+      const auto at = results.begin() + static_cast<std::ptrdiff_t>(first);
+      if (!front.stolen) {
+        std::copy(values.begin(), values.end(), at);
+      } else if (!failed_here(first) && !std::equal(values.begin(), values.end(), at, [](double a, double b) {
+                   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+                 })) {
+        throw std::runtime_error("rank " + std::to_string(e.source) + " computed items " + range_text(first, last) +
+                                 " differently from rank 0: every rank must run the same build on the same input");
+      } else {
+        ++confirmed_;
+      }
     } else if (e.tag == kFailure) {
       RemoteFailure f = read_failure(e.source, e.body, &their_job, &first);
-      if (their_job != job || held[w].empty() || held[w].front().first != first) throw f;  // a failed command
-      last = held[w].front().last;
-      record_failure(first, std::make_exception_ptr(f));
+      if (their_job != job || !known || front.first != first) throw f;  // a failed command
+      last = front.last;
+      if (!front.stolen) record_failure(first, std::make_exception_ptr(f));
     } else {
       throw std::runtime_error("unexpected message (tag " + std::to_string(e.tag) + ") from rank " + std::to_string(e.source));
     }
-    done += last - first;
+    if (!front.stolen) done += last - first;
     held[w].pop_front();
     heard[w] = Clock::now();
     hand_out(w);
+  };
+  // With nothing left to hand out, this rank takes over the chunk a worker holds queued
+  // behind the one it computes (the largest such): a worker that is slow, or descheduled on
+  // a shared machine, then delays the batch by one chunk at most.
+  auto steal = [&]() -> bool {
+    std::size_t victim = workers_.size(), size = 0;
+    for (std::size_t w = 0; w < workers_.size(); ++w) {
+      if (held[w].size() < 2 || held[w].back().stolen) continue;
+      const std::size_t n = held[w].back().last - held[w].back().first;
+      if (n > size) {
+        victim = w;
+        size = n;
+      }
+    }
+    if (victim == workers_.size()) return false;
+    Range& r = held[victim].back();
+    r.stolen = true;
+    ++taken_over_;
+    try {
+      compute_local(r.first, r.last, results.subspan(r.first, r.last - r.first));
+    } catch (...) {
+      record_failure(r.first, std::current_exception());
+      local_failures.push_back(r.first);
+    }
+    done += r.last - r.first;
+    return true;
   };
 
   for (int round = 0; round < 2; ++round) {
@@ -185,13 +230,29 @@ void Farm::run(std::uint64_t job, std::span<double> results, std::size_t local_t
       backoff.reset();
       continue;
     }
+    if (steal()) {
+      backoff.reset();
+      continue;
+    }
     if (took) {
       backoff.reset();
     } else {
       backoff.pause();
     }
   }
+  // Chunks still held are stolen ones: their answers arrive later and are dropped then.
+  for (std::size_t w = 0; w < workers_.size(); ++w) stale_[w] += held[w].size();
   if (failure) std::rethrow_exception(failure);
+}
+
+bool Farm::drop_stale(std::size_t worker, const Envelope& e) {
+  if ((e.tag != kResult && e.tag != kFailure) || stale_[worker] == 0) return false;
+  Packet body = e.body;
+  if (body.u64() == kNoJob) return false;  // a failed command is never stale
+  // Answers of one worker arrive in the order it was sent the chunks, so the stale ones
+  // (of an earlier job) come before any of the current job.
+  --stale_[worker];
+  return true;
 }
 
 void Farm::shutdown() {

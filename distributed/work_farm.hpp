@@ -16,8 +16,10 @@
 // ends in small ones that even out rollouts of very different lengths (a diverging one ends
 // early), with few messages. Each worker holds up to two chunks (one it computes, one
 // queued), so that it does not idle while rank 0 is busy, and rank 0 computes chunks itself
-// between messages. Which rank computes an item never changes its value, so results do not
-// depend on the rank count, the chunk sizes or the timing.
+// between messages; when none are left to hand out, rank 0 takes over a chunk a worker
+// holds queued (and checks the worker's copy against its own when it comes). Which rank
+// computes an item never changes its value, so results do not depend on the rank count,
+// the chunk sizes or the timing.
 
 #include <cstddef>
 #include <cstdint>
@@ -81,11 +83,19 @@ class Farm {
   // kShutdown to every worker; waits until the messages left.
   void shutdown();
 
+  // Chunks this rank took over from a worker so far, and those the worker's copy confirmed.
+  std::size_t chunks_taken_over() const { return taken_over_; }
+  std::size_t chunks_confirmed() const { return confirmed_; }
+
  private:
   std::size_t worker_index(int rank) const;
+  // True for (and consumes) a worker's answer to a chunk this rank took over in an earlier run.
+  bool drop_stale(std::size_t worker, const Envelope& e);
 
   Link& link_;
   std::vector<FarmWorker> workers_;
+  std::vector<std::size_t> stale_;  // per worker: answers still due for chunks taken over
+  std::size_t taken_over_ = 0, confirmed_ = 0;
 };
 
 // A worker's side: what it does with commands and chunks.

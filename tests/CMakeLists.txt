@@ -2,16 +2,7 @@
 # picked up here without editing this file.
 include(GoogleTest)
 file(GLOB LADRC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-# mpi_*_test.cpp run `mpirun --allow-run-as-root --oversubscribe`: only with Open MPI's.
-set(LADRC_MPI_TESTS OFF)
-if(LADRC_HAVE_MPI AND MPIEXEC_EXECUTABLE)
-  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpiexec_version ERROR_QUIET)
-  if(mpiexec_version MATCHES "Open MPI|OpenRTE|open-mpi")
-    set(LADRC_MPI_TESTS ON)
-  else()
-    message(STATUS "ladrc: MPI tests skipped: ${MPIEXEC_EXECUTABLE} is not Open MPI's mpirun")
-  endif()
-endif()
+# mpi_*_test.cpp need Open MPI's mpirun (LADRC_MPI_TESTS, top-level CMakeLists.txt).
 if(NOT LADRC_MPI_TESTS)
   list(FILTER LADRC_TEST_SOURCES EXCLUDE REGEX "/mpi_[^/]*_test\\.cpp$")
 endif()
