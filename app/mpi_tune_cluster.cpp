@@ -17,6 +17,7 @@
 #include <bit>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cmath>
 #include <optional>
@@ -37,6 +38,7 @@ namespace ladrc::app {
 namespace {
 
 namespace dist = ladrc::distributed;
+using Clock = std::chrono::steady_clock;
 
 enum Command : std::uint64_t { kLoadJob = 1, kBeginStage = 2, kBatch = 3 };
 constexpr std::uint64_t kBadInputFailure = 1;  // failure kind: the worker threw InputError
@@ -172,16 +174,35 @@ class MpiStageDistributor final : public StageDistributor {
       if (!per_flight.empty() && per_flight.size() != pairs) throw std::invalid_argument("per_flight: wrong size");
       std::vector<double> own(per_flight.empty() ? pairs : 0);
       const std::span<double> pair_costs = per_flight.empty() ? std::span<double>(own) : per_flight;
+      const auto start = Clock::now();
       farm_.run(
           batch_, pair_costs, static_cast<std::size_t>(threads_),
-          [&](std::size_t first, std::size_t last, std::span<double> out) { objective.fly_pairs(points, first, last, out); },
+          [&](std::size_t first, std::size_t last, std::span<double> out) {
+            const auto local_start = Clock::now();
+            objective.fly_pairs(points, first, last, out);
+            local_seconds_ += std::chrono::duration<double>(Clock::now() - local_start).count();
+            local_pairs_ += last - first;
+          },
           check_stop);
+      farm_seconds_ += std::chrono::duration<double>(Clock::now() - start).count();
+      pairs_ += pairs;
       objective.aggregate(points, pair_costs, costs);
     } catch (const dist::RankLost&) {
       rethrow_as_app_error(context);
     } catch (const dist::RemoteFailure&) {
       rethrow_as_app_error(context);
     }
+  }
+
+  std::string statistics(double wall_seconds) const {
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "MPI: %llu live batches of %zu rollouts in all took %.2f s; rank 0 flew %zu of them (%.3f ms each on %d "
+                  "thread(s)) and took over %zu chunks from the other ranks; the rest of the run, %.2f s, was rank 0's alone",
+                  static_cast<unsigned long long>(batch_), pairs_, farm_seconds_, local_pairs_,
+                  local_pairs_ > 0 ? 1e3 * local_seconds_ * threads_ / static_cast<double>(local_pairs_) : 0.0, threads_,
+                  farm_.chunks_taken_over(), wall_seconds - farm_seconds_);
+    return text;
   }
 
  private:
@@ -216,6 +237,9 @@ class MpiStageDistributor final : public StageDistributor {
   objectives::LadrcGainSet base_{};
   bool stage_sent_ = false;
   std::uint64_t batch_ = 0;
+  // For statistics(): rollouts flown in batches, and rank 0's part of them.
+  std::size_t pairs_ = 0, local_pairs_ = 0;
+  double farm_seconds_ = 0.0, local_seconds_ = 0.0;
 };
 
 // A worker outlives SIGTERM and SIGINT by this long. When one rank dies, mpirun sends
@@ -223,7 +247,6 @@ class MpiStageDistributor final : public StageDistributor {
 // in between cuts that second short (its SIGCHLD ends mpirun's wait): workers that died at
 // once on SIGTERM left rank 0 no time to write its checkpoint. Rank 0 ends them sooner
 // (MPI_Abort) once it has.
-using Clock = std::chrono::steady_clock;
 constexpr auto kWorkerGrace = std::chrono::seconds(10);
 volatile std::sig_atomic_t g_worker_signalled = 0;
 
@@ -309,6 +332,8 @@ class MpiTuneCluster final : public TuneCluster {
     return std::to_string(runtime_.size()) + " MPI ranks with " + std::to_string(threads) + " threads in all on " +
            std::to_string(hosts.size()) + " host(s)";
   }
+
+  std::string statistics(double wall_seconds) const override { return distributor_.statistics(wall_seconds); }
 
   [[noreturn]] void abort(int exit_code) override { runtime_.abort(exit_code); }
 

@@ -43,6 +43,9 @@ class TuneCluster {
   virtual StageDistributor* distributor() = 0;
   // Rank 0, after share_job: the ranks, threads and hosts in a few words, for the outputs.
   virtual std::string layout() const = 0;
+  // Rank 0, after the run: where the time went (batches, rollouts, rank 0's share and cost
+  // per rollout, the rest of the run's `wall_seconds` that rank 0 spent alone).
+  virtual std::string statistics(double wall_seconds) const = 0;
   // Ends every rank now (MPI_Abort): after a lost rank or an interruption, when a clean
   // shutdown could wait forever for a process that is gone.
   [[noreturn]] virtual void abort(int exit_code) = 0;

@@ -128,6 +128,7 @@ int run(const TuneOptions& o) {
     outcome.layout = cluster->layout();
   }
   write_tune_outputs(out_dir, job, outcome);
+  if (cluster && !o.quiet) std::cerr << "ladrc-tune: " << cluster->statistics(outcome.wall_seconds) << "\n";
   if (!o.quiet) {
     std::cout << table_markdown(job, outcome);
     std::cout << "outputs in " << out_dir << ": gains.json table.md table.csv gains.hpp history.csv metrics.json\n";
