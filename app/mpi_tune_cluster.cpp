@@ -12,6 +12,7 @@
 // before any of them reaches the optimiser.
 
 #include <omp.h>
+#include <time.h>
 
 #include <algorithm>
 #include <bit>
@@ -51,6 +52,12 @@ std::string build_id() { return std::string(kToolVersion) + " / " + __VERSION__;
 int resolve_threads(int option, const Job& job) {
   if (option > 0) return option;
   return job.threads > 0 ? job.threads : omp_get_max_threads();
+}
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 void put_gains(dist::Packet& p, const objectives::LadrcGainSet& g) {
@@ -175,16 +182,18 @@ class MpiStageDistributor final : public StageDistributor {
       std::vector<double> own(per_flight.empty() ? pairs : 0);
       const std::span<double> pair_costs = per_flight.empty() ? std::span<double>(own) : per_flight;
       const auto start = Clock::now();
+      const double start_cpu = process_cpu_seconds();
       farm_.run(
           batch_, pair_costs, static_cast<std::size_t>(threads_),
           [&](std::size_t first, std::size_t last, std::span<double> out) {
-            const auto local_start = Clock::now();
+            const double local_start = process_cpu_seconds();
             objective.fly_pairs(points, first, last, out);
-            local_seconds_ += std::chrono::duration<double>(Clock::now() - local_start).count();
+            local_cpu_seconds_ += process_cpu_seconds() - local_start;
             local_pairs_ += last - first;
           },
           check_stop);
       farm_seconds_ += std::chrono::duration<double>(Clock::now() - start).count();
+      farm_cpu_seconds_ += process_cpu_seconds() - start_cpu;
       pairs_ += pairs;
       objective.aggregate(points, pair_costs, costs);
     } catch (const dist::RankLost&) {
@@ -194,14 +203,18 @@ class MpiStageDistributor final : public StageDistributor {
     }
   }
 
+  // CPU figures are rank 0's process CPU time (all its threads): on a shared machine they
+  // say what the work costs, where wall time says how much of a core it was given.
   std::string statistics(double wall_seconds) const {
-    char text[512];
+    char text[640];
     std::snprintf(text, sizeof text,
-                  "MPI: %llu live batches of %zu rollouts in all took %.2f s; rank 0 flew %zu of them (%.3f ms each on %d "
-                  "thread(s)) and took over %zu chunks from the other ranks; the rest of the run, %.2f s, was rank 0's alone",
+                  "MPI: %llu live batches of %zu rollouts in all took %.2f s; rank 0 flew %zu of them (%.3f ms of CPU each) "
+                  "and took over %zu chunks from the other ranks; the rest of the run took %.2f s (%.2f s of CPU) on rank 0 "
+                  "alone",
                   static_cast<unsigned long long>(batch_), pairs_, farm_seconds_, local_pairs_,
-                  local_pairs_ > 0 ? 1e3 * local_seconds_ * threads_ / static_cast<double>(local_pairs_) : 0.0, threads_,
-                  farm_.chunks_taken_over(), wall_seconds - farm_seconds_);
+                  local_pairs_ > 0 ? 1e3 * local_cpu_seconds_ / static_cast<double>(local_pairs_) : 0.0,
+                  farm_.chunks_taken_over(), wall_seconds - farm_seconds_,
+                  process_cpu_seconds() - start_cpu_ - farm_cpu_seconds_);
     return text;
   }
 
@@ -239,7 +252,8 @@ class MpiStageDistributor final : public StageDistributor {
   std::uint64_t batch_ = 0;
   // For statistics(): rollouts flown in batches, and rank 0's part of them.
   std::size_t pairs_ = 0, local_pairs_ = 0;
-  double farm_seconds_ = 0.0, local_seconds_ = 0.0;
+  double farm_seconds_ = 0.0, farm_cpu_seconds_ = 0.0, local_cpu_seconds_ = 0.0;
+  double start_cpu_ = process_cpu_seconds();
 };
 
 // A worker outlives SIGTERM and SIGINT by this long. When one rank dies, mpirun sends
