@@ -39,9 +39,11 @@ if(NOT LADRC_WITH_MPI STREQUAL "OFF")
   set(LADRC_HAVE_MPI ${MPI_CXX_FOUND})
 endif()
 message(STATUS "ladrc: MPI evaluator ${LADRC_HAVE_MPI} (LADRC_WITH_MPI=${LADRC_WITH_MPI})")
-# The MPI tests run `mpirun --allow-run-as-root --oversubscribe`: Open MPI's options.
+# The MPI tests run `mpirun --allow-run-as-root --oversubscribe`: Open MPI's options. Left
+# out of sanitizer builds, where Open MPI's own allocations (in components it dlcloses, so no
+# suppression can name them) fail LeakSanitizer; the MPI code is still compiled there.
 set(LADRC_MPI_TESTS OFF)
-if(LADRC_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+if(LADRC_HAVE_MPI AND MPIEXEC_EXECUTABLE AND NOT LADRC_SANITIZE)
   execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpiexec_version ERROR_QUIET)
   if(mpiexec_version MATCHES "Open MPI|OpenRTE|open-mpi")
     set(LADRC_MPI_TESTS ON)
