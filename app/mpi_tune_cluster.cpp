@@ -6,7 +6,7 @@
 // Commands rank 0 sends (the first word of a kCommand body):
 //   kLoadJob    {job text, source, base dir}  -> reply {tool build, threads, host}
 //   kBeginStage {stage index, base gains}     -> reply {scenario costs of the base gains}
-//   kBatch      {batch id, rows, points}      (no reply; chunks of its pairs follow)
+//   kBatch      {batch id, rows, points}      (no reply; sent with a rank's first chunk of it)
 // The kBeginStage reply is a check, not a result: a rank whose scenario files or build
 // differ from rank 0's would fly other rollouts, and the costs of the base gains show it
 // before any of them reaches the optimiser.
@@ -176,7 +176,6 @@ class MpiStageDistributor final : public StageDistributor {
       dist::Packet batch;
       batch.put_u64(kBatch).put_u64(batch_).put_u64(static_cast<std::uint64_t>(points.rows()));
       batch.put_f64s(std::span<const double>(points.data(), static_cast<std::size_t>(points.size())));
-      farm_.command_all(batch, false);
       const std::size_t pairs = static_cast<std::size_t>(points.cols()) * objective.scenarios().size();
       if (!per_flight.empty() && per_flight.size() != pairs) throw std::invalid_argument("per_flight: wrong size");
       std::vector<double> own(per_flight.empty() ? pairs : 0);
@@ -184,7 +183,7 @@ class MpiStageDistributor final : public StageDistributor {
       const auto start = Clock::now();
       const double start_cpu = process_cpu_seconds();
       farm_.run(
-          batch_, pair_costs, static_cast<std::size_t>(threads_),
+          batch_, &batch, pair_costs, static_cast<std::size_t>(threads_),
           [&](std::size_t first, std::size_t last, std::span<double> out) {
             const double local_start = process_cpu_seconds();
             objective.fly_pairs(points, first, last, out);

@@ -1,9 +1,9 @@
 // The cost of spreading a batch over MPI ranks, for docs/distributed.md's speed-up model:
 //   mpirun -np K build/bin/ladrc_mpi_farm_bench [--items P] [--batches B] [--item-us U]
-// Rank 0 times (1) a round trip of one small message to each worker, and (2) B batches of P
-// items run through distributed::Farm exactly as `tune` runs a batch (a command carrying
-// 16 x 9 doubles of points to every worker, then the items in guided chunks), each item a
-// busy wait of U microseconds of CPU time standing in for a rollout. With U = 0 the batch time is the
+// Rank 0 times (1) a round trip of one small message to each worker, and (2) B batches of
+// P items run through distributed::Farm as `tune` runs a batch (16 x 9 doubles of points
+// to each worker with its first chunk, then guided chunks), each item a busy wait of U
+// microseconds of CPU time standing in for a rollout. With U = 0 the batch time is the
 // communication cost per batch; with U > 0 it can be set against the model
 //   T_batch = ceil(P / K) * U + c(K)   (one thread per rank).
 // A plain program, not a Google Benchmark: it must run under mpirun, as every rank.
@@ -101,8 +101,7 @@ int main(int argc, char** argv) {
   batch.put_u64(3).put_f64s(points);
   const auto start = Clock::now();
   for (int b = 0; b < batches; ++b) {
-    if (!workers.empty()) farm.command_all(batch, false);
-    farm.run(static_cast<std::uint64_t>(b), results, 1, [&](std::size_t first, std::size_t last, std::span<double> out) {
+    farm.run(static_cast<std::uint64_t>(b), &batch, results, 1, [&](std::size_t first, std::size_t last, std::span<double> out) {
       for (std::size_t i = first; i < last; ++i) {
         busy_wait(item_us);
         out[i - first] = static_cast<double>(i);

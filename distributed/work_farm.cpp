@@ -87,8 +87,8 @@ std::vector<Packet> Farm::command_all(const Packet& body, bool want_replies, con
   return replies;
 }
 
-void Farm::run(std::uint64_t job, std::span<double> results, std::size_t local_threads, const ChunkFunction& compute_local,
-               const WaitCallback& while_waiting) {
+void Farm::run(std::uint64_t job, const Packet* setup, std::span<double> results, std::size_t local_threads,
+               const ChunkFunction& compute_local, const WaitCallback& while_waiting) {
   struct Range {
     std::size_t first, last;
     bool stolen = false;  // computed here meanwhile: the worker's answer is only a check
@@ -98,6 +98,9 @@ void Farm::run(std::uint64_t job, std::span<double> results, std::size_t local_t
   std::size_t all_threads = local_threads;
   for (const FarmWorker& w : workers_) all_threads += w.threads;
   std::vector<std::deque<Range>> held(workers_.size());
+  std::vector<bool> set_up(workers_.size(), setup == nullptr);
+  Packet setup_message;
+  if (setup) setup_message.put_u64(0).put_packet(*setup);
   std::vector<Clock::time_point> heard(workers_.size(), Clock::now());
   std::size_t next = 0, done = 0;
   std::size_t failed_first = std::numeric_limits<std::size_t>::max();
@@ -120,9 +123,17 @@ void Farm::run(std::uint64_t job, std::span<double> results, std::size_t local_t
     next = r.last;
     return r;
   };
+  // A worker gets a chunk when it holds none, and a second one to keep queued only while
+  // more than one item per thread in all is left: in a small batch a queued chunk would be
+  // work rank 0 could have done at once.
   auto hand_out = [&](std::size_t w) {
-    if (next >= count) return;
+    if (next >= count || held[w].size() >= 2) return;
+    if (!held[w].empty() && count - next <= all_threads) return;
     const Range r = next_chunk(workers_[w].threads);
+    if (!set_up[w]) {
+      link_.post(workers_[w].rank, kCommand, setup_message);
+      set_up[w] = true;
+    }
     if (held[w].empty()) heard[w] = Clock::now();
     held[w].push_back(r);
     link_.post(workers_[w].rank, kChunk, Packet().put_u64(job).put_u64(r.first).put_u64(r.last));
@@ -165,6 +176,7 @@ void Farm::run(std::uint64_t job, std::span<double> results, std::size_t local_t
     if (!front.stolen) done += last - first;
     held[w].pop_front();
     heard[w] = Clock::now();
+    hand_out(w);
     hand_out(w);
   };
   // With nothing left to hand out, this rank takes over the chunk a worker holds queued

@@ -4,7 +4,8 @@
 //
 // Messages, all between rank 0 and one worker:
 //   kCommand  0 -> w  {wants_reply, body}: for the worker's handler; answered by kReply
-//                     when wanted, by kFailure whenever the handler throws
+//                     when wanted, by kFailure whenever the handler throws (a job's setup
+//                     is one, sent before the worker's first chunk of the job)
 //   kChunk    0 -> w  {job, first, last}: compute items [first, last) of job
 //   kResult   w -> 0  {job, first, last, values}
 //   kFailure  w -> 0  {job, first, kind, message}: a command or chunk threw
@@ -15,7 +16,8 @@
 // handed max(t, remaining * t / (2 T)) items, so a batch starts in a few large chunks and
 // ends in small ones that even out rollouts of very different lengths (a diverging one ends
 // early), with few messages. Each worker holds up to two chunks (one it computes, one
-// queued), so that it does not idle while rank 0 is busy, and rank 0 computes chunks itself
+// queued, while more than one item per thread is left), so that it does not idle while
+// rank 0 is busy, and rank 0 computes chunks itself
 // between messages; when none are left to hand out, rank 0 takes over a chunk a worker
 // holds queued (and checks the worker's copy against its own when it comes). Which rank
 // computes an item never changes its value, so results do not depend on the rank count,
@@ -71,14 +73,15 @@ class Farm {
   // becomes RemoteFailure. while_waiting is called between polls and may throw.
   std::vector<Packet> command_all(const Packet& body, bool want_replies, const WaitCallback& while_waiting = {});
 
-  // Fills results[i] for every item i in [0, results.size()) of `job` (the workers know
-  // what job means from an earlier command): some chunks are computed here by compute_local
-  // on local_threads threads, the others by the workers. Throws RankLost when a worker holds a chunk
+  // Fills results[i] for every item i in [0, results.size()) of `job`: some chunks are
+  // computed here by compute_local on local_threads threads, the others by the workers.
+  // `setup` (if not null) is sent as a command without reply to each worker just before
+  // its first chunk of the job, so that only the workers a small job reaches get it. Throws RankLost when a worker holds a chunk
   // for longer than the link's timeout, and after all items are in, the failure of the
   // lowest-index chunk that failed (the original exception for a local one), so that the
   // error reported does not depend on timing either.
-  void run(std::uint64_t job, std::span<double> results, std::size_t local_threads, const ChunkFunction& compute_local,
-           const WaitCallback& while_waiting = {});
+  void run(std::uint64_t job, const Packet* setup, std::span<double> results, std::size_t local_threads,
+           const ChunkFunction& compute_local, const WaitCallback& while_waiting = {});
 
   // kShutdown to every worker; waits until the messages left.
   void shutdown();
