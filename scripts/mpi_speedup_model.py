@@ -2,16 +2,17 @@
 """Predicted wall time of a tuning run on K MPI ranks (docs/distributed.md).
 
     scripts/mpi_speedup_model.py DIR/checkpoint.json --rollout-ms T --serial-s S \
-        --batch-us C0 --per-rank-us C1 [--threads N] [--ranks 1,2,4,8]
+        --worker-us C [--threads N] [--ranks 1,2,4,8]
 
 The checkpoint of a finished run gives every live batch's size n (its costs) and the job
 its stages' scenario counts s, so batch b flies P_b = n_b * s_b rollouts. On K ranks of N
 threads each, with rollouts of T ms on average, a batch takes
 
-    T_b(K) = T * ceil(P_b / (K * N)) + (C0 + C1 * (K - 1) if K > 1 else 0)
+    T_b(K) = T * ceil(P_b / (K * N)) + C * min(K - 1, ceil(P_b / N) - 1)
 
-(the slowest thread flies ceil(P/(KN)) rollouts; the batch's messages cost C0 plus C1 per
-worker), and the run takes S + sum_b T_b(K), S being the work rank 0 does alone.
+(the slowest thread flies ceil(P/(KN)) rollouts; each worker the batch reaches costs C of
+messages, and a batch reaches at most one worker per N of its rollouts beyond rank 0's
+share), and the run takes S + sum_b T_b(K), S being the work rank 0 does alone.
 """
 import argparse
 import json
@@ -37,8 +38,7 @@ def main():
     p.add_argument("checkpoint")
     p.add_argument("--rollout-ms", type=float, required=True)
     p.add_argument("--serial-s", type=float, required=True)
-    p.add_argument("--batch-us", type=float, required=True)
-    p.add_argument("--per-rank-us", type=float, required=True)
+    p.add_argument("--worker-us", type=float, required=True)
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--ranks", default="1,2,3,4,8,16,32,64")
     a = p.parse_args()
@@ -50,11 +50,11 @@ def main():
     base = None
     for k in (int(x) for x in a.ranks.split(",")):
         threads = k * a.threads
-        talk = 0.0 if k == 1 else 1e-6 * (a.batch_us + a.per_rank_us * (k - 1))
         fly = sum(a.rollout_ms * 1e-3 * math.ceil(n / threads) for n in pairs)
-        total = a.serial_s + fly + talk * len(pairs)
+        talk = sum(1e-6 * a.worker_us * min(k - 1, math.ceil(n / a.threads) - 1) for n in pairs)
+        total = a.serial_s + fly + talk
         base = base or total
-        print("| %d | %.2f | %.2f | %.2f |" % (k, total, base / total, talk * len(pairs)))
+        print("| %d | %.2f | %.2f | %.2f |" % (k, total, base / total, talk))
 
 
 if __name__ == "__main__":
