@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "app/checkpoint.hpp"
 #include "app/commands.hpp"
@@ -55,7 +56,7 @@ void report_cluster_stop(const std::string& what, const std::string& out_dir) {
 int run(const TuneOptions& o) {
   if (o.threads < 0) throw InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
   if (!std::isfinite(o.rank_timeout) || o.rank_timeout <= 0.0)
-    throw InputError("--rank-timeout: must be a number of seconds > 0, got " + std::to_string(o.rank_timeout));
+    throw InputError("--rank-timeout: must be a number of seconds > 0, got " + (std::ostringstream() << o.rank_timeout).str());
   // Every rank parsed the same command line; from here on only rank 0 reads files and
   // writes outputs, the others fly what it hands them.
   const std::unique_ptr<TuneCluster> cluster = join_tune_cluster(o.rank_timeout);
