@@ -2,12 +2,31 @@
 
 #include <exception>
 #include <iostream>
+#include <optional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
 #include "app/input_error.hpp"
+#include "app/launcher_env.hpp"
 #include "app/version.hpp"
+
+namespace {
+
+// Only `tune` spreads its work over MPI ranks (docs/distributed.md); any other command
+// started as one of several ranks would run once per rank and write the same files.
+void refuse_ranks_outside_tune(int argc, char** argv) {
+  const std::optional<ladrc::app::LaunchedRank> launched = ladrc::app::launched_rank();
+  if (!launched || (launched->rank == 0 && launched->size <= 1)) return;
+  const std::string command = argc > 1 ? argv[1] : "";
+  if (command == "tune") return;
+  throw ladrc::app::InputError("started as rank " + std::to_string(launched->rank) + " by an MPI launcher (" + launched->launcher +
+                               "), but only `tune` runs on several ranks; run `" +
+                               (command.empty() ? std::string("ladrc-tune") : "ladrc-tune " + command) + "` as one process");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace ladrc::app;
@@ -28,6 +47,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    refuse_ranks_outside_tune(argc, argv);
     root.parse(argc, argv);
   } catch (const CLI::Success& e) {
     return root.exit(e);  // --help, --version

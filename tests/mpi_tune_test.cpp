@@ -90,6 +90,15 @@ TEST(MpiTune, BadJobEndsEveryRankWithExitTwo) {
   EXPECT_NE(r.output.find("missing.json"), std::string::npos) << r.output;
 }
 
+TEST(MpiTune, OtherCommandsRefuseToRunAsSeveralRanks) {
+  TempDir dir;
+  const auto r = run_shell(mpirun(2) + " simulate " + source_path("configs/scenarios/paper_hover_noise.json") +
+                           " --quiet --metrics " + dir.file("m.json"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("only `tune` runs on several ranks"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("m.json")));
+}
+
 // mpirun's children that run ladrc-tune, by MPI rank.
 std::optional<pid_t> rank_pid(pid_t launcher, int rank) {
   namespace fs = std::filesystem;
