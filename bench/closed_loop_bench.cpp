@@ -3,8 +3,11 @@
 //   BM_ClosedLoopStep    one control period of the nine-loop LADRC cascade with measurement
 //                        noise and the fault processor, plus the plant (noisy rotor-fault
 //                        hover, measured over whole rollouts)
-//   BM_RolloutBatch      many rollouts of one batch, ns_per_rollout_step counter (the scalar
-//                        path: there is no structure-of-arrays path yet)
+//   BM_RolloutBatch      many rollouts of one batch through the tuner's batch objective, which
+//                        flies them in lane groups of 8 (objectives/batched_rollout.hpp, structure
+//                        of arrays, vectorised sin/cos); ns_per_rollout_step counter
+//   BM_ClosedLoopStepLanes  BM_ClosedLoopStep's flight, 8 rollouts in one lane group: the same
+//                        period per rollout in the batched form
 //   BM_BatchEvaluate     the tuner's batch: 100 candidate gain sets on a 20 s scenario, at 1
 //                        and 2 threads; items per second = rollouts per second
 
@@ -12,6 +15,7 @@
 
 #include "app/gains_file.hpp"
 #include "app/scenario_loader.hpp"
+#include "objectives/batched_rollout.hpp"
 #include "objectives/closed_loop.hpp"
 #include "objectives/controller_setup.hpp"
 #include "objectives/stage_objective.hpp"
@@ -69,6 +73,21 @@ void BM_ClosedLoopStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosedLoopStep)->Unit(benchmark::kMillisecond);
 
+void BM_ClosedLoopStepLanes(benchmark::State& state) {
+  const objectives::PreparedScenario p = prepared("paper_rotor_fault", true);
+  const auto cascade = objectives::make_ladrc_cascade(p.nominal, app::hand_picked_gains().ladrc);
+  std::vector<control::LadrcCascade<double>> cascades(objectives::kRolloutLanes, cascade);
+  std::vector<objectives::RolloutMetrics> out(cascades.size());
+  long steps = 0;
+  for (auto _ : state) {
+    objectives::fly_lanes(p, cascades, out);
+    benchmark::DoNotOptimize(out[0].channels[0].itae);
+    for (const auto& m : out) steps += m.steps;
+  }
+  per_step_counter(state, steps);
+}
+BENCHMARK(BM_ClosedLoopStepLanes)->Unit(benchmark::kMillisecond);
+
 void BM_ClosedLoopStepPid(benchmark::State& state) {
   const objectives::PreparedScenario p = prepared("paper_rotor_fault", false);
   fly_repeatedly(state, p, objectives::make_pid_cascade(p.nominal, app::hand_picked_gains().pid));
@@ -112,7 +131,7 @@ void BM_RolloutBatch(benchmark::State& state) {
   }
   per_step_counter(state, steps);
 }
-BENCHMARK(BM_RolloutBatch)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RolloutBatch)->Arg(8)->Arg(64)->Unit(benchmark::kMillisecond);
 
 void BM_BatchEvaluate(benchmark::State& state) {
   const objectives::StageObjective stage = batch_stage(static_cast<int>(state.range(0)));

@@ -143,6 +143,13 @@ class FaultProcessor {
   const FaultProcessorConfig<T>& config() const { return config_; }
   // Filter gain per period, 1 - exp(-Ts / filter_tau) (1 when unfiltered).
   T filter_gain() const { return lambda_; }
+  // The constants step() uses, as configure() precomputed them: 1/Ts, the coupling
+  // coefficients a1, a3, a5 of (2.5), the bounds on U_A and on |g_f| per axis.
+  T inverse_sample_time() const { return inv_ts_; }
+  std::array<T, 3> coupling() const { return {a1_, a3_, a5_}; }
+  const Command& command_upper() const { return upper_; }
+  const Command& command_lower() const { return lower_; }
+  const Command& max_correction() const { return max_correction_; }
 
   // A state consistent with an equilibrium at measurement y0 under command u_eq (in hover:
   // (m g, 0, 0, 0)): no deficit, primed, so the first period already estimates.

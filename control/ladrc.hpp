@@ -53,6 +53,10 @@ class Ladrc {
   const LadrcGains<T>& gains() const { return gains_; }
   T u_min() const { return u_min_; }
   T u_max() const { return u_max_; }
+  // The law's precomputed factors: kp = wc (n = 1) or wc^2 (n = 2), kd = 2 wc, 1 / b0.
+  T kp() const { return kp_; }
+  T kd() const { return kd_; }
+  T inverse_b0() const { return inv_b0_; }
 
   // Observer consistent with an equilibrium at y0 (rate dy0 for Order 2) under input u_eq.
   State initial_state(T y0, T dy0, T u_eq) const { return eso_.initial_state(y0, dy0, u_eq); }

@@ -114,7 +114,9 @@ RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Reco
       break;
     }
   }
-  return metrics.finish();
+  RolloutMetrics m = metrics.finish();
+  for (int i = 0; i < plant::kStateSize; ++i) m.final_state[i] = x[i];
+  return m;
 }
 
 }  // namespace ladrc::objectives

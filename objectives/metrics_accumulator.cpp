@@ -18,39 +18,66 @@ const char* divergence_reason_name(DivergenceReason reason) {
   return "unknown";
 }
 
-MetricsAccumulator::MetricsAccumulator(const Scenario& scenario,
-                                       const std::array<std::vector<StepEvent>, kChannelCount>& events,
-                                       double sample_time, double hover_rotor_speed)
-    : events_(events), options_(scenario.metrics), ts_(sample_time), hover_speed_(hover_rotor_speed) {
-  m_.duration = scenario.duration;
+RolloutMetrics initial_metrics(const Scenario& scenario, const std::array<std::vector<StepEvent>, kChannelCount>& events) {
+  RolloutMetrics m;
+  m.duration = scenario.duration;
   for (int c = 0; c < kChannelCount; ++c) {
-    ChannelMetrics& ch = m_.channels[c];
+    ChannelMetrics& ch = m.channels[c];
     ch.tracked = scenario.tracked(static_cast<Channel>(c));
     ch.step_count = static_cast<int>(events[c].size());
     // Worst-of over steps starts from the best value; a channel without steps reports 0.
     ch.rise_time = 0.0;
     ch.settling_time = 0.0;
   }
+  return m;
 }
 
-void MetricsAccumulator::close_event(int c) {
-  StepProgress& p = progress_[c];
+void close_step(const std::vector<StepEvent>& events, const StepProgress& p, double ts, ChannelMetrics& ch) {
   if (p.active < 0) return;
-  const StepEvent& e = events_[c][p.active];
+  const StepEvent& e = events[p.active];
   const double size = std::abs(e.to - e.from);
-  ChannelMetrics& ch = m_.channels[c];
   ch.overshoot_percent = std::max(ch.overshoot_percent, 100.0 * std::max(0.0, p.peak_beyond) / size);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double rise = p.risen_high ? p.rise_high_time - p.rise_low_time : nan;
   ch.rise_time = (std::isnan(rise) || std::isnan(ch.rise_time)) ? nan : std::max(ch.rise_time, rise);
   if (p.inside_now) {
     // Settled at the first sample after the last one outside the band.
-    const double settle = p.last_outside < e.time ? 0.0 : p.last_outside + ts_ - e.time;
+    const double settle = p.last_outside < e.time ? 0.0 : p.last_outside + ts - e.time;
     if (!std::isnan(ch.settling_time)) ch.settling_time = std::max(ch.settling_time, settle);
   } else {
     ch.settled = false;
     ch.settling_time = nan;
   }
+}
+
+void finish_channel(const std::vector<StepEvent>& events, const StepProgress& p, double ts, int steps, ChannelMetrics& ch) {
+  close_step(events, p, ts, ch);
+  // Steps the flight never reached (it diverged first) count as unsettled.
+  if (p.next_event < static_cast<int>(events.size())) {
+    ch.settled = false;
+    ch.settling_time = std::numeric_limits<double>::quiet_NaN();
+  }
+  const double flown = steps * ts;
+  ch.rms_error = flown > 0.0 ? std::sqrt(ch.ise / flown) : 0.0;
+}
+
+void finish_totals(int saturated_steps, double ts, RolloutMetrics& m) {
+  m.flown_time = m.steps * ts;
+  m.saturation_fraction = m.steps > 0 ? static_cast<double>(saturated_steps) / m.steps : 0.0;
+}
+
+MetricsAccumulator::MetricsAccumulator(const Scenario& scenario,
+                                       const std::array<std::vector<StepEvent>, kChannelCount>& events,
+                                       double sample_time, double hover_rotor_speed)
+    : events_(events),
+      options_(scenario.metrics),
+      ts_(sample_time),
+      hover_speed_(hover_rotor_speed),
+      m_(initial_metrics(scenario, events)) {}
+
+void MetricsAccumulator::close_event(int c) {
+  StepProgress& p = progress_[c];
+  close_step(events_[c], p, ts_, m_.channels[c]);
   p.active = -1;
 }
 
@@ -113,17 +140,10 @@ void MetricsAccumulator::diverge(double t, DivergenceReason reason) {
 
 RolloutMetrics MetricsAccumulator::finish() {
   for (int c = 0; c < kChannelCount; ++c) {
-    close_event(c);
-    // Steps the flight never reached (it diverged first) count as unsettled.
-    if (progress_[c].next_event < static_cast<int>(events_[c].size())) {
-      m_.channels[c].settled = false;
-      m_.channels[c].settling_time = std::numeric_limits<double>::quiet_NaN();
-    }
-    const double flown = m_.steps * ts_;
-    m_.channels[c].rms_error = flown > 0.0 ? std::sqrt(m_.channels[c].ise / flown) : 0.0;
+    finish_channel(events_[c], progress_[c], ts_, m_.steps, m_.channels[c]);
+    progress_[c].active = -1;
   }
-  m_.flown_time = m_.steps * ts_;
-  m_.saturation_fraction = m_.steps > 0 ? static_cast<double>(saturated_steps_) / m_.steps : 0.0;
+  finish_totals(saturated_steps_, ts_, m_);
   return m_;
 }
 

@@ -12,6 +12,29 @@ namespace ladrc::objectives {
 
 using ChannelValues = std::array<double, kChannelCount>;
 
+// How far one channel has come through its current step event.
+struct StepProgress {
+  int next_event = 0;  // index of the next event to start
+  int active = -1;     // event being measured, -1 before the first
+  double peak_beyond = 0.0;   // largest excursion past the new level, in the step's direction
+  double last_outside = -1.0; // last time outside the settling band
+  bool inside_now = false;
+  bool risen_low = false, risen_high = false;
+  double rise_low_time = 0.0, rise_high_time = 0.0;
+};
+
+// The parts of the bookkeeping that the scalar accumulator and the lane form
+// (objectives/batched_rollout.cpp) share, so that both end in the same numbers.
+//   close_step: folds the finished step p (of events[p.active]) into ch's worst-of figures.
+//   finish_channel: closes the last step, marks steps never reached as unsettled, sets the
+//     RMS error over `steps` periods.
+//   finish_totals: flown time and saturation fraction.
+void close_step(const std::vector<StepEvent>& events, const StepProgress& p, double ts, ChannelMetrics& ch);
+void finish_channel(const std::vector<StepEvent>& events, const StepProgress& p, double ts, int steps, ChannelMetrics& ch);
+void finish_totals(int saturated_steps, double ts, RolloutMetrics& m);
+// A fresh RolloutMetrics for the scenario: tracked flags, step counts, worst-of starts.
+RolloutMetrics initial_metrics(const Scenario& scenario, const std::array<std::vector<StepEvent>, kChannelCount>& events);
+
 class MetricsAccumulator {
  public:
   // `events` must outlive the accumulator (they live in the prepared scenario).
@@ -25,15 +48,6 @@ class MetricsAccumulator {
   RolloutMetrics finish();
 
  private:
-  struct StepProgress {
-    int next_event = 0;  // index of the next event to start
-    int active = -1;     // event being measured, -1 before the first
-    double peak_beyond = 0.0;   // largest excursion past the new level, in the step's direction
-    double last_outside = -1.0; // last time outside the settling band
-    bool inside_now = false;
-    bool risen_low = false, risen_high = false;
-    double rise_low_time = 0.0, rise_high_time = 0.0;
-  };
   void close_event(int channel);
 
   const std::array<std::vector<StepEvent>, kChannelCount>& events_;

@@ -41,6 +41,9 @@ struct RolloutMetrics {
   double flown_time = 0.0;  // [s]
   double duration = 0.0;    // [s], what the scenario asked for
   int steps = 0;            // control periods flown
+  // The true plant state when the flight ended: after its last period, or the state that
+  // tripped the divergence guard.
+  std::array<double, plant::kStateSize> final_state{};
 };
 
 }  // namespace ladrc::objectives

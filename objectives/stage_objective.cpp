@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "objectives/batched_rollout.hpp"
 #include "objectives/closed_loop.hpp"
 
 namespace ladrc::objectives {
@@ -159,20 +160,47 @@ void StageObjective::fly_pairs(const Eigen::MatrixXd& points, std::size_t first,
     candidates[c] = gains_at(std::span<const double>(points.col(column).data(), dim()));
     violation[c] = constraint_violation(candidates[c]);
   }
-  const long tasks = static_cast<long>(last - first);
+  // Candidates that break a constraint are not flown. For each scenario, the range's other
+  // candidates form lane groups of kRolloutLanes in index order, flown together
+  // (objectives/batched_rollout.hpp): a lane's cost is the candidate's cost flown alone, so
+  // neither the grouping (which follows the range) nor the thread count changes a result.
+  // One task per (scenario, group).
+  struct Group {
+    std::size_t scenario, begin, count;
+  };
+  std::vector<std::size_t> members;  // candidate offsets, grouped
+  std::vector<Group> groups;
+  const std::size_t lanes = static_cast<std::size_t>(kRolloutLanes);
+  for (std::size_t s = 0; s < scenario_count; ++s) {
+    std::size_t open = 0;
+    for (std::size_t c = 0; c < candidate_count; ++c) {
+      const std::size_t pair = (first_candidate + c) * scenario_count + s;
+      if (pair < first || pair >= last) continue;
+      if (violation[c] > 0.0) {
+        out[pair - first] = 0.0;
+        continue;
+      }
+      if (open == 0) groups.push_back({s, members.size(), 0});
+      members.push_back(c);
+      ++groups.back().count;
+      open = (open + 1) % lanes;
+    }
+  }
+  const long tasks = static_cast<long>(groups.size());
   std::exception_ptr failure;
   long failed_task = tasks;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
   for (long task = 0; task < tasks; ++task) {
-    const std::size_t pair = first + static_cast<std::size_t>(task);
-    const std::size_t c = pair / scenario_count - first_candidate;
-    const std::size_t s = pair % scenario_count;
-    if (violation[c] > 0.0) {
-      out[static_cast<std::size_t>(task)] = 0.0;
-      continue;
-    }
+    const Group& g = groups[static_cast<std::size_t>(task)];
     try {
-      out[static_cast<std::size_t>(task)] = scenario_cost(candidates[c], s);
+      const LadrcGainSet* group[kRolloutLanes];
+      double group_costs[kRolloutLanes];
+      for (std::size_t i = 0; i < g.count; ++i) group[i] = &candidates[members[g.begin + i]];
+      lane_group_costs(scenarios_[g.scenario].prepared, std::span<const LadrcGainSet* const>(group, g.count), eso_,
+                       cost_, group_costs);
+      for (std::size_t i = 0; i < g.count; ++i) {
+        out[(first_candidate + members[g.begin + i]) * scenario_count + g.scenario - first] = group_costs[i];
+      }
     } catch (...) {
       // Exceptions never leave the parallel region: keep the first by task index, so the
       // error reported does not depend on thread timing.

@@ -35,9 +35,10 @@ HeldInputs QuadrotorPlant::hold(const RotorVector& rotor_speeds, const RotorVect
 }
 
 StateVector QuadrotorPlant::derivative(const StateVector& x, const HeldInputs& u, const ForceVector& w) const {
-  const double sphi = std::sin(x[kPhi]), cphi = std::cos(x[kPhi]);
-  const double stheta = std::sin(x[kTheta]), ctheta = std::cos(x[kTheta]);
-  const double spsi = std::sin(x[kPsi]), cpsi = std::cos(x[kPsi]);
+  const SinCos phi = sin_cos(x[kPhi]), theta = sin_cos(x[kTheta]), psi = sin_cos(x[kPsi]);
+  const double sphi = phi.sin, cphi = phi.cos;
+  const double stheta = theta.sin, ctheta = theta.cos;
+  const double spsi = psi.sin, cpsi = psi.cos;
   const double omega_r = u.residual_rotor_speed;
   const double thrust_accel = u.commands[0] * inverse_mass_;  // U1/m [m/s^2]
   StateVector dx;

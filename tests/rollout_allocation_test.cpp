@@ -9,6 +9,7 @@
 
 #include "app/gains_file.hpp"
 #include "app/scenario_loader.hpp"
+#include "objectives/batched_rollout.hpp"
 #include "objectives/closed_loop.hpp"
 #include "objectives/controller_setup.hpp"
 #include "test_support.hpp"
@@ -61,6 +62,29 @@ TEST(RolloutAllocation, FlyingAPreparedScenarioAllocatesNothing) {
   EXPECT_EQ(m.steps, p.steps);
   EXPECT_EQ(allocations_while_flying(p, pid, m), 0);
   EXPECT_EQ(m.steps, p.steps);
+}
+
+TEST(RolloutAllocation, FlyingLanesAllocatesNothing) {
+  // Noise, a fault, the fault processor, and one lane that diverges early (masked after).
+  app::LoadedScenario loaded = app::load_scenario(testing::source_path("configs/scenarios/paper_ellipse_fault.json"));
+  loaded.scenario.fault_processor.enabled = true;
+  const PreparedScenario p = prepare_scenario(loaded.scenario, loaded.plant);
+  LadrcGainSet unstable = app::hand_picked_gains().ladrc;
+  for (control::Loop l : {control::Loop::kTheta, control::Loop::kPhi}) {
+    unstable[control::loop_index(l)].b0 *= 0.1;
+    unstable[control::loop_index(l)].w0 *= 0.3;
+    unstable[control::loop_index(l)].wc *= 1.5;
+  }
+  control::LadrcCascade<double> cascades[kRolloutLanes];
+  for (int l = 0; l < kRolloutLanes; ++l) {
+    cascades[l] = make_ladrc_cascade(loaded.plant, l == 2 ? unstable : app::hand_picked_gains().ladrc);
+  }
+  RolloutMetrics out[kRolloutLanes];
+  const long before = g_allocations.load();
+  fly_lanes(p, cascades, out);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(out[2].diverged);
+  EXPECT_EQ(out[0].steps, p.steps);
 }
 
 TEST(RolloutAllocation, CounterSeesAnAllocation) {
