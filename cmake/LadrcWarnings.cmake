@@ -15,6 +15,9 @@ function(ladrc_target_defaults target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(LADRC_NATIVE)
-    target_compile_options(${target} PRIVATE -march=native)
+    # No fused multiply-add contraction: GCC contracts a*b+c where the machine has FMA, and
+    # where it does so differs between the scalar and the lane (vectorised) form of the same
+    # formula, which must give the same bits (objectives/batched_rollout.hpp).
+    target_compile_options(${target} PRIVATE -march=native -ffp-contract=off)
   endif()
 endfunction()

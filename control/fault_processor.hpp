@@ -66,6 +66,7 @@
 #include "control/cascade_limits.hpp"
 #include "control/measurement.hpp"
 #include "control/mixer_inverse.hpp"
+#include "control/sin_cos.hpp"
 
 namespace ladrc::control {
 
@@ -186,7 +187,8 @@ class FaultProcessor {
     const T dphi_m = half * (y[kDphi] + p[kDphi]);
     const T dtheta_m = half * (y[kDtheta] + p[kDtheta]);
     const T dpsi_m = half * (y[kDpsi] + p[kDpsi]);
-    const T tilt_cos = std::cos(half * (y[kPhi] + p[kPhi])) * std::cos(half * (y[kTheta] + p[kTheta]));
+    // cos from control/sin_cos.hpp (the C library's for float).
+    const T tilt_cos = sin_cos_of(half * (y[kPhi] + p[kPhi])).cos * sin_cos_of(half * (y[kTheta] + p[kTheta])).cos;
     const Command& ubar = s.realised_prev;
     Command raw = s.deficit_raw;
     if (tilt_cos >= config_.min_tilt_cosine) {

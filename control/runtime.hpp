@@ -14,5 +14,6 @@
 #include "control/measurement.hpp"
 #include "control/mixer_inverse.hpp"
 #include "control/pid_cascade.hpp"
+#include "control/sin_cos.hpp"
 #include "control/tilt_to_attitude.hpp"
 #include "control/tuned_cascade.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // The yaw rotation between the velocity loops and the attitude loops.
 
-#include <cmath>
+#include "control/sin_cos.hpp"
 
 namespace ladrc::control {
 
@@ -17,10 +17,12 @@ struct AttitudeSetpoint {
   T phi;
 };
 
+// sin and cos from control/sin_cos.hpp (the C library's for float).
 template <class T>
 AttitudeSetpoint<T> tilt_to_attitude(T u_x, T u_y, T psi) {
-  const T c = std::cos(psi);
-  const T s = std::sin(psi);
+  const SinCosOf<T> yaw = sin_cos_of(psi);
+  const T c = yaw.cos;
+  const T s = yaw.sin;
   return {u_x * c + u_y * s, u_x * s - u_y * c};
 }
 

@@ -26,6 +26,17 @@ static_assert(N == kRolloutLanes, "one lane per rollout of a group");
 
 inline Lanes one_where(const Mask& m) { return select(m, Lanes::all(1.0), Lanes::all(0.0)); }
 
+// control::sin_cos per lane (its vectorised lane form).
+struct SinCosLanes {
+  Lanes sin, cos;
+};
+inline SinCosLanes sin_cos(const Lanes& x) {
+  alignas(64) double xs[N], s[N], c[N];
+  x.store(xs);
+  control::sin_cos_lanes<N>(xs, s, c);
+  return {Lanes::load(s), Lanes::load(c)};
+}
+
 // One first-order LADRC loop (control/ladrc.hpp, control/eso.hpp, zero-order hold) per lane.
 struct Loop1Lanes {
   Lanes ts, b0, l0, l1, kp, inv_b0, u_min, u_max;  // parameters
@@ -173,13 +184,11 @@ struct CascadeLanes {
       const Lanes ux = vx.step(ym[control::kDx], vx_ref);
       const Lanes uy = vy.step(ym[control::kDy], vy_ref);
       // control/tilt_to_attitude.hpp through the measured yaw, or the psi observer's estimate
-      // when the measurement is not finite; the C library's cos and sin, as there.
+      // when the measurement is not finite.
       const Lanes yaw = select(is_finite(ym[control::kPsi]), ym[control::kPsi], psi.z0);
-      Lanes c, s;
-      for (int l = 0; l < N; ++l) {
-        c.set(l, std::cos(yaw[l]));
-        s.set(l, std::sin(yaw[l]));
-      }
+      const SinCosLanes trig = sin_cos(yaw);
+      const Lanes& c = trig.cos;
+      const Lanes& s = trig.sin;
       theta_ref = ux * c + uy * s;
       phi_ref = ux * s - uy * c;
     }
@@ -238,8 +247,7 @@ struct ProcessorLanes {
     const Lanes dpsi_m = 0.5 * (ym[kDpsi] + y_prev[4]);
     const Lanes mean_phi = 0.5 * (ym[kPhi] + y_prev[0]);
     const Lanes mean_theta = 0.5 * (ym[kTheta] + y_prev[2]);
-    Lanes tilt_cos;
-    for (int l = 0; l < N; ++l) tilt_cos.set(l, std::cos(mean_phi[l]) * std::cos(mean_theta[l]));
+    const Lanes tilt_cos = sin_cos(mean_phi).cos * sin_cos(mean_theta).cos;
     const Mask tilt_ok = tilt_cos >= min_cos;
     const Mask tilt_low = tilt_cos < min_cos;  // not !tilt_ok: both are false for NaN, as there
     Lanes r[4];

@@ -4,7 +4,7 @@
 // time line (references, noise, faults, disturbances), so every per-rollout quantity -- plant
 // state, the nine observers, the fault processor, mixer, divergence guard, metrics -- becomes
 // an array over lanes and a control period runs as vector instructions, sin/cos included
-// (plant/sin_cos.hpp).
+// (control/sin_cos.hpp).
 //
 // Same numbers as fly(): each lane performs the scalar path's floating-point operations in
 // the same order, so fly_lanes(p, cascades, out) gives out[i] == fly(p, cascades[i]) bit for
@@ -12,10 +12,9 @@
 // tuner therefore gets the same costs whether a candidate is flown alone or in a batch, and
 // the grouping can never make a result depend on the thread count.
 //
-// What runs per lane in scalar code: the libm cos/sin of the cascade's yaw rotation and of
-// the fault processor's tilt (control/ keeps the C library's functions, being the firmware's
-// code), the event bookkeeping of step responses when a step starts, and the rare lanes whose
-// angles leave plant/sin_cos.hpp's kernel range.
+// What runs per lane in scalar code: the event bookkeeping of step responses when a step
+// starts, the square roots of the rotor speeds, and the rare lanes whose angles leave
+// control/sin_cos.hpp's kernel range.
 //
 // Divergence: a lane whose state trips the guard is finished there -- its metrics are what
 // fly() returns -- and from then on shadows a live lane (gains and state copied), so that it

@@ -9,7 +9,8 @@
 // and selections into scalar compare-and-branch code, and the auto-vectoriser gives up on
 // loops whose selections it reads as conditional stores. So a Lanes is an array of
 // machine-width chunks (two doubles with SSE2, the x86-64 baseline; four when compiled with
-// AVX), and comparisons and selections are spelled out per chunk.
+// AVX, eight with AVX-512, e.g. LADRC_NATIVE=ON on a machine that has them), and comparisons
+// and selections are spelled out per chunk.
 //
 // Header-only, for the lane code of objectives/; no allocation.
 
@@ -20,7 +21,9 @@
 namespace ladrc::objectives::lanes {
 
 inline constexpr int kLanes = 8;
-#if defined(__AVX__)
+#if defined(__AVX512F__)
+inline constexpr int kChunk = 8;
+#elif defined(__AVX__)
 inline constexpr int kChunk = 4;
 #else
 inline constexpr int kChunk = 2;

@@ -73,12 +73,33 @@ MetricsAccumulator::MetricsAccumulator(const Scenario& scenario,
       options_(scenario.metrics),
       ts_(sample_time),
       hover_speed_(hover_rotor_speed),
-      m_(initial_metrics(scenario, events)) {}
+      m_(initial_metrics(scenario, events)) {
+  for (int c = 0; c < kChannelCount; ++c) {
+    active_[c].next_time = events[c].empty() ? std::numeric_limits<double>::infinity() : events[c][0].time;
+  }
+}
 
 void MetricsAccumulator::close_event(int c) {
   StepProgress& p = progress_[c];
   close_step(events_[c], p, ts_, m_.channels[c]);
   p.active = -1;
+}
+
+void MetricsAccumulator::start_event(int c) {
+  StepProgress& p = progress_[c];
+  const std::vector<StepEvent>& events = events_[c];
+  p = StepProgress{p.next_event + 1, p.next_event};
+  const StepEvent& ev = events[p.active];
+  const double size = std::abs(ev.to - ev.from);
+  ActiveStep& a = active_[c];
+  a.from = ev.from;
+  a.to = ev.to;
+  a.direction = ev.to > ev.from ? 1.0 : -1.0;
+  a.rise_low = options_.rise_low * size;
+  a.rise_high = options_.rise_high * size;
+  a.band = options_.settling_band * size;
+  a.next_time = p.next_event < static_cast<int>(events.size()) ? events[p.next_event].time
+                                                                 : std::numeric_limits<double>::infinity();
 }
 
 void MetricsAccumulator::add(double t, const ChannelValues& r, const ChannelValues& y, const double* rotor_speeds,
@@ -96,29 +117,25 @@ void MetricsAccumulator::add(double t, const ChannelValues& r, const ChannelValu
     ch.itse += t * e * e * dt;
     ch.max_abs_error = std::max(ch.max_abs_error, ae);
 
-    const std::vector<StepEvent>& events = events_[c];
-    if (events.empty()) continue;
     StepProgress& p = progress_[c];
+    const ActiveStep& a = active_[c];
     // A sample at or after an event's time starts it (and ends the one before).
-    while (p.next_event < static_cast<int>(events.size()) && t + 1e-9 >= events[p.next_event].time) {
+    while (t + 1e-9 >= a.next_time) {
       close_event(c);
-      p = StepProgress{p.next_event + 1, p.next_event};
+      start_event(c);
     }
     if (p.active < 0) continue;
-    const StepEvent& ev = events[p.active];
-    const double size = std::abs(ev.to - ev.from);
-    const double direction = ev.to > ev.from ? 1.0 : -1.0;
-    const double progress = (y[c] - ev.from) * direction;
-    p.peak_beyond = std::max(p.peak_beyond, (y[c] - ev.to) * direction);
-    if (!p.risen_low && progress >= options_.rise_low * size) {
+    const double progress = (y[c] - a.from) * a.direction;
+    p.peak_beyond = std::max(p.peak_beyond, (y[c] - a.to) * a.direction);
+    if (!p.risen_low && progress >= a.rise_low) {
       p.risen_low = true;
       p.rise_low_time = t;
     }
-    if (!p.risen_high && progress >= options_.rise_high * size) {
+    if (!p.risen_high && progress >= a.rise_high) {
       p.risen_high = true;
       p.rise_high_time = t;
     }
-    p.inside_now = std::abs(y[c] - ev.to) <= options_.settling_band * size;
+    p.inside_now = std::abs(y[c] - a.to) <= a.band;
     if (!p.inside_now) p.last_outside = t;
   }
   double effort = 0.0;

@@ -49,6 +49,16 @@ class MetricsAccumulator {
 
  private:
   void close_event(int channel);
+  void start_event(int channel);
+
+  // What add() needs of a channel's current step each period, computed when the step starts
+  // (the same products add() used to form every period, hence the same numbers), and when
+  // the next one starts (+inf when none is left).
+  struct ActiveStep {
+    double from = 0.0, to = 0.0, direction = 1.0;
+    double rise_low = 0.0, rise_high = 0.0, band = 0.0;  // fractions times |step|
+    double next_time = 0.0;
+  };
 
   const std::array<std::vector<StepEvent>, kChannelCount>& events_;
   MetricOptions options_;
@@ -56,6 +66,7 @@ class MetricsAccumulator {
   double hover_speed_;
   RolloutMetrics m_;
   std::array<StepProgress, kChannelCount> progress_{};
+  std::array<ActiveStep, kChannelCount> active_{};
   int saturated_steps_ = 0;
   double last_t_ = 0.0;
 };

@@ -12,14 +12,14 @@
 // with a1 = (Jy-Jz)/Jx, a3 = (Jz-Jx)/Jy, a5 = (Jx-Jy)/Jz, a2 = Jrz/Jx, a4 = Jrz/Jy,
 // b_i = 1/J, Omega_r = w1 - w2 + w3 - w4 and U = P_A diag(alpha) w^2 (2.4), (3.6).
 //
-// sin and cos are plant/sin_cos.hpp's (within 1.5 units in the last place of the exact
+// sin and cos are control/sin_cos.hpp's (within 1.5 units in the last place of the exact
 // values), not the C library's: it inlines and vectorises, and the lane form below
 // (step_lanes: N rollouts in structure-of-arrays form) runs the very same operations, so a
 // lane's state equals the scalar step's bit for bit.
 
+#include "control/sin_cos.hpp"
 #include "plant/disturbance.hpp"
 #include "plant/quadrotor_params.hpp"
-#include "plant/sin_cos.hpp"
 #include "plant/state.hpp"
 
 namespace ladrc::plant {
@@ -109,9 +109,9 @@ template <int N>
 void QuadrotorPlant::derivative_lanes(const StateLanes<N>& __restrict xs, const HeldLanes<N>& __restrict u,
                                       const ForceVector& w, StateLanes<N>& __restrict dxs) const {
   alignas(64) double sphi[N], cphi[N], stheta[N], ctheta[N], spsi[N], cpsi[N];
-  sin_cos_lanes<N>(xs.v[kPhi], sphi, cphi);
-  sin_cos_lanes<N>(xs.v[kTheta], stheta, ctheta);
-  sin_cos_lanes<N>(xs.v[kPsi], spsi, cpsi);
+  control::sin_cos_lanes<N>(xs.v[kPhi], sphi, cphi);
+  control::sin_cos_lanes<N>(xs.v[kTheta], stheta, ctheta);
+  control::sin_cos_lanes<N>(xs.v[kPsi], spsi, cpsi);
   const auto& x = xs.v;
   auto& dx = dxs.v;
   const double w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3], w4 = w[4], w5 = w[5];

@@ -1,8 +1,8 @@
-// plant/sin_cos.hpp against long double sinl/cosl (x87 extended precision, 11 more bits than
+// control/sin_cos.hpp against long double sinl/cosl (x87 extended precision, 11 more bits than
 // double): the stated error bounds, the zeros of sin and cos, the fallback beyond the kernel's
 // range, non-finite input, and lanes equal to the scalar call.
 
-#include "plant/sin_cos.hpp"
+#include "control/sin_cos.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <limits>
 #include <random>
 
-namespace ladrc::plant {
+namespace ladrc::control {
 namespace {
 
 // |got - exact| in units in the last place of the exact value rounded to double.
@@ -94,4 +94,4 @@ TEST(SinCos, LanesEqualTheScalarCallBitForBit) {
 }
 
 }  // namespace
-}  // namespace ladrc::plant
+}  // namespace ladrc::control

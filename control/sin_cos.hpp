@@ -1,10 +1,13 @@
 #pragma once
 // sin and cos of one angle at once, in plain double arithmetic without branches or calls, so
 // that the compiler vectorises it when it is called in a loop over rollout lanes
-// (objectives/batched_rollout.hpp) and inlines it into the scalar plant: the plant's 12
-// sin/cos per RK4 step were half its instructions as library calls (docs/benchmarks.md).
-// Scalar and lane code run the very same operations, so a rollout gives the same bits
-// either way.
+// (objectives/batched_rollout.hpp) and inlines it into scalar code. Everything that takes a
+// sine or cosine in a rollout uses it -- the plant (12 per RK4 step, half the plant's
+// instructions as library calls), the cascade's yaw rotation, the fault processor's tilt --
+// so that scalar and lane code run the very same operations and a rollout gives the same bits
+// either way, and so that results do not depend on which variant of the C library's sin the
+// machine dispatches to. It lives in control/ because the controller runtime uses it (for
+// double; float keeps std::sin and std::cos); plant/ includes it from here.
 //
 // Method (Cody and Waite's reduction, then polynomials on a quarter period):
 //   k = nearest integer to x 2/pi,  r = x - k pi/2 in [-pi/4, pi/4],
@@ -21,16 +24,33 @@
 // sin_cos falls back to std::sin and std::cos. glibc's sin and cos differ from it in the last
 // bit for about 3 % of angles in [-1, 1]. No sign of zero is promised: sin(-0) is +0.
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 
-namespace ladrc::plant {
+namespace ladrc::control {
 
-struct SinCos {
-  double sin;
-  double cos;
+template <class T>
+struct SinCosOf {
+  T sin;
+  T cos;
 };
+using SinCos = SinCosOf<double>;
+
+namespace sin_cos_detail {
+// std::bit_cast without C++20 (the runtime compiles as C++17); compilers turn it into a move.
+inline std::uint64_t bits(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+inline double from_bits(std::uint64_t b) {
+  double v;
+  std::memcpy(&v, &b, sizeof v);
+  return v;
+}
+}  // namespace sin_cos_detail
 
 // Largest |x| [rad] the reduction handles exactly enough: |k| <= 1e6 * 2/pi < 2^20.
 inline constexpr double kSinCosReduceLimit = 1e6;
@@ -68,14 +88,15 @@ inline SinCos sin_cos_reduced(double x) {
   const double c = w + (((1.0 - w) - half_u) + (u * u) * cp);
   // Quadrant q = k mod 4: sin x = (s, c, -s, -c)[q], cos x = (c, -s, -c, s)[q]. Done on the
   // bit patterns so that the selection stays branch-free and vectorises.
-  const std::uint64_t q = std::bit_cast<std::uint64_t>(shifted);
+  using sin_cos_detail::bits;
+  using sin_cos_detail::from_bits;
+  const std::uint64_t q = bits(shifted);
   const std::uint64_t swap = std::uint64_t{0} - (q & 1u);  // all ones in odd quadrants
   const std::uint64_t sin_sign = (q & 2u) << 62;
   const std::uint64_t cos_sign = ((q + 1u) & 2u) << 62;
-  const std::uint64_t sb = std::bit_cast<std::uint64_t>(s);
-  const std::uint64_t cb = std::bit_cast<std::uint64_t>(c);
-  return {std::bit_cast<double>(((sb & ~swap) | (cb & swap)) ^ sin_sign),
-          std::bit_cast<double>(((cb & ~swap) | (sb & swap)) ^ cos_sign)};
+  const std::uint64_t sb = bits(s);
+  const std::uint64_t cb = bits(c);
+  return {from_bits(((sb & ~swap) | (cb & swap)) ^ sin_sign), from_bits(((cb & ~swap) | (sb & swap)) ^ cos_sign)};
 }
 
 inline SinCos sin_cos(double x) {
@@ -83,10 +104,28 @@ inline SinCos sin_cos(double x) {
   return sin_cos_reduced(x);
 }
 
+// The runtime's entry point for any scalar: this kernel for double, the C library otherwise.
+template <class T>
+SinCosOf<T> sin_cos_of(T x) {
+  if constexpr (std::is_same_v<T, double>) {
+    return sin_cos(x);
+  } else {
+    return {std::sin(x), std::cos(x)};
+  }
+}
+
 // sin_cos over N lanes: the kernel for all of them (a vectorisable loop), then the rare lanes
 // outside the kernel's range again through sin_cos. Lane l equals sin_cos(x[l]) exactly.
+// (__restrict, where the compiler has it: the three arrays never overlap, and without that
+// promise the loops would need overlap checks.)
+#if defined(__GNUC__)
+#define LADRC_SIN_COS_RESTRICT __restrict
+#else
+#define LADRC_SIN_COS_RESTRICT
+#endif
 template <int N>
-inline void sin_cos_lanes(const double* __restrict x, double* __restrict s, double* __restrict c) {
+inline void sin_cos_lanes(const double* LADRC_SIN_COS_RESTRICT x, double* LADRC_SIN_COS_RESTRICT s,
+                          double* LADRC_SIN_COS_RESTRICT c) {
   for (int l = 0; l < N; ++l) {
     const SinCos v = sin_cos_reduced(x[l]);
     s[l] = v.sin;
@@ -95,10 +134,10 @@ inline void sin_cos_lanes(const double* __restrict x, double* __restrict s, doub
   // Out of range (or NaN) iff the bits of |x| exceed those of the limit: the difference then
   // wraps and sets the top bit. An integer OR reduction, which the compiler vectorises where
   // a reduction over comparisons would not be.
-  constexpr std::uint64_t kLimitBits = std::bit_cast<std::uint64_t>(kSinCosReduceLimit);
+  const std::uint64_t limit_bits = sin_cos_detail::bits(kSinCosReduceLimit);
   constexpr std::uint64_t kAbsMask = ~(std::uint64_t{1} << 63);
   std::uint64_t far = 0;
-  for (int l = 0; l < N; ++l) far |= kLimitBits - (std::bit_cast<std::uint64_t>(x[l]) & kAbsMask);
+  for (int l = 0; l < N; ++l) far |= limit_bits - (sin_cos_detail::bits(x[l]) & kAbsMask);
   if (far >> 63) {
     for (int l = 0; l < N; ++l) {
       if (!(std::abs(x[l]) <= kSinCosReduceLimit)) {
@@ -109,4 +148,4 @@ inline void sin_cos_lanes(const double* __restrict x, double* __restrict s, doub
   }
 }
 
-}  // namespace ladrc::plant
+}  // namespace ladrc::control
