@@ -13,7 +13,8 @@
 //   k = nearest integer to x 2/pi,  r = x - k pi/2 in [-pi/4, pi/4],
 //   pi/2 in three parts P1 + P2 + P3: P1 and P2 have 32 significant bits, so k P1 and k P2
 //   are exact for |k| < 2^21, and the parts sum to pi/2 within 1.1e-37;
-//   sin r = r + r u S(u),  cos r = 1 - u/2 + u^2 C(u),  u = r^2, S and C of degree 5;
+//   sin r = r + r u S(u),  cos r = 1 - u/2 + u^2 C(u),  u = r^2, S and C of degree 5
+//   (evaluated in Estrin's form);
 //   then the quadrant k mod 4 swaps sin and cos and flips their signs.
 // The coefficients are Chebyshev fits (mpmath.chebyfit, 200-bit arithmetic) of
 // (sin sqrt(u) - sqrt(u)) / u^1.5 and (cos sqrt(u) - 1 + u/2) / u^2 on [0, (pi/4)^2], rounded
@@ -55,6 +56,26 @@ inline double from_bits(std::uint64_t b) {
 // Largest |x| [rad] the reduction handles exactly enough: |k| <= 1e6 * 2/pi < 2^20.
 inline constexpr double kSinCosReduceLimit = 1e6;
 
+// sin and cos of r in [-pi/4, pi/4]: the polynomials, evaluated in Estrin's form (pairs of
+// terms combined by powers of u, not one long Horner chain) because the plant's RK4 stages wait
+// on these values: the dependency chain is half as long.
+inline SinCos sin_cos_quarter(double r) {
+  const double u = r * r;
+  const double u2 = u * u;
+  const double u4 = u2 * u2;
+  const double sp = ((-0x1.5555555555555p-3 + 0x1.1111111110bb2p-7 * u) +
+                     u2 * (-0x1.a01a019e83aaep-13 + 0x1.71de37968a100p-19 * u)) +
+                    u4 * (-0x1.ae600b02b6262p-26 + 0x1.5e0b19f8b1451p-33 * u);
+  const double cp = ((0x1.5555555555555p-5 + -0x1.6c16c16c16967p-10 * u) +
+                     u2 * (0x1.a01a019f4eb01p-16 + -0x1.27e4fa17da09ep-22 * u)) +
+                    u4 * (0x1.1eeb68e93b64cp-29 + -0x1.907da367a37cbp-37 * u);
+  // 1 - u/2 rounds by up to half a unit of a result near 0.7; (1 - w) - u/2 is that rounding
+  // error exactly (Sterbenz), carried into the small term.
+  const double half_u = 0.5 * u;
+  const double w = 1.0 - half_u;
+  return {r + (r * u) * sp, w + (((1.0 - w) - half_u) + u2 * cp)};
+}
+
 // The branch-free kernel. Valid for |x| <= kSinCosReduceLimit; for inf or NaN it returns NaN.
 inline SinCos sin_cos_reduced(double x) {
   constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
@@ -69,23 +90,8 @@ inline SinCos sin_cos_reduced(double x) {
   // k P1 and k P2 are exact and so is x - k P1 (Sterbenz); near a zero of sin or cos the
   // second difference is exact too, so r keeps its relative accuracy there.
   const double r = ((x - k * kP1) - k * kP2) - k * kP3;
-  const double u = r * r;
-  const double sp =
-      -0x1.5555555555555p-3 +
-      u * (0x1.1111111110bb2p-7 +
-           u * (-0x1.a01a019e83aaep-13 +
-                u * (0x1.71de37968a100p-19 + u * (-0x1.ae600b02b6262p-26 + u * 0x1.5e0b19f8b1451p-33))));
-  const double cp =
-      0x1.5555555555555p-5 +
-      u * (-0x1.6c16c16c16967p-10 +
-           u * (0x1.a01a019f4eb01p-16 +
-                u * (-0x1.27e4fa17da09ep-22 + u * (0x1.1eeb68e93b64cp-29 + u * -0x1.907da367a37cbp-37))));
-  const double s = r + (r * u) * sp;
-  // 1 - u/2 rounds by up to half a unit of a result near 0.7; (1 - w) - u/2 is that rounding
-  // error exactly (Sterbenz), carried into the small term.
-  const double half_u = 0.5 * u;
-  const double w = 1.0 - half_u;
-  const double c = w + (((1.0 - w) - half_u) + (u * u) * cp);
+  const SinCos v = sin_cos_quarter(r);
+  const double s = v.sin, c = v.cos;
   // Quadrant q = k mod 4: sin x = (s, c, -s, -c)[q], cos x = (c, -s, -c, s)[q]. Done on the
   // bit patterns so that the selection stays branch-free and vectorises.
   using sin_cos_detail::bits;
@@ -99,7 +105,14 @@ inline SinCos sin_cos_reduced(double x) {
   return {from_bits(((sb & ~swap) | (cb & swap)) ^ sin_sign), from_bits(((cb & ~swap) | (sb & swap)) ^ cos_sign)};
 }
 
+// |x| below this [rad] gives k = 0 (|x| 2/pi < 0.497): the reduction returns r = x and the
+// quadrant selection leaves both values as they are, so sin_cos_quarter(x) is the same result.
+inline constexpr double kSinCosNoReduction = 0.78;
+
+// Scalar entry: small angles (attitude, usually yaw) skip the reduction's dependency chain.
+// The same bits as sin_cos_reduced (and so as sin_cos_lanes) wherever both apply.
 inline SinCos sin_cos(double x) {
+  if (std::abs(x) < kSinCosNoReduction) return sin_cos_quarter(x);
   if (!(std::abs(x) <= kSinCosReduceLimit)) return {std::sin(x), std::cos(x)};
   return sin_cos_reduced(x);
 }

@@ -35,14 +35,11 @@ HeldInputs QuadrotorPlant::hold(const RotorVector& rotor_speeds, const RotorVect
 }
 
 StateVector QuadrotorPlant::derivative(const StateVector& x, const HeldInputs& u, const ForceVector& w) const {
-  // The three angles side by side through the lane form of sin_cos (the same bits as three
-  // scalar calls), so that the compiler computes them in vector registers.
-  alignas(32) const double angles[4] = {x[kPhi], x[kTheta], x[kPsi], 0.0};
-  alignas(32) double s[4], c[4];
-  control::sin_cos_lanes<4>(angles, s, c);
-  const double sphi = s[0], cphi = c[0];
-  const double stheta = s[1], ctheta = c[1];
-  const double spsi = s[2], cpsi = c[2];
+  const control::SinCos phi = control::sin_cos(x[kPhi]), theta = control::sin_cos(x[kTheta]),
+                        psi = control::sin_cos(x[kPsi]);
+  const double sphi = phi.sin, cphi = phi.cos;
+  const double stheta = theta.sin, ctheta = theta.cos;
+  const double spsi = psi.sin, cpsi = psi.cos;
   const double omega_r = u.residual_rotor_speed;
   const double thrust_accel = u.commands[0] * inverse_mass_;  // U1/m [m/s^2]
   StateVector dx;
