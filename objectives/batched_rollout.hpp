@@ -35,8 +35,9 @@ namespace ladrc::objectives {
 // Rollouts per lane group. Fixed, so that how a batch is grouped never depends on threads.
 inline constexpr int kRolloutLanes = 8;
 // A group with fewer candidates than this is flown one rollout at a time: a lane group costs
-// about the same whatever its fill (docs/benchmarks.md).
-inline constexpr int kMinLanesFilled = 3;
+// the same whatever its fill, about five scalar rollouts on the SSE2 baseline
+// (docs/benchmarks.md, "Lane-group fill").
+inline constexpr int kMinLanesFilled = 6;
 
 // Whether fly_lanes handles the scenario with these cascades: LADRC with zero-order-hold
 // observers, and a fault processor (if any) with the scenario's mixer geometry. The Euler
