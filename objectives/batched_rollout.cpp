@@ -12,9 +12,11 @@
 #include "objectives/metrics_accumulator.hpp"
 
 // One value per lane is a lanes::Lanes (objectives/lanes.hpp): SIMD registers, element-wise
-// IEEE operations, explicit selections. Each formula copies its scalar original's operation order (named beside it):
-// floating-point addition is not associative, and the point of this file is to give the same
-// bits as the scalar path.
+// IEEE operations, explicit selections. Each formula copies its scalar original's operation
+// order (named beside it): floating-point addition is not associative, and the point of this
+// file is to give the same bits as the scalar path. A scalar branch on a value becomes both
+// sides computed and a select; both sides are finite-or-NaN arithmetic, so computing the side
+// the scalar code skips changes nothing.
 
 namespace ladrc::objectives {
 namespace {
