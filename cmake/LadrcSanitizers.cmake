@@ -2,7 +2,9 @@
 #
 #   -DLADRC_SANITIZE=address,undefined   instrument the project's own targets (libraries, the
 #                                        CLI, the tests); third-party code stays as installed
-#   -DLADRC_FUZZ=ON                      build the libFuzzer targets of tests/fuzz (clang only)
+#   -DLADRC_FUZZ=ON                      build the libFuzzer targets of tests/fuzz (clang only);
+#                                        with LADRC_SANITIZE and the tests in the same build, one
+#                                        clang build serves both (scripts/sanitize.sh)
 #
 # Included at the end of the top-level CMakeLists.txt, after every project target exists:
 # the flags are added target by target, so imported targets (GTest, NLopt, ...) are never
@@ -32,7 +34,7 @@ if(LADRC_SANITIZE)
     endif()
   endforeach()
   # -fno-sanitize-recover: a UBSan finding must fail the test that triggers it, not scroll by.
-  # Frame pointers and line tables keep the reports readable at -O2.
+  # Frame pointers and line tables keep the reports readable when optimised.
   list(APPEND _ladrc_instrument_flags -fsanitize=${LADRC_SANITIZE} -fno-sanitize-recover=all
        -fno-omit-frame-pointer)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -49,9 +51,11 @@ if(LADRC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "LADRC_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  # Coverage feedback for the libraries the parsers live in; the fuzz executables add
-  # -fsanitize=fuzzer themselves (tests/fuzz/CMakeLists.txt), which brings libFuzzer's main.
-  list(APPEND _ladrc_instrument_flags -fsanitize=fuzzer-no-link)
+  if(NOT LADRC_SANITIZE)
+    # The sanitizer runtime both finds the bugs and defines the coverage callbacks that the
+    # instrumented app library calls from every executable linking it.
+    message(FATAL_ERROR "LADRC_FUZZ needs LADRC_SANITIZE (e.g. -DLADRC_SANITIZE=address,undefined)")
+  endif()
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${PROJECT_BINARY_DIR}/tests/fuzz)
 endif()
 
@@ -60,9 +64,36 @@ if(_ladrc_instrument_flags)
   foreach(t IN LISTS _ladrc_targets)
     get_target_property(kind ${t} TYPE)
     if(kind MATCHES "^(STATIC_LIBRARY|SHARED_LIBRARY|MODULE_LIBRARY|OBJECT_LIBRARY|EXECUTABLE)$")
-      target_compile_options(${t} PRIVATE ${_ladrc_instrument_flags})
+      # Optimisation of an instrumented build (measured in docs/hardening.md): -O2 for the
+      # libraries and executables, whose rollout loops the suite's tune and simulate runs
+      # spend their time in (a quick.json tune ran twice as long with them at -O1), -O1 for
+      # the test sources, which compile in two thirds of -O2's time and fly little. Target
+      # options follow CMAKE_CXX_FLAGS_<CONFIG> on the command line, so they win over -O3.
+      if(t STREQUAL "ladrc_tests")
+        set(opt -O1)
+      else()
+        set(opt -O2)
+      endif()
+      target_compile_options(${t} PRIVATE ${opt} ${_ladrc_instrument_flags})
       target_link_options(${t} PRIVATE ${_ladrc_instrument_flags})
     endif()
   endforeach()
-  message(STATUS "ladrc: instrumenting project targets with ${_ladrc_instrument_flags}")
+  message(STATUS "ladrc: instrumenting project targets with ${_ladrc_instrument_flags} (-O2; tests -O1)")
+endif()
+
+if(LADRC_FUZZ)
+  # Coverage feedback only where the parsers live (app: job, scenario and gains loaders); the
+  # fuzz executables add -fsanitize=fuzzer themselves (tests/fuzz/CMakeLists.txt), which
+  # brings libFuzzer's main. The rollout libraries stay without it: the test suite, built in
+  # the same folder, spends its time in their loops, and trace-pc/trace-cmp callbacks there
+  # made a tune run 1.4 times slower (docs/hardening.md) for feedback the parsers do not need.
+  # cmake/fuzz_coverage_ignorelist.txt keeps the flight code's inline copies in app's objects
+  # uninstrumented, since the linker may choose those copies for the executables.
+  target_compile_options(ladrc_app_lib PRIVATE -fsanitize=fuzzer-no-link
+                         -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/cmake/fuzz_coverage_ignorelist.txt)
+endif()
+
+if(LADRC_SANITIZE AND TARGET ladrc_tests)
+  # The CLI tune tests tune a smaller budget under the sanitizers (tests/cli_tune_test.cpp).
+  target_compile_definitions(ladrc_tests PRIVATE LADRC_TESTS_SANITIZED)
 endif()

@@ -11,6 +11,10 @@ LADRC_PACKAGES=(
   gnuplot-nox
 )
 
+# The hardening stage (scripts/sanitize.sh): clang, its sanitizer and libFuzzer runtimes
+# (a separate package), clang's OpenMP runtime, and llvm-symbolizer for readable reports.
+LADRC_SANITIZE_PACKAGES=(clang libclang-rt-14-dev libomp-14-dev llvm-14)
+
 ladrc_install_missing() {
   local missing=()
   for pkg in "${LADRC_PACKAGES[@]}" "$@"; do

@@ -1,57 +1,87 @@
 #!/usr/bin/env bash
-# Hardening run (docs/hardening.md): the test suite under AddressSanitizer +
-# UndefinedBehaviorSanitizer with warnings as errors in the project's code (build-asan), then
-# the libFuzzer targets of tests/fuzz for a short bounded time each on the seed corpus from
-# configs/ (build-fuzz). Any sanitizer report or fuzz crash fails the script.
+# Hardening stage of CI (docs/hardening.md), run by scripts/test.sh after the normal suite:
+#   1. one clang build of the project in build-san with AddressSanitizer + UndefinedBehavior-
+#      Sanitizer, warnings as errors in the project's own code, and the libFuzzer targets of
+#      tests/fuzz;
+#   2. the whole test suite in that build;
+#   3. each fuzzer for a short bounded time on the seed corpus from configs/.
+# Any warning, sanitizer report, failing test or fuzz crash fails the script (exit 1) with a
+# line that says which part failed and how to rerun it.
 #
-#   scripts/sanitize.sh                 both parts
-#   LADRC_FUZZ_SECONDS=60 scripts/sanitize.sh    longer fuzz runs (default 20 s per target)
-#   LADRC_SANITIZE_PARTS=asan|fuzz      one part only
+#   scripts/sanitize.sh                                    all three, as CI runs them
+#   LADRC_SANITIZE_PARTS=test scripts/sanitize.sh          build and test suite only
+#   LADRC_SANITIZE_PARTS=fuzz LADRC_FUZZ_SECONDS=300 scripts/sanitize.sh   longer fuzzing
+#   LADRC_SAN_CMAKE_ARGS="-D..."                           extra configure arguments
 set -euo pipefail
 LADRC_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$LADRC_ROOT/scripts/deps.sh"
 
-# clang for the fuzzers; its runtime libraries (libFuzzer, ASan) are a separate package.
-ladrc_install_missing clang libclang-rt-14-dev
+ladrc_install_missing "${LADRC_SANITIZE_PACKAGES[@]}"
 
-JOBS="${LADRC_JOBS:-2}"
-PARTS="${LADRC_SANITIZE_PARTS:-asan fuzz}"
+JOBS="${LADRC_JOBS:-$(nproc)}"
+PARTS="${LADRC_SANITIZE_PARTS:-test fuzz}"
 FUZZ_SECONDS="${LADRC_FUZZ_SECONDS:-20}"
-ASAN_DIR="${LADRC_ASAN_DIR:-$LADRC_ROOT/build-asan}"
-FUZZ_DIR="${LADRC_FUZZ_DIR:-$LADRC_ROOT/build-fuzz}"
+SAN_DIR="${LADRC_SAN_DIR:-$LADRC_ROOT/build-san}"
 
-# detect_leaks: our code must not leak; the one suppression is the OpenMP runtime's thread
-# pool, which libgomp keeps until exit by design. halt_on_error with -fno-sanitize-recover
-# makes every finding a failing test.
-mkdir -p "$ASAN_DIR"
-printf 'leak:libgomp.so\n' >"$ASAN_DIR/lsan.supp"
+fail() {
+  echo "sanitize: FAIL: $*" >&2
+  exit 1
+}
+took() { echo "== sanitize: $1 took $((SECONDS - $2)) s" >&2; }
+
+# detect_leaks with no suppressions: clang's OpenMP runtime (libomp) leaves nothing for LSan to
+# report, unlike GCC's libgomp, whose thread pool needed one. detect_stack_use_after_return
+# costs a fifth of the run time and catches references to dead locals. halt_on_error with
+# -fno-sanitize-recover makes every finding a failing test.
+mkdir -p "$SAN_DIR"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}"
-export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$ASAN_DIR/lsan.supp}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+# Reports with file:line rather than bare addresses.
+if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && command -v llvm-symbolizer >/dev/null; then
+  export ASAN_SYMBOLIZER_PATH="$(command -v llvm-symbolizer)"
+fi
 
-if [[ " $PARTS " == *" asan "* ]]; then
-  echo "== sanitize: ASan+UBSan build in $ASAN_DIR" >&2
+# One build serves the suite and the fuzzers (docs/hardening.md has the measurements): clang,
+# which libFuzzer needs anyway and which compiles the instrumented code faster than g++;
+# optimisation levels are set per target by cmake/LadrcSanitizers.cmake. Benches are not built.
+start=$SECONDS
+targets=()
+[[ " $PARTS " == *" test "* ]] && targets+=(ladrc_tests ladrc-tune)
+[[ " $PARTS " == *" fuzz "* ]] && targets+=(fuzz_job fuzz_scenario fuzz_gains)
+[ ${#targets[@]} -gt 0 ] || fail "LADRC_SANITIZE_PARTS='$PARTS' names no part (use: test, fuzz)"
+echo "== sanitize: clang ASan+UBSan build in $SAN_DIR (${targets[*]})" >&2
+cmake -S "$LADRC_ROOT" -B "$SAN_DIR" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
+  -DLADRC_BUILD_BENCH=OFF -DLADRC_WARNINGS_AS_ERRORS=ON \
+  -DLADRC_SANITIZE=address,undefined -DLADRC_FUZZ=ON ${LADRC_SAN_CMAKE_ARGS:-} >"$SAN_DIR/configure.log" 2>&1 || {
+  cat "$SAN_DIR/configure.log" >&2
+  fail "configuring the clang ASan+UBSan build in $SAN_DIR (log above)"
+}
+cmake --build "$SAN_DIR" -j"$JOBS" --target "${targets[@]}" || fail \
+  "the clang ASan+UBSan build (-Werror in the project's code) failed: the first error above names the
+  file and line. clang warns about things g++ does not, so the normal build can pass where this one
+  fails. Rerun: LADRC_SANITIZE_PARTS=test scripts/sanitize.sh"
+took "build" "$start"
+
+if [[ " $PARTS " == *" test "* ]]; then
   start=$SECONDS
-  cmake -S "$LADRC_ROOT" -B "$ASAN_DIR" -DCMAKE_BUILD_TYPE=Release -DLADRC_BUILD_BENCH=OFF \
-    -DLADRC_SANITIZE=address,undefined -DLADRC_WARNINGS_AS_ERRORS=ON >/dev/null
-  cmake --build "$ASAN_DIR" -j"$JOBS"
   echo "== sanitize: test suite under ASan+UBSan" >&2
-  (cd "$ASAN_DIR" && ctest --output-on-failure -j"$JOBS" --timeout 900)
-  echo "== sanitize: ASan+UBSan part took $((SECONDS - start)) s" >&2
+  if ! (cd "$SAN_DIR" && ctest --output-on-failure -j"$JOBS" --timeout 600); then
+    failed="$(cut -d: -f2 "$SAN_DIR/Testing/Temporary/LastTestsFailed.log" 2>/dev/null | tr '\n' ' ')"
+    fail "test(s) failed under ASan+UBSan: ${failed:-see above}
+  A sanitizer finding is the block above starting with '==ERROR: AddressSanitizer', 'ERROR: LeakSanitizer'
+  or 'runtime error:' (UBSan), with the stack that caused it. Rerun one test:
+  (cd $SAN_DIR && ctest -R '<name>' --output-on-failure)"
+  fi
+  took "test suite" "$start"
 fi
 
 if [[ " $PARTS " == *" fuzz "* ]]; then
-  echo "== sanitize: libFuzzer build in $FUZZ_DIR" >&2
   start=$SECONDS
-  cmake -S "$LADRC_ROOT" -B "$FUZZ_DIR" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
-    -DLADRC_BUILD_TESTS=OFF -DLADRC_BUILD_BENCH=OFF -DLADRC_FUZZ=ON -DLADRC_SANITIZE=address,undefined >/dev/null
-  cmake --build "$FUZZ_DIR" -j"$JOBS" --target fuzz_job fuzz_scenario fuzz_gains
-
   # Seeds: the shipped files of each kind and every input that ever crashed a parser. The
   # first corpus folder is where libFuzzer keeps what it finds; it lives in the build folder.
   # A dictionary of the keys and names the shipped configs use steers mutations towards
   # inputs that get past the first "unknown key".
-  dict="$FUZZ_DIR/json.dict"
+  dict="$SAN_DIR/json.dict"
   {
     printf '"{"\n"}"\n"["\n"]"\n":"\n","\n"null"\n"true"\n"false"\n"1e400"\n"-0"\n"NaN"\n'
     grep -rhoE '"[A-Za-z_][A-Za-z0-9_./]*"' "$LADRC_ROOT/configs" --include='*.json' | sort -u | sed 's/"/\\"/g; s/.*/"&"/'
@@ -62,22 +92,24 @@ if [[ " $PARTS " == *" fuzz "* ]]; then
     [gains]="$LADRC_ROOT/configs/gains/hand_picked.json $LADRC_ROOT/configs/gains/paper_tuned.json"
   )
   for parser in job scenario gains; do
-    corpus="$FUZZ_DIR/corpus/$parser"
-    mkdir -p "$corpus" "$FUZZ_DIR/artifacts"
+    corpus="$SAN_DIR/corpus/$parser"
+    mkdir -p "$corpus" "$SAN_DIR/artifacts"
     for seed in ${seeds[$parser]} "$LADRC_ROOT"/tests/fuzz/crashes/"$parser"-*; do
       [ -e "$seed" ] || continue
       if [ -d "$seed" ]; then cp "$seed"/*.json "$corpus"/; else cp "$seed" "$corpus"/; fi
     done
     echo "== sanitize: fuzz_$parser for ${FUZZ_SECONDS} s on $(ls "$corpus" | wc -l) inputs" >&2
     # -rss_limit_mb: a parser must not need gigabytes for a few kilobytes of JSON.
-    "$FUZZ_DIR/bin/fuzz_$parser" "$corpus" -dict="$dict" -max_total_time="$FUZZ_SECONDS" -max_len=16384 \
-      -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$FUZZ_DIR/artifacts/$parser-" \
-      2>"$FUZZ_DIR/fuzz_$parser.log" || {
-      tail -60 "$FUZZ_DIR/fuzz_$parser.log" >&2
-      echo "fuzz_$parser found a crash: see $FUZZ_DIR/artifacts/; add it to tests/fuzz/crashes/ as $parser-<what>.json" >&2
-      exit 1
+    "$SAN_DIR/bin/fuzz_$parser" "$corpus" -dict="$dict" -max_total_time="$FUZZ_SECONDS" -max_len=16384 \
+      -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$SAN_DIR/artifacts/$parser-" \
+      2>"$SAN_DIR/fuzz_$parser.log" || {
+      tail -60 "$SAN_DIR/fuzz_$parser.log" >&2
+      fail "fuzz_$parser found an input that crashes or hangs the $parser parser (report above, whole log in
+  $SAN_DIR/fuzz_$parser.log); the input is in $SAN_DIR/artifacts/. Copy it to
+  tests/fuzz/crashes/$parser-<what-it-broke>.json (tests/fuzz_regression_test.cpp replays it), fix, and
+  list it in docs/hardening.md"
     }
-    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$FUZZ_DIR/fuzz_$parser.log" >&2 || true
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$SAN_DIR/fuzz_$parser.log" >&2 || true
   done
-  echo "== sanitize: fuzz part took $((SECONDS - start)) s" >&2
+  took "fuzzing" "$start"
 fi

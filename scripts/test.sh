@@ -1,16 +1,28 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the whole test suite.
+# Installs what is missing, builds, and runs the whole test suite; then the consumer check and
+# the hardening stage (the suite under ASan+UBSan and short fuzz runs, docs/hardening.md).
+# CI runs all of it (.ci/run). LADRC_SANITIZE=0 skips the hardening stage for a quicker
+# local run.
 set -euo pipefail
 LADRC_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$LADRC_ROOT/scripts/deps.sh"
 
-ladrc_install_missing
+SANITIZE="${LADRC_SANITIZE:-1}"
+if [ "$SANITIZE" != 0 ]; then
+  ladrc_install_missing "${LADRC_SANITIZE_PACKAGES[@]}"
+else
+  ladrc_install_missing
+fi
 BUILD_DIR="${LADRC_BUILD_DIR:-$LADRC_ROOT/build}"
+start=$SECONDS
 ladrc_build "$BUILD_DIR"
-cd "$BUILD_DIR"
-ctest --output-on-failure -j"$(nproc)" --timeout 600
+(cd "$BUILD_DIR" && ctest --output-on-failure -j"$(nproc)" --timeout 600)
 # The same tool built without MPI still tunes, and refuses to run as one of several ranks.
 bash "$LADRC_ROOT/scripts/no_mpi_check.sh" "$BUILD_DIR-nompi"
-# The ASan/UBSan suite and short fuzz runs (docs/hardening.md); not yet part of CI: see docs/hardening.md.
-if [ "${LADRC_SANITIZE:-0}" = 1 ]; then bash "$LADRC_ROOT/scripts/sanitize.sh"; fi
 bash "$LADRC_ROOT/scripts/consumer_check.sh" "$BUILD_DIR"  # installed package + fresh gains.hpp + examples/consumer (docs/integration.md)
+echo "== test.sh: build, suite, no-MPI and consumer checks took $((SECONDS - start)) s" >&2
+if [ "$SANITIZE" != 0 ]; then
+  bash "$LADRC_ROOT/scripts/sanitize.sh"
+else
+  echo "== test.sh: LADRC_SANITIZE=0: ASan/UBSan suite and fuzz runs skipped (CI runs them)" >&2
+fi

@@ -27,7 +27,32 @@ using ladrc::testing::source_path;
 using ladrc::testing::TempDir;
 using Json = nlohmann::json;
 
-std::string quick_job() { return source_path("configs/quick.json"); }
+// The job these tests tune: configs/quick.json. A sanitizer build (LADRC_TESTS_SANITIZED, set by
+// cmake/LadrcSanitizers.cmake) flies a rollout 15 to 30 times slower, and the eight quick.json
+// runs of this file would take longer than the rest of the suite together; there the tests of
+// outputs, determinism and interruption tune quick.json on a smaller swarm and budget instead:
+// the same stages, scenarios, outputs and code paths, an eighth of the evaluations
+// (docs/hardening.md). TunedGainsBeatHandPickedOnEveryStageTheyWereTunedOn keeps the full
+// budget in every build.
+std::string quick_job() {
+#ifdef LADRC_TESTS_SANITIZED
+  static const TempDir dir;
+  static const std::string path = [] {
+    Json job = Json::parse(read_text(source_path("configs/quick.json")));
+    job["optimizer"]["swarm_size"] = 6;
+    job["optimizer"]["iterations"] = 3;
+    job["optimizer"]["budget"] = 120;
+    // The copy lives outside configs/: its scenarios are named by absolute path.
+    for (Json& stage : job["stages"]) {
+      for (Json& scenario : stage["scenarios"]) scenario = source_path("configs/" + scenario.get<std::string>());
+    }
+    return dir.write("quick-sanitized.json", job.dump(2));
+  }();
+  return path;
+#else
+  return source_path("configs/quick.json");
+#endif
+}
 
 TEST(CliTune, QuickJobWritesEveryOutput) {
   TempDir dir;
@@ -61,7 +86,9 @@ TEST(CliTune, SameSeedGivesBitIdenticalGainsOnOneAndTwoThreads) {
 
 TEST(CliTune, TunedGainsBeatHandPickedOnEveryScenarioTheyWereTunedOn) {
   TempDir dir;
-  ASSERT_EQ(run_cli("tune " + quick_job() + " --quiet --out " + dir.file("out")).exit_code, 0);
+  // quick.json itself, also under the sanitizers: a smaller budget does not improve every stage.
+  const std::string job = source_path("configs/quick.json");
+  ASSERT_EQ(run_cli("tune " + job + " --quiet --out " + dir.file("out")).exit_code, 0);
   const Json metrics = Json::parse(read_text(dir.file("out/metrics.json")));
   ASSERT_EQ(metrics["stages"].size(), 4u);
   for (const Json& stage : metrics["stages"]) {
