@@ -58,7 +58,10 @@ GainsFile parse_gains(const Json& json, const std::string& source) {
         for (const char* k : {"b0", "w0", "wc"}) {
           if (!c.has(k)) issues.add(c.pointer(k), "is required (a positive number)");
         }
-        c.mark_known("cascade");  // informational: the stage that tuned the loop
+        // Informational: the stage that tuned the loop. Never read, but it must be what tune
+        // writes, so that a hand edit that broke it is not passed on as if it were intact.
+        if (const Json* cascade = c.any("cascade"); cascade != nullptr && !cascade->is_string())
+          issues.add(c.pointer("cascade"), "must be a string (the stage that tuned the loop), got " + describe(*cascade));
         c.finish();
         g.has_ladrc[control::loop_index(*loop)] = true;
       }
@@ -87,8 +90,16 @@ GainsFile parse_gains(const Json& json, const std::string& source) {
       }
       pid->finish();
     }
+    // What tune recorded about the run: shown (report, simulate), never read into gains, so
+    // their contents are free; each must still have the type tune writes, like every other key.
+    for (const char* informational : {"provenance", "cost", "optimizer", "job"}) {
+      const Json* v = r.any(informational);
+      if (v != nullptr && !v->is_object()) issues.add(r.pointer(informational), "must be an object (what tune recorded), got " + describe(*v));
+    }
     if (const Json* p = r.any("provenance")) g.provenance = *p;
-    for (const char* informational : {"cost", "optimizer", "job", "description", "table"}) r.mark_known(informational);
+    if (const Json* d = r.any("description"); d != nullptr && !d->is_string())
+      issues.add(r.pointer("description"), "must be a string, got " + describe(*d));
+    r.mark_known("table");
     r.finish();
   }
   issues.throw_if_any();

@@ -548,15 +548,27 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
       if (stage.fault_processor) {
         for (StageScenarioSpec& sc : stage.scenarios) sc.scenario.fault_processor = *stage.fault_processor;
       }
-      // Weights that leave every tracked channel unscored would tune against nothing.
+      // Weights that leave every tracked channel unscored would tune against nothing. The
+      // message names the stage's weights when it sets them (a deleted or zeroed weight is
+      // the usual cause) and the channels its scenarios track.
       bool scored = false;
+      bool tracked[objectives::kChannelCount] = {};
       for (const StageScenarioSpec& sc : stage.scenarios) {
         for (int c = 0; c < objectives::kChannelCount; ++c) {
+          tracked[c] |= sc.scenario.tracked(static_cast<objectives::Channel>(c));
           scored |= sc.scenario.tracked(static_cast<objectives::Channel>(c)) && stage.cost.weights[c] > 0.0;
         }
       }
-      if (!stage.scenarios.empty() && !scored)
-        issues.add(s.pointer("cost"), "no scenario of this stage tracks a channel with a positive weight: the cost would be constant");
+      if (!stage.scenarios.empty() && !scored) {
+        const Json* stage_cost = s.any("cost");
+        const bool own_weights = stage_cost != nullptr && stage_cost->is_object() && stage_cost->contains("weights");
+        std::string channels;
+        for (int c = 0; c < objectives::kChannelCount; ++c)
+          if (tracked[c]) channels += (channels.empty() ? "" : ", ") + std::string(objectives::kChannelNames[c]);
+        issues.add(s.pointer("cost") + (own_weights ? "/weights" : ""),
+                   "no scenario of this stage tracks a channel with a positive weight (they track " +
+                       (channels.empty() ? std::string("none") : channels) + "): the cost would be constant");
+      }
       s.finish();
       job.stages.push_back(std::move(stage));
     }

@@ -166,6 +166,8 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   } else if (history_given) {
     history = load_history_csv(history_path);  // checked now, although --retune makes its own
   }
+  const ScenarioSource scenarios(scenarios_given ? o.scenarios : "");
+  scenarios.check_all();
   prepare_dir(o.out, "--out");
   if (o.retune) {
     gains_path = retune(o);
@@ -184,7 +186,7 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   inputs.gains_argument = gains_path;
   inputs.history = history;
   inputs.history_source = history_path;
-  inputs.scenarios = ScenarioSource(scenarios_given ? o.scenarios : "");
+  inputs.scenarios = scenarios;
   const ReportContent content = build_report(inputs);
 
   // The computed results first: tables, figure data and scripts, traces.

@@ -41,6 +41,46 @@ std::string ScenarioSource::describe(const std::string& stem) const {
   return (std::filesystem::path(directory_) / (stem + ".json")).string();
 }
 
+namespace {
+
+// The scenario file `json` of `stem` parsed into `flight`: InputError naming `where`.
+void parse_flight_scenario(const Json& json, const std::string& where, const std::string& stem, Flight& flight) {
+  JsonIssues issues(where);
+  flight.scenario = parse_scenario(json, "", issues, stem);
+  if (json.is_object() && json.contains("plant")) {
+    ObjectReader plant_reader(json["plant"], "/plant", issues);
+    if (plant_reader.valid()) {
+      flight.plant = parse_plant_params(plant_reader, flight.plant);
+      plant_reader.finish();
+    }
+  }
+  if (issues.empty()) check_control_periods(flight.scenario, flight.plant, "", issues);
+  issues.throw_if_any();
+}
+
+objectives::PreparedScenario prepare_flight(const Flight& flight, const std::string& where) {
+  try {
+    return objectives::prepare_scenario(flight.scenario, flight.plant);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(where + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+void ScenarioSource::check_all() const {
+  if (directory_.empty()) return;
+  for (const char* stem : {"paper_attitude_steps", "paper_hover_noise", "paper_disturbance", "paper_mass_plus30",
+                           "paper_inertia_minus30", "paper_rotor_fault", "paper_ellipse", "paper_ellipse_fault"}) {
+    // paper_ellipse is not flown (Fig. 12 flies the faulty ellipse and its healthy twin), but
+    // a broken copy in the directory given is still refused rather than silently ignored.
+    if (std::string(stem) == "paper_ellipse" && !std::filesystem::exists(describe(stem))) continue;
+    Flight flight;
+    parse_flight_scenario(json(stem), describe(stem), stem, flight);
+    (void)prepare_flight(flight, describe(stem));
+  }
+}
+
 Flight fly_report_flight(const FlightSpec& spec, const ScenarioSource& source) {
   if (spec.gains == nullptr) throw std::logic_error("fly_report_flight: no gains for " + spec.id);
   Json json = source.json(spec.scenario);
@@ -51,27 +91,11 @@ Flight fly_report_flight(const FlightSpec& spec, const ScenarioSource& source) {
     if (spec.remove_plant_variation) json.erase("plant_variation");
   }
   const std::string where = source.describe(spec.scenario);
-  JsonIssues issues(where);
   Flight flight;
   flight.spec = spec;
-  flight.scenario = parse_scenario(json, "", issues, spec.scenario);
-  if (json.is_object() && json.contains("plant")) {
-    ObjectReader plant_reader(json["plant"], "/plant", issues);
-    if (plant_reader.valid()) {
-      flight.plant = parse_plant_params(plant_reader, flight.plant);
-      plant_reader.finish();
-    }
-  }
-  issues.throw_if_any();
+  parse_flight_scenario(json, where, spec.scenario, flight);
   flight.scenario.fault_processor.enabled = spec.fault_processor;
-
-  const objectives::PreparedScenario prepared = [&] {
-    try {
-      return objectives::prepare_scenario(flight.scenario, flight.plant);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(where + ": " + e.what());
-    }
-  }();
+  const objectives::PreparedScenario prepared = prepare_flight(flight, where);
   const bool ladrc = spec.controller == ReportController::kLadrc;
   objectives::TraceRecorder trace(prepared.steps, ladrc);
   try {

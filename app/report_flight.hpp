@@ -49,6 +49,12 @@ class ScenarioSource {
   // The scenario's JSON; throws InputError naming the file when missing or malformed.
   Json json(const std::string& stem) const;
   std::string describe(const std::string& stem) const;  // path or "built-in configs/..."
+  // Reads, parses and prepares for flight every section-4 scenario (DESIGN.md section 4) the
+  // directory holds, as the flights will: InputError naming the file and field of the first
+  // broken one. run_report calls it before it creates anything, so that a broken scenario
+  // met half-way through the flights does not leave a half-made --out behind. The built-in
+  // copies are not checked (they are the shipped files, checked by the tests).
+  void check_all() const;
 
  private:
   std::string directory_;

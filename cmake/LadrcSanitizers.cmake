@@ -12,6 +12,8 @@
 
 set(LADRC_SANITIZE "" CACHE STRING "Comma-separated sanitizers for project targets, e.g. address,undefined")
 option(LADRC_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+set(LADRC_SANITIZE_OPT -O2 CACHE STRING "Optimisation of the libraries and the CLI in a sanitizer build")
+set(LADRC_SANITIZE_TEST_OPT -O1 CACHE STRING "Optimisation of the test and fuzz sources in a sanitizer build")
 
 # Every target defined in `dir` and below, in definition order.
 function(ladrc_collect_targets dir out)
@@ -64,21 +66,20 @@ if(_ladrc_instrument_flags)
   foreach(t IN LISTS _ladrc_targets)
     get_target_property(kind ${t} TYPE)
     if(kind MATCHES "^(STATIC_LIBRARY|SHARED_LIBRARY|MODULE_LIBRARY|OBJECT_LIBRARY|EXECUTABLE)$")
-      # Optimisation of an instrumented build (measured in docs/hardening.md): -O2 for the
-      # libraries and executables, whose rollout loops the suite's tune and simulate runs
-      # spend their time in (a quick.json tune ran twice as long with them at -O1), -O1 for
-      # the test sources, which compile in two thirds of -O2's time and fly little. Target
+      # Optimisation of an instrumented build (measured in docs/hardening.md): the libraries
+      # and the CLI at LADRC_SANITIZE_OPT, since the suite's tune and simulate runs spend their
+      # time in the rollout loops; the test and fuzz sources at LADRC_SANITIZE_TEST_OPT. Target
       # options follow CMAKE_CXX_FLAGS_<CONFIG> on the command line, so they win over -O3.
-      if(t STREQUAL "ladrc_tests")
-        set(opt -O1)
+      if(t MATCHES "^(ladrc_tests|fuzz_.*)$")
+        set(opt ${LADRC_SANITIZE_TEST_OPT})
       else()
-        set(opt -O2)
+        set(opt ${LADRC_SANITIZE_OPT})
       endif()
       target_compile_options(${t} PRIVATE ${opt} ${_ladrc_instrument_flags})
       target_link_options(${t} PRIVATE ${_ladrc_instrument_flags})
     endif()
   endforeach()
-  message(STATUS "ladrc: instrumenting project targets with ${_ladrc_instrument_flags} (-O2; tests -O1)")
+  message(STATUS "ladrc: instrumenting project targets with ${_ladrc_instrument_flags} (${LADRC_SANITIZE_OPT}; tests and fuzzers ${LADRC_SANITIZE_TEST_OPT})")
 endif()
 
 if(LADRC_FUZZ)

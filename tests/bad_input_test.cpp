@@ -91,12 +91,13 @@ std::vector<Mutation> mutations_of(const Json& doc, const Skip& skip) {
 
 bool never_skip(const std::string&) { return false; }
 
-// Gains files carry informational sections that are shown, never read into gains.
+// Gains files carry informational sections that are shown, never read into gains: their
+// contents are free, and the type each section must have is tested on its own below.
 bool gains_informational(const std::string& p) {
-  for (const char* section : {"/provenance", "/cost", "/optimizer", "/job", "/description", "/table"}) {
+  for (const char* section : {"/provenance", "/cost", "/optimizer", "/job"}) {
     if (p.rfind(section, 0) == 0) return true;
   }
-  return p.find("/cascade") != std::string::npos;
+  return false;
 }
 
 // The message of the InputError `load` throws, or "" when it loads.
@@ -164,6 +165,26 @@ TEST(BadInput, EveryWrongTypedValueAndUnknownKeyOfTheGainsFileIsRefusedByField) 
   expect_every_mutation_refused(mutations, file, [&](const std::string& text) {
     (void)app::parse_gains(app::parse_json_text(text, file), file);
   });
+}
+
+TEST(BadInput, InformationalSectionsOfAGainsFileMustHaveTheTypeTuneWritesButTheirContentsAreFree) {
+  const std::string file = source_path("configs/gains/paper_tuned.json");
+  const Json shipped = Json::parse(read_text(file));
+  const std::vector<std::pair<std::string, Json>> broken = {
+      {"/provenance", 7}, {"/provenance", nullptr}, {"/cost", "itae"}, {"/optimizer", Json::array()},
+      {"/job", nullptr},  {"/description", 3},      {"/controllers/x/cascade", 5}};
+  for (const auto& [pointer, value] : broken) {
+    Json doc = shipped;
+    doc[Json::json_pointer(pointer)] = value;
+    const std::string message = refusal([&] { (void)app::parse_gains(doc, file); });
+    EXPECT_TRUE(names_field(message, file, pointer)) << pointer << " = " << value.dump() << ": " << message;
+  }
+  // What the sections hold is shown, never read: a hand edit inside them is no error.
+  Json doc = shipped;
+  doc["provenance"]["seed"] = "seven";
+  doc["job"]["name"] = 7;
+  doc["cost"]["note"] = "hand-edited";
+  EXPECT_EQ(refusal([&] { (void)app::parse_gains(doc, file); }), "");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -458,6 +479,60 @@ TEST_F(BadInputCli, UnwritableOutputPathsExitTwoBeforeAnythingRuns) {
                      "/metrics.json",
                  {"metrics.json"}, {});
   EXPECT_EQ(read_text(file), "I am a file\n");
+}
+
+TEST_F(BadInputCli, BrokenScenarioInTheReportsScenarioDirectoryExitsTwoAndCreatesNoOutFolder) {
+  const std::string scenarios = dir.file("configs/scenarios");
+  const std::string report_out = out("report-out");
+  const std::string report = "report --scenarios " + scenarios + " --gnuplot /bin/false --quiet --out " + report_out;
+  struct Case {
+    std::string file, pointer;
+    Json value;
+    std::string named;
+  };
+  // Flown by the report (the first Figure 7 flight, the last experiment, a tiny sample time
+  // that would need 1e12 periods), and paper_ellipse.json, in the directory but not flown.
+  const std::vector<Case> cases = {{"paper_hover_noise.json", "/duration", nullptr, "/duration"},
+                                   {"paper_ellipse_fault.json", "/faults/0/alpha", 2.0, "/faults/0/alpha"},
+                                   {"paper_disturbance.json", "/plant", Json::object({{"sample_time", 1e-9}}), "/duration"},
+                                   {"paper_ellipse.json", "/references", "x", "/references"}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file + ":" + c.pointer);
+    const std::string path = dir.file("configs/scenarios/" + c.file);
+    const std::string pristine = read_text(path);
+    Json doc = Json::parse(pristine);
+    doc[Json::json_pointer(c.pointer)] = c.value;
+    write("configs/scenarios/" + c.file, doc.dump(2));
+    expect_refused(report, {c.file, c.named + ":"}, {report_out});
+    write("configs/scenarios/" + c.file, pristine);
+  }
+  write("configs/scenarios/paper_rotor_fault.json", "{\"name\": ");
+  expect_refused(report, {"paper_rotor_fault.json", "not valid JSON"}, {report_out});
+}
+
+TEST_F(BadInputCli, BrokenGainsExitTwoInReportAndAsAJobsInitialGainsWritingNothing) {
+  Json gains = Json::parse(read_text(dir.file("configs/gains/paper_tuned.json")));
+  gains["controllers"]["theta"].erase("w0");
+  const std::string broken = write("configs/gains/broken_gains.json", gains.dump(2));
+  const std::string report_out = out("report-out");
+  expect_refused("report --gains " + broken + " --gnuplot /bin/false --quiet --out " + report_out,
+                 {"broken_gains.json", "/controllers/theta/w0:"}, {report_out});
+  Json job_doc = quick;
+  job_doc["initial_gains"] = "gains/broken_gains.json";
+  expect_job_refused(write("configs/starts_from_broken.json", job_doc.dump(2)),
+                     {"starts_from_broken.json", "/initial_gains", "broken_gains.json", "/controllers/theta/w0:"});
+}
+
+TEST_F(BadInputCli, ZeroedOrDeletedWeightThatLeavesAStageUnscoredNamesTheStagesWeights) {
+  for (const bool erase : {true, false}) {
+    Json doc = quick;
+    if (erase) doc["stages"][0]["cost"]["weights"].erase("z");
+    else doc["stages"][0]["cost"]["weights"]["z"] = 0.0;
+    const CommandResult r = run_cli("validate " + write("configs/broken.json", doc.dump(2)));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.output.find("broken.json:/stages/0/cost/weights:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("track x, y, z"), std::string::npos) << r.output;
+  }
 }
 
 TEST_F(BadInputCli, BadJobLeavesAnExistingOutputFolderUnchanged) {

@@ -33,7 +33,7 @@ using Json = nlohmann::json;
 // outputs, determinism and interruption tune quick.json on a smaller swarm and budget instead:
 // the same stages, scenarios, outputs and code paths, an eighth of the evaluations
 // (docs/hardening.md). TunedGainsBeatHandPickedOnEveryStageTheyWereTunedOn keeps the full
-// budget in every build.
+// budget in every build (see there).
 std::string quick_job() {
 #ifdef LADRC_TESTS_SANITIZED
   static const TempDir dir;
@@ -120,7 +120,9 @@ TEST(CliTune, ValidateNamesABadRegressionGuardWeight) {
 
 TEST(CliTune, CopiedJobWithShippedScenarioPathsIsToldPathsAreRelativeToTheJob) {
   TempDir dir;
-  dir.write("job.json", read_text(quick_job()));  // names "scenarios/paper_...json", absent beside the copy
+  // configs/quick.json itself (quick_job() names its scenarios by absolute path under the
+  // sanitizers): it names "scenarios/paper_...json", absent beside the copy.
+  dir.write("job.json", read_text(source_path("configs/quick.json")));
   const auto r = run_cli("validate " + dir.file("job.json"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("relative to the job file"), std::string::npos) << r.output;
