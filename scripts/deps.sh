@@ -9,6 +9,7 @@ LADRC_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
   gnuplot-nox
+  python3
 )
 
 # The hardening stage (scripts/sanitize.sh): clang, its sanitizer and libFuzzer runtimes

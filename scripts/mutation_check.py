@@ -12,7 +12,7 @@ each of these ways, one at a time:
     null        null                                 (refused)
     unknown     an unknown key added to an object    (refused)
     literal     NaN, Infinity, -Infinity, 1e400, -1e400 in place of a number (refused)
-    inverted    a [low, high] bound pair reversed    (refused)
+    inverted    a stage given a [high, low] box for b0, w0, wc of its first loop (refused)
     enum        a string replaced by "bogus"         (refused unless the string is free text)
     negative    a positive number negated            (may be valid)
     zero        a non-zero number set to 0           (may be valid)
@@ -149,9 +149,15 @@ def mutations(text, free=lambda pointer: False):
             emit("huge", p, False, replaced(p, 1e300))
         if isinstance(v, str):
             emit("enum", p, key not in FREE_TEXT_KEYS and key != "cascade", replaced(p, "bogus"))
-        if (isinstance(v, list) and len(v) == 2 and all(is_number(x) for x in v) and v[0] < v[1]
-                and "/bounds/" in p):
-            emit("inverted", p, True, replaced(p, [v[1], v[0]]))
+    # The shipped jobs search each stage's default box: give a stage an inverted one.
+    for i, stage in enumerate(doc.get("stages", []) if isinstance(doc, dict) else []):
+        loops = stage.get("loops") if isinstance(stage, dict) else None
+        if not loops or not isinstance(loops[0], str):
+            continue
+        for param in ("b0", "w0", "wc"):
+            d = copy.deepcopy(doc)
+            d["stages"][i]["bounds"] = {loops[0]: {param: [50.0, 5.0]}}
+            emit("inverted", "/stages/%d/bounds/%s/%s" % (i, loops[0], param), True, d)
     for k in range(1, 7):
         out.append(("truncated", None, True, text[: len(text) * k // 7]))
     out.append(("truncated", None, True, text[:-2]))  # the closing brace gone
@@ -234,9 +240,11 @@ def check_one(checker, kind_of_file, rel, kind, pointer, must, text):
     try:
         base = os.path.basename(rel)
         names = [base] + ([pointer or "/"] if pointer is not None else [])
-        if kind == "delete":
+        if kind in ("delete", "zero", "negative", "huge"):
             # A deleted key is named by its pointer (required) or, when its absence breaks a
-            # rule of the object it was in, by that object's.
+            # rule of the object it was in, by that object's; so is a value that is valid on
+            # its own but breaks such a rule (a zeroed weight leaving a stage unscored). The
+            # parent's pointer is a prefix of the key's, so naming either satisfies this.
             names = [base, pointer.rsplit("/", 1)[0] or "/"]
         commands = []  # (argv, names the message must contain)
         if kind_of_file == "job":

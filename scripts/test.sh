@@ -20,7 +20,10 @@ ladrc_build "$BUILD_DIR"
 # The same tool built without MPI still tunes, and refuses to run as one of several ranks.
 bash "$LADRC_ROOT/scripts/no_mpi_check.sh" "$BUILD_DIR-nompi"
 bash "$LADRC_ROOT/scripts/consumer_check.sh" "$BUILD_DIR"  # installed package + fresh gains.hpp + examples/consumer (docs/integration.md)
-echo "== test.sh: build, suite, no-MPI and consumer checks took $((SECONDS - start)) s" >&2
+# Mutated shipped configs through every subcommand: exit 2, file and field named, nothing
+# written (docs/hardening.md). Every 4th mutation of each file and kind; without --sample, all.
+python3 "$LADRC_ROOT/scripts/mutation_check.py" --tool "$BUILD_DIR/bin/ladrc-tune" --sample 4 | tail -1
+echo "== test.sh: build, suite, no-MPI, consumer and mutation checks took $((SECONDS - start)) s" >&2
 if [ "$SANITIZE" != 0 ]; then
   bash "$LADRC_ROOT/scripts/sanitize.sh"
 else
