@@ -27,13 +27,13 @@ using ladrc::testing::source_path;
 using ladrc::testing::TempDir;
 using Json = nlohmann::json;
 
-// The job these tests tune: configs/quick.json. A sanitizer build (LADRC_TESTS_SANITIZED, set by
-// cmake/LadrcSanitizers.cmake) flies a rollout 15 to 30 times slower, and the eight quick.json
-// runs of this file would take longer than the rest of the suite together; there the tests of
-// outputs, determinism and interruption tune quick.json on a smaller swarm and budget instead:
-// the same stages, scenarios, outputs and code paths, an eighth of the evaluations
-// (docs/hardening.md). TunedGainsBeatHandPickedOnEveryStageTheyWereTunedOn keeps the full
-// budget in every build (see there).
+// The job these tests tune: configs/quick.json. Under the sanitizers (LADRC_TESTS_SANITIZED, set
+// by cmake/LadrcSanitizers.cmake) one full quick.json tune took 47 s against 12 s in the normal
+// build (docs/hardening.md), and this file tunes it eight times; there the tests of outputs,
+// determinism and interruption tune quick.json on a smaller swarm and budget instead: the same
+// stages, scenarios, outputs and code paths, at most 120 evaluations per stage instead of 1500.
+// TunedGainsBeatHandPickedOnEveryScenarioTheyWereTunedOn keeps the full budget in every build:
+// its assertion is about what that budget achieves.
 std::string quick_job() {
 #ifdef LADRC_TESTS_SANITIZED
   static const TempDir dir;
