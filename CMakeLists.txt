@@ -13,6 +13,7 @@ endif()
 option(LADRC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LADRC_BUILD_BENCH "Build the Google Benchmark benches" ON)
 option(LADRC_NATIVE "Compile for this machine's CPU (-march=native); results stay deterministic per machine" OFF)
+option(LADRC_WITH_PAGMO "Build the pagmo2 peer optimisers (compare, optimize) when pagmo2 is found" ON)
 option(LADRC_WARNINGS_AS_ERRORS "Treat warnings in the project's own code as errors" OFF)
 # The MPI evaluator (docs/distributed.md): AUTO builds it when an MPI is found, ON requires
 # one, OFF leaves it out. Without it everything else builds and runs the same.
@@ -51,6 +52,15 @@ if(LADRC_HAVE_MPI AND MPIEXEC_EXECUTABLE AND NOT LADRC_SANITIZE)
     message(STATUS "ladrc: MPI tests left out: ${MPIEXEC_EXECUTABLE} is not Open MPI's mpirun")
   endif()
 endif()
+# pagmo2 is optional: a benchmark peer, never needed to tune (DESIGN.md).
+if(LADRC_WITH_PAGMO)
+  find_package(pagmo 2.18 CONFIG QUIET)
+endif()
+if(pagmo_FOUND)
+  message(STATUS "pagmo2 ${pagmo_VERSION} found: building the pagmo: peer optimisers")
+else()
+  message(STATUS "pagmo2 not found (or LADRC_WITH_PAGMO=OFF): no pagmo: peer optimisers")
+endif()
 
 include(cmake/LadrcWarnings.cmake)
 
@@ -60,6 +70,9 @@ add_subdirectory(objectives)
 add_subdirectory(optimizer)
 if(LADRC_HAVE_MPI)
   add_subdirectory(distributed)
+endif()
+if(pagmo_FOUND)
+  add_subdirectory(optimizer/pagmo)
 endif()
 add_subdirectory(app)
 

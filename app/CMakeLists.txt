@@ -19,6 +19,10 @@ target_link_libraries(ladrc_app_lib PUBLIC ladrc::objectives ladrc::optimizer la
 if(LADRC_HAVE_MPI)
   target_link_libraries(ladrc_app_lib PUBLIC ladrc::distributed)
 endif()
+if(TARGET ladrc::optimizer_pagmo)
+  # compare/optimize offer the pagmo: peers (app/bench_optimizers.cpp).
+  target_link_libraries(ladrc_app_lib PUBLIC ladrc::optimizer_pagmo)
+endif()
 ladrc_target_defaults(ladrc_app_lib)
 
 add_executable(ladrc-tune main.cpp)

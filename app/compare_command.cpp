@@ -1,7 +1,8 @@
 // `ladrc-tune compare [JOB.json] --optimizers hpso,pso,... --seeds K --budget N
 //  [--stage S] [--target COST] [--out DIR] [--threads N]`: every optimiser on the same
 // stage objective, budget and seeds; writes compare.md, compare.json, convergence.csv and,
-// with gnuplot, convergence.png.
+// with gnuplot, convergence.png. `--problem F [--dim D] [--shift S]` compares on a standard
+// test function instead, with the same outputs.
 
 #include <algorithm>
 #include <cmath>
@@ -9,16 +10,22 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "app/atomic_file.hpp"
+#include "app/bench_optimizers.hpp"
 #include "app/commands.hpp"
 #include "app/input_error.hpp"
 #include "app/job_loader.hpp"
 #include "app/number_format.hpp"
 #include "app/optimizer_comparison.hpp"
 #include "app/stage_setup.hpp"
+#include "optimizer/batch_evaluator.hpp"
+#include "optimizer/enums.hpp"
 #include "optimizer/optimizer_registry.hpp"
+#include "optimizer/test_functions.hpp"
 
 namespace ladrc::app {
 namespace {
@@ -29,6 +36,9 @@ struct CompareOptions {
   int seeds = 5;
   long long budget = 10000;
   std::string stage;
+  std::string problem;  // a standard test function instead of a job
+  int dim = 10;
+  long long shift = 0;  // 0 = unshifted
   double target = std::numeric_limits<double>::quiet_NaN();
   std::string out = "compare";
   int threads = 0;
@@ -89,31 +99,63 @@ int run(const CompareOptions& o) {
   // it: a quote would end the string and the rest would run as gnuplot or shell commands.
   if (std::any_of(o.out.begin(), o.out.end(), [](char c) { return c == '\'' || c == '\\' || static_cast<unsigned char>(c) < 0x20; }))
     throw InputError("--out " + o.out + ": must not contain a quote, a backslash or a control character (it is passed to gnuplot)");
-  const Job job = o.job.empty() ? builtin_job() : load_job(o.job);
-  std::size_t index = 0;
-  if (!o.stage.empty()) {
-    const auto it = std::find_if(job.stages.begin(), job.stages.end(), [&](const StageSpec& s) { return s.name == o.stage; });
-    if (it == job.stages.end()) {
-      std::string names;
-      for (const StageSpec& s : job.stages) names += " " + s.name;
-      throw InputError("--stage " + o.stage + ": no such stage in " + job.source + "; stages are" + names);
-    }
-    index = static_cast<std::size_t>(it - job.stages.begin());
-  }
-  const StageSpec& stage = job.stages[index];
   const std::vector<std::string> names = split_names(o.optimizers);
+  // The problem: one stage of a job, or a standard test function (--problem).
+  std::optional<Job> job;
+  std::optional<optimizer::TestProblem> test_problem;
+  std::unique_ptr<objectives::StageObjective> objective;
+  std::optional<optimizer::Problem> problem;
+  optimizer::OptimizerOptions base;  // the job stage's optimiser settings, or the defaults
+  std::string title, label;
+  std::size_t index = 0;
+  int threads = o.threads;
+  if (!o.problem.empty()) {
+    if (!o.job.empty()) throw InputError("--problem: give either a job file or --problem, not both");
+    if (!o.stage.empty()) throw InputError("--stage: only with a job file, not with --problem");
+    const auto function = optimizer::parse_test_function(o.problem);
+    if (!function) {
+      std::string known;
+      for (const std::string& n : optimizer::test_function_names()) known += " " + n;
+      throw InputError("--problem " + o.problem + ": unknown test function (known:" + known + ")");
+    }
+    if (o.dim < 1 || o.dim > 1000) throw InputError("--dim: must be in [1, 1000], got " + std::to_string(o.dim));
+    if (o.shift < 0) throw InputError("--shift: must be >= 0, got " + std::to_string(o.shift));
+    try {
+      test_problem.emplace(*function, static_cast<std::size_t>(o.dim),
+                           o.shift > 0 ? std::optional<std::uint64_t>(static_cast<std::uint64_t>(o.shift)) : std::nullopt);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--dim: ") + e.what());
+    }
+    title = "problem `" + test_problem->name() + "`";
+    label = test_problem->name();
+  } else {
+    job = o.job.empty() ? builtin_job() : load_job(o.job);
+    if (!o.stage.empty()) {
+      const auto it = std::find_if(job->stages.begin(), job->stages.end(), [&](const StageSpec& s) { return s.name == o.stage; });
+      if (it == job->stages.end()) {
+        std::string stage_names;
+        for (const StageSpec& s : job->stages) stage_names += " " + s.name;
+        throw InputError("--stage " + o.stage + ": no such stage in " + job->source + "; stages are" + stage_names);
+      }
+      index = static_cast<std::size_t>(it - job->stages.begin());
+    }
+    base = job->stages[index].optimizer;
+    title = "stage `" + job->stages[index].name + "` of " + job->source;
+    label = "stage " + job->stages[index].name;
+    if (threads == 0) threads = job->threads;
+  }
   // Every optimiser's options, checked before anything runs or is written.
   std::vector<optimizer::OptimizerOptions> options;
   for (const std::string& name : names) {
-    optimizer::OptimizerOptions opt = stage.optimizer;
+    optimizer::OptimizerOptions opt = base;
     opt.optimizer = name;
     opt.stop.max_evaluations = static_cast<std::size_t>(o.budget);
     opt.stop.max_iterations = 0;  // the budget is what every method gets
     opt.stop.target_cost = -std::numeric_limits<double>::infinity();
-    const optimizer::OptionIssues issues = opt.validate();
+    const optimizer::OptionIssues issues = validate_bench_optimizer(opt);
     if (!issues.empty()) {
       std::string known;
-      for (const std::string& n : optimizer::optimizer_names()) known += " " + n;
+      for (const std::string& n : bench_optimizer_names()) known += " " + n;
       throw InputError("--optimizers " + name + ": " + optimizer::join(issues) + " (known:" + known + ")");
     }
     options.push_back(opt);
@@ -122,17 +164,26 @@ int run(const CompareOptions& o) {
   std::filesystem::create_directories(o.out, error);
   if (error) throw InputError("--out " + o.out + ": cannot create (" + error.message() + ")");
 
-  const int threads = o.threads > 0 ? o.threads : job.threads;
-  const auto objective = make_stage_objective(job, stage, job.initial_gains, threads);
-  const optimizer::Problem problem(stage_box(stage),
-                                   [&](const Eigen::MatrixXd& points, std::span<double> costs) { objective->evaluate(points, costs); },
-                                   job.name + "/" + stage.name);
+  if (test_problem) {
+    problem.emplace(test_problem->make_problem(std::make_shared<optimizer::OpenMpEvaluator>(threads)));
+  } else {
+    const StageSpec& stage = job->stages[index];
+    objective = make_stage_objective(*job, stage, job->initial_gains, threads);
+    const objectives::StageObjective* stage_objective = objective.get();
+    problem.emplace(stage_box(stage),
+                    [stage_objective](const Eigen::MatrixXd& points, std::span<double> costs) {
+                      stage_objective->evaluate(points, costs);
+                    },
+                    job->name + "/" + stage.name);
+  }
   std::vector<ComparisonRun> runs;
   for (std::size_t i = 0; i < names.size(); ++i) {
     for (int k = 0; k < o.seeds; ++k) {
       optimizer::OptimizerOptions opt = options[i];
-      opt.seed = stage_seed(job.seed + static_cast<std::uint64_t>(k), index);
-      const optimizer::Summary summary = optimizer::minimize(problem, opt);
+      // A job's runs draw their seeds as its stages do (job seed + k); a test problem's
+      // runs use seeds 1..K, as `optimize --seed`.
+      opt.seed = job ? stage_seed(job->seed + static_cast<std::uint64_t>(k), index) : static_cast<std::uint64_t>(k + 1);
+      const optimizer::Summary summary = minimize_bench_optimizer(*problem, opt);
       runs.push_back(make_run(names[i], opt.seed, summary));
       if (!o.quiet) {
         std::fprintf(stderr, "%-28s seed %d: best %.6g after %zu evaluations (%.1f s)\n", names[i].c_str(), k,
@@ -156,7 +207,7 @@ int run(const CompareOptions& o) {
     for (const auto& [e, c] : r.convergence) conv.push_back({e, c});
     runs_json.push_back({{"optimizer", r.optimizer}, {"seed", r.seed}, {"best_cost", r.best_cost},
                          {"evaluations", r.evaluations}, {"wall_seconds", r.wall_seconds},
-                         {"stop_reason", r.stop_reason}, {"convergence", conv}});
+                         {"stop_reason", r.stop_reason}, {"best_x", r.best_x}, {"convergence", conv}});
   }
   Json stats_json = Json::array();
   for (const OptimizerStats& s : stats) {
@@ -166,9 +217,17 @@ int run(const CompareOptions& o) {
                           {"median_evaluations_to_target",
                            s.median_evaluations_to_target < 0 ? Json(nullptr) : Json(s.median_evaluations_to_target)}});
   }
-  const Json report = {{"job", job.source},     {"stage", stage.name},    {"budget", o.budget},
-                       {"seeds", o.seeds},      {"threads", objective->scenarios().empty() ? 0 : threads},
-                       {"target", target},      {"statistics", stats_json}, {"runs", runs_json}};
+  Json report = {{"budget", o.budget}, {"seeds", o.seeds}, {"threads", threads},
+                 {"target", target}, {"statistics", stats_json}, {"runs", runs_json}};
+  if (job) {
+    report["job"] = job->source;
+    report["stage"] = job->stages[index].name;
+  } else {
+    report["problem"] = test_problem->name();
+    report["function"] = optimizer::to_string(test_problem->function());
+    report["dim"] = o.dim;
+    report["shift"] = o.shift > 0 ? Json(o.shift) : Json(nullptr);
+  }
 
   std::string csv = "evaluations";
   for (const std::string& n : names) csv += "," + n;
@@ -183,7 +242,7 @@ int run(const CompareOptions& o) {
   }
 
   std::ostringstream md;
-  md << "# Optimisers on stage `" << stage.name << "` of " << job.source << "\n\n"
+  md << "# Optimisers on " << title << "\n\n"
      << "Budget " << o.budget << " evaluations per run, " << o.seeds << " seeds, target "
      << cell(target) << (std::isnan(o.target) ? " (median of all final costs)" : "") << ".\n\n"
      << "| optimiser | median | best | worst | reached target | median evaluations to target | median wall [s] |\n"
@@ -202,7 +261,7 @@ int run(const CompareOptions& o) {
     std::ostringstream gp;
     gp << "set terminal pngcairo size 1000,560 noenhanced\nset output '" << o.out << "/convergence.png.tmp'\n"
        << "set datafile separator ','\nset grid\nset key outside right top\n" << y_axis(curves)
-       << "set title 'Median best cost over " << o.seeds << " seeds, stage " << stage.name << "'\n"
+       << "set title 'Median best cost over " << o.seeds << " seeds, " << label << "'\n"
        << "set xlabel 'evaluations'\nset ylabel 'best cost'\nplot ";
     for (std::size_t i = 0; i < names.size(); ++i) {
       gp << (i ? ", " : "") << "'" << o.out << "/convergence.csv' using 1:" << i + 2 << " with lines lw 2 title '"
@@ -225,10 +284,19 @@ void add_compare_command(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<CompareOptions>();
   CLI::App* sub = root.add_subcommand("compare", "Compare optimisers on one stage of a job at equal budget over seeds");
   sub->add_option("job", options->job, "Job file; omitted: the built-in paper job");
-  sub->add_option("--optimizers", options->optimizers, "Comma-separated: hpso, pso, sd, nlopt:NAME[+LOCAL]");
+  sub->add_option("--optimizers", options->optimizers, std::string("Comma-separated: hpso, pso, sd, nlopt:NAME[+LOCAL]") +
+                                                     (have_pagmo() ? ", pagmo:pso|pso_gen|cmaes|sade|de1220" : ""));
   sub->add_option("--seeds", options->seeds, "Runs per optimiser (default 5)");
   sub->add_option("--budget", options->budget, "Evaluations per run (default 10000)");
   sub->add_option("--stage", options->stage, "Stage to compare on (default: the first)");
+  sub->add_option("--problem", options->problem,
+                  "Compare on a standard test function instead of a job: " + [] {
+                    std::string n;
+                    for (const std::string& f : optimizer::test_function_names()) n += (n.empty() ? "" : ", ") + f;
+                    return n;
+                  }());
+  sub->add_option("--dim", options->dim, "Dimension of --problem (default 10)");
+  sub->add_option("--shift", options->shift, "Shift seed of --problem's optimum, as optimize --shift (default 0 = none)");
   sub->add_option("--target", options->target, "Cost target for evaluations-to-target (default: median final cost)");
   sub->add_option("--out", options->out, "Output directory (default ./compare)");
   sub->add_option("--threads", options->threads, "Threads (default: the job's)");

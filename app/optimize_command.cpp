@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/bench_optimizers.hpp"
 #include "app/commands.hpp"
 #include "app/input_error.hpp"
 #include "optimizer/batch_evaluator.hpp"
@@ -131,7 +132,7 @@ opt::OptimizerOptions build_options(const OptimizeArgs& a) {
   if (a.target) o.stop.target_cost = *a.target;
   if (a.stall) o.stop.stall_iterations = *a.stall;
 
-  const opt::OptionIssues issues = o.validate();
+  const opt::OptionIssues issues = validate_bench_optimizer(o);
   if (!issues.empty()) {
     std::string message;
     for (const auto& issue : issues) {
@@ -195,7 +196,7 @@ int run_optimize(OptimizeArgs a) {
   // this problem (NLopt's INVALID_ARGS, e.g. LN_NEWUOA in one dimension): bad input.
   std::optional<opt::Summary> result;
   try {
-    result = opt::minimize(p, options);
+    result = minimize_bench_optimizer(p, options);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("--optimizer: ") + e.what());
   }
@@ -224,7 +225,8 @@ void add_optimize_command(CLI::App& root, int& exit_code) {
       "optimize", "Run an optimiser on a standard test problem (benchmark the optimisers without a quadrotor)");
   sub->add_option("--problem", a->problem, "Test function: " + joined(opt::test_function_names()))->required();
   sub->add_option("--dim", a->dim_text, "Dimension, 1 to " + std::to_string(kMaxDim) + " (default 10)")->type_name("INT");
-  sub->add_option("--optimizer", a->optimizer, "pso, hpso (default), sd or nlopt:<NAME>[+<LOCAL>], e.g. nlopt:GN_CRS2_LM");
+  sub->add_option("--optimizer", a->optimizer, std::string("pso, hpso (default), sd or nlopt:<NAME>[+<LOCAL>], e.g. nlopt:GN_CRS2_LM") +
+                                              (have_pagmo() ? ", or pagmo:pso|pso_gen|cmaes|sade|de1220" : ""));
   sub->add_option("--budget", a->budget_text, "Evaluation budget, never exceeded (default 0 = none)")->type_name("INT");
   sub->add_option("--seed", a->seed_text, "Random seed (default 1); same seed => same best_x on any thread count")
       ->type_name("UINT64");

@@ -16,6 +16,7 @@ ComparisonRun make_run(const std::string& optimizer, std::uint64_t seed, const o
   run.evaluations = summary.evaluations;
   run.wall_seconds = summary.wall_seconds;
   run.stop_reason = optimizer::to_string(summary.stop_reason);
+  run.best_x = summary.best_x;
   for (const optimizer::IterationRecord& r : summary.history) run.convergence.emplace_back(r.evaluations, r.best_cost);
   return run;
 }

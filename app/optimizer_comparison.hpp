@@ -20,6 +20,7 @@ struct ComparisonRun {
   std::size_t evaluations = 0;
   double wall_seconds = 0.0;
   std::string stop_reason;
+  std::vector<double> best_x;  // user coordinates (gains, for a job stage)
   // (evaluations, best cost so far) at the end of each optimiser iteration.
   std::vector<std::pair<std::size_t, double>> convergence;
 };

@@ -20,6 +20,7 @@ enum class StreamPurpose : std::uint64_t {
   kNloptStart = 4,
   kProblemShift = 5,
   kNloptSeed = 6,
+  kPagmoSeed = 7,  // the pagmo2 peer's population and algorithm seeds (optimizer/pagmo/)
 };
 
 // SplitMix64 finaliser step: advances `state` and returns a well-mixed 64-bit value.

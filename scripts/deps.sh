@@ -10,6 +10,9 @@ LADRC_PACKAGES=(
   openmpi-bin libopenmpi-dev
   gnuplot-nox
   python3
+  # Optional for the build (CMake skips the pagmo: peers without it), installed so that CI
+  # builds and tests them (docs/optimizer.md).
+  libpagmo-dev
 )
 
 # The hardening stage (scripts/sanitize.sh): clang, its sanitizer and libFuzzer runtimes
