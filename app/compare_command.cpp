@@ -207,7 +207,9 @@ int run(const CompareOptions& o) {
     for (const auto& [e, c] : r.convergence) conv.push_back({e, c});
     runs_json.push_back({{"optimizer", r.optimizer}, {"seed", r.seed}, {"best_cost", r.best_cost},
                          {"evaluations", r.evaluations}, {"wall_seconds", r.wall_seconds},
-                         {"stop_reason", r.stop_reason}, {"best_x", r.best_x}, {"convergence", conv}});
+                         {"stop_reason", r.stop_reason}, {"best_x", r.best_x},
+                         {"local_searches", r.local_searches}, {"local_evaluations", r.local_evaluations},
+                         {"convergence", conv}});
   }
   Json stats_json = Json::array();
   for (const OptimizerStats& s : stats) {

@@ -103,9 +103,13 @@ const std::pair<const char*, const char*> kOptimizerKeys[] = {
     {"pso.inertia_start", "inertia_start"},
     {"pso.inertia_end", "inertia_end"},
     {"pso.velocity_clamp", "velocity_clamp"},
+    {"pso.neighbours", "neighbours"},
+    {"pso.growth_start", "growth_start"},
     {"sd.initial_step", "initial_step"},
     {"sd.max_iterations", "descent_iterations"},
     {"sd.fd_step", "fd_step"},
+    {"sd.max_expansions", "descent_expansions"},
+    {"hpso.descent_share", "descent_share"},
 };
 
 void parse_optimizer(ObjectReader& r, optimizer::OptimizerOptions& o) {
@@ -131,6 +135,13 @@ void parse_optimizer(ObjectReader& r, optimizer::OptimizerOptions& o) {
     if (auto v = optimizer::parse_bound_handling(s)) o.pso.bounds = *v;
     else add_unknown_name(r.issues(), r.pointer("bounds"), "bound handling", s, optimizer::bound_handling_names());
   }
+  if (r.has("topology")) {
+    const std::string s = r.string("topology", "");
+    if (auto v = optimizer::parse_swarm_topology(s)) o.pso.topology = *v;
+    else add_unknown_name(r.issues(), r.pointer("topology"), "swarm topology", s, optimizer::swarm_topology_names());
+  }
+  o.pso.neighbours = static_cast<std::size_t>(r.integer("neighbours", static_cast<long long>(o.pso.neighbours), 1, 100000));
+  o.pso.growth_start = r.non_negative("growth_start", o.pso.growth_start);
   o.sd.initial_step = r.positive("initial_step", o.sd.initial_step);
   o.sd.max_iterations = static_cast<std::size_t>(r.integer("descent_iterations", static_cast<long long>(o.sd.max_iterations), 1, 100000));
   if (r.has("gradient")) {
@@ -139,7 +150,11 @@ void parse_optimizer(ObjectReader& r, optimizer::OptimizerOptions& o) {
     else add_unknown_name(r.issues(), r.pointer("gradient"), "gradient scheme", s, optimizer::gradient_scheme_names());
   }
   o.sd.fd_step = r.positive("fd_step", o.sd.fd_step);
+  o.sd.max_expansions = static_cast<std::size_t>(r.integer("descent_expansions", static_cast<long long>(o.sd.max_expansions), 0, 60));
   o.hpso_resume_descent = r.boolean("resume_descent", o.hpso_resume_descent);
+  o.hpso_descent_share = r.positive("descent_share", o.hpso_descent_share);
+  o.hpso_carry_step = r.boolean("carry_step", o.hpso_carry_step);
+  o.hpso_share_refined = r.boolean("share_refined", o.hpso_share_refined);
 }
 
 void report_optimizer_issues(ObjectReader& r, const optimizer::OptimizerOptions& o) {

@@ -171,6 +171,7 @@ nlohmann::json summary_json(const opt::Summary& s, const OptimizeArgs& a, const 
           {"message", s.message},
           {"local_searches", s.local_searches},
           {"local_improvements", s.local_improvements},
+          {"local_evaluations", s.local_evaluations},
           {"wall_seconds", s.wall_seconds},
           {"history", history}};
 }

@@ -17,6 +17,8 @@ ComparisonRun make_run(const std::string& optimizer, std::uint64_t seed, const o
   run.wall_seconds = summary.wall_seconds;
   run.stop_reason = optimizer::to_string(summary.stop_reason);
   run.best_x = summary.best_x;
+  run.local_searches = summary.local_searches;
+  run.local_evaluations = summary.local_evaluations;
   for (const optimizer::IterationRecord& r : summary.history) run.convergence.emplace_back(r.evaluations, r.best_cost);
   return run;
 }

@@ -21,6 +21,7 @@ struct ComparisonRun {
   double wall_seconds = 0.0;
   std::string stop_reason;
   std::vector<double> best_x;  // user coordinates (gains, for a job stage)
+  std::size_t local_searches = 0, local_evaluations = 0;  // hpso's / sd's descents
   // (evaluations, best cost so far) at the end of each optimiser iteration.
   std::vector<std::pair<std::size_t, double>> convergence;
 };

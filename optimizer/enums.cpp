@@ -23,6 +23,9 @@ constexpr NameTable<BoundHandling, 2> kBounds{
     {{BoundHandling::kReflect, "reflect"}, {BoundHandling::kClamp, "clamp"}}};
 constexpr NameTable<GradientScheme, 2> kGradient{
     {{GradientScheme::kCentral, "central"}, {GradientScheme::kForward, "forward"}}};
+constexpr NameTable<SwarmTopology, 3> kTopology{{{SwarmTopology::kGlobal, "global"},
+                                                 {SwarmTopology::kRing, "ring"},
+                                                 {SwarmTopology::kGrowingRing, "growing_ring"}}};
 constexpr NameTable<TestFunction, 5> kTestFunction{{{TestFunction::kSphere, "sphere"},
                                                     {TestFunction::kRosenbrock, "rosenbrock"},
                                                     {TestFunction::kRastrigin, "rastrigin"},
@@ -59,6 +62,7 @@ std::string to_string(StopReason value) { return name_of(kStopReason, value); }
 std::string to_string(InertiaSchedule value) { return name_of(kInertia, value); }
 std::string to_string(BoundHandling value) { return name_of(kBounds, value); }
 std::string to_string(GradientScheme value) { return name_of(kGradient, value); }
+std::string to_string(SwarmTopology value) { return name_of(kTopology, value); }
 std::string to_string(TestFunction value) { return name_of(kTestFunction, value); }
 
 std::optional<Scaling> parse_scaling(std::string_view name) { return parse(kScaling, name); }
@@ -66,6 +70,7 @@ std::optional<StopReason> parse_stop_reason(std::string_view name) { return pars
 std::optional<InertiaSchedule> parse_inertia_schedule(std::string_view name) { return parse(kInertia, name); }
 std::optional<BoundHandling> parse_bound_handling(std::string_view name) { return parse(kBounds, name); }
 std::optional<GradientScheme> parse_gradient_scheme(std::string_view name) { return parse(kGradient, name); }
+std::optional<SwarmTopology> parse_swarm_topology(std::string_view name) { return parse(kTopology, name); }
 std::optional<TestFunction> parse_test_function(std::string_view name) { return parse(kTestFunction, name); }
 
 std::vector<std::string> scaling_names() { return names(kScaling); }
@@ -73,6 +78,7 @@ std::vector<std::string> stop_reason_names() { return names(kStopReason); }
 std::vector<std::string> inertia_schedule_names() { return names(kInertia); }
 std::vector<std::string> bound_handling_names() { return names(kBounds); }
 std::vector<std::string> gradient_scheme_names() { return names(kGradient); }
+std::vector<std::string> swarm_topology_names() { return names(kTopology); }
 std::vector<std::string> test_function_names() { return names(kTestFunction); }
 
 }  // namespace ladrc::optimizer

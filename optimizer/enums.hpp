@@ -41,6 +41,15 @@ enum class BoundHandling {
   kClamp,    // put the position on the wall and zero that velocity component
 };
 
+// Which best a particle is pulled to (the social term of the velocity update).
+enum class SwarmTopology {
+  kGlobal,  // the best of the whole swarm (gbest): fast, but the whole swarm follows one point
+  kRing,    // the best of the particle and its `neighbours` on each side in index order (lbest)
+  kGrowingRing,  // a ring whose radius grows linearly with the run's progress from
+                 // `neighbours` to the whole swarm: lbest's exploration first, gbest's
+                 // convergence last
+};
+
 // Finite-difference gradient used by steepest descent.
 enum class GradientScheme {
   kCentral,  // (f(x+h) - f(x-h)) / 2h: 2d evaluations, error O(h^2)
@@ -55,6 +64,7 @@ std::string to_string(StopReason value);
 std::string to_string(InertiaSchedule value);
 std::string to_string(BoundHandling value);
 std::string to_string(GradientScheme value);
+std::string to_string(SwarmTopology value);
 std::string to_string(TestFunction value);
 
 std::optional<Scaling> parse_scaling(std::string_view name);
@@ -62,6 +72,7 @@ std::optional<StopReason> parse_stop_reason(std::string_view name);
 std::optional<InertiaSchedule> parse_inertia_schedule(std::string_view name);
 std::optional<BoundHandling> parse_bound_handling(std::string_view name);
 std::optional<GradientScheme> parse_gradient_scheme(std::string_view name);
+std::optional<SwarmTopology> parse_swarm_topology(std::string_view name);
 std::optional<TestFunction> parse_test_function(std::string_view name);
 
 std::vector<std::string> scaling_names();
@@ -69,6 +80,7 @@ std::vector<std::string> stop_reason_names();
 std::vector<std::string> inertia_schedule_names();
 std::vector<std::string> bound_handling_names();
 std::vector<std::string> gradient_scheme_names();
+std::vector<std::string> swarm_topology_names();
 std::vector<std::string> test_function_names();
 
 }  // namespace ladrc::optimizer

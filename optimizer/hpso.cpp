@@ -1,5 +1,6 @@
 #include "optimizer/hpso.hpp"
 
+#include <memory>
 #include <stdexcept>
 
 namespace ladrc::optimizer {
@@ -8,17 +9,41 @@ Summary minimize_hpso(const Problem& problem, const HpsoOptions& options, const 
                       std::uint64_t seed) {
   OptionIssues issues;
   append_prefixed(issues, options.descent.validate(), "sd");
+  if (!(options.descent_share > 0.0 && options.descent_share <= 1.0)) {
+    issues.push_back({"hpso.descent_share", issue_value(options.descent_share), "must be in (0, 1]"});
+  }
   if (!issues.empty()) throw std::invalid_argument("hpso: invalid options: " + join(issues));
 
   const SteepestDescentOptions descent = options.descent;
   const double target = stop.target_cost;
   const bool resume = options.resume_descent;
-  detail::GlobalBestRefiner refine = [descent, target, resume](CountedObjective& objective, Eigen::VectorXd& best_unit,
-                                                       double& best_cost) {
+  const double share = options.descent_share;
+  const bool carry = options.carry_step;
+  const bool share_refined = options.share_refined;
+  // Shared by the copies std::function may make of the refiner: what the descents have
+  // spent, and the step length to start the next one with.
+  struct Memory {
+    std::size_t spent = 0;
+    double next_step = 0.0;  // 0 = initial_step
+  };
+  auto memory = std::make_shared<Memory>();
+  detail::GlobalBestRefiner refine = [descent, target, resume, share, carry, share_refined, memory](
+                                         CountedObjective& objective, Eigen::VectorXd& best_unit, double& best_cost) {
     detail::RefineOutcome outcome;
     if (objective.exhausted()) return outcome;
-    const DescentResult r = descend(objective, best_unit, best_cost, descent, target);
+    DescentLimits limits{target, carry ? memory->next_step : 0.0, 0};
+    if (share < 1.0) {
+      // The descents' allowance so far; a descent that would need more stops at it.
+      const double allowance = share * double(objective.evaluations()) - double(memory->spent);
+      if (allowance < 1.0) return outcome;
+      limits.max_evaluations = std::size_t(allowance);
+    }
+    const DescentResult r = descend(objective, best_unit, best_cost, descent, limits);
+    memory->spent += r.evaluations;
+    if (carry && r.last_step > 0.0) memory->next_step = r.last_step / descent.backtrack;
     outcome.ran = true;
+    outcome.evaluations = r.evaluations;
+    outcome.share_with_swarm = share_refined;
     if (r.cost < best_cost) {
       best_unit = r.x;
       best_cost = r.cost;

@@ -30,11 +30,28 @@ struct HpsoOptions {
   // descent.max_iterations steps per swarm improvement, and the swarm seldom beats the
   // refined point again. false = refine only after the swarm itself improved P_g.
   bool resume_descent = true;
+  // Budget share of the refinements: a refinement starts only while the descents have used
+  // at most this fraction of the evaluations spent so far, so the swarm keeps the rest
+  // whatever the landscape does to the descents. 1 = no limit (the paper's rule alone).
+  double descent_share = 1.0;
+  // Start each refinement's line search from the step that the previous refinement last
+  // accepted (one growth factor longer) instead of from initial_step: the global best moves
+  // little between refinements, so the step that fitted there fits again, and the halvings
+  // from l = 1.0 down to it are saved. The very first refinement starts from l.
+  bool carry_step = false;
+  // Ring topologies only (pso.hpp): hand the refined global best to the swarm as the
+  // personal best of the particle that found it. Off, the swarm explores on its own and the
+  // descents refine the best point found so far on the side, so a descent into one basin
+  // does not pull the neighbours there too.
+  bool share_refined = true;
 
   OptionIssues validate() const {
     OptionIssues issues;
     append_prefixed(issues, swarm.validate(), "pso");
     append_prefixed(issues, descent.validate(), "sd");
+    if (!(descent_share > 0.0 && descent_share <= 1.0)) {
+      issues.push_back({"hpso.descent_share", issue_value(descent_share), "must be in (0, 1]"});
+    }
     return issues;
   }
 };

@@ -28,6 +28,14 @@ struct OptimizerOptions {
   SteepestDescentOptions sd;  // sd, and the refinement of hpso
   NloptOptions nlopt;         // nlopt:* (tolerances, population, block size)
   bool hpso_resume_descent = true;  // HpsoOptions::resume_descent
+  double hpso_descent_share = 1.0;  // HpsoOptions::descent_share
+  bool hpso_carry_step = false;     // HpsoOptions::carry_step
+  bool hpso_share_refined = true;   // HpsoOptions::share_refined
+
+  // The hpso options these fields make.
+  HpsoOptions hpso() const {
+    return HpsoOptions{pso, sd, hpso_resume_descent, hpso_descent_share, hpso_carry_step, hpso_share_refined};
+  }
 
   // Every issue, with fields prefixed "stop.", "pso.", "sd.", "nlopt." ("optimizer" for
   // the name). Only the sections the chosen optimiser uses are checked.

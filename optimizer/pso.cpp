@@ -26,6 +26,12 @@ OptionIssues PsoOptions::validate() const {
       issues.push_back({"inertia_end", issue_value(inertia_end), "must be in [0, 1.5)"});
     }
   }
+  if (topology != SwarmTopology::kGlobal && (neighbours == 0 || 2 * neighbours + 1 > swarm_size)) {
+    issues.push_back({"neighbours", issue_value(neighbours), "must be >= 1 with 2 neighbours + 1 <= swarm_size"});
+  }
+  if (!(growth_start >= 0.0 && growth_start < 1.0)) {
+    issues.push_back({"growth_start", issue_value(growth_start), "must be in [0, 1)"});
+  }
   if (!(velocity_clamp > 0.0 && velocity_clamp <= 1.0)) {
     issues.push_back({"velocity_clamp", issue_value(velocity_clamp),
                       "must be in (0, 1] (fraction of the unit box; > 1 could jump past a reflection)"});
@@ -78,21 +84,47 @@ Summary run_swarm(const Problem& problem, const PsoOptions& options, const Stopp
   std::vector<double> pbest_cost(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
   Eigen::VectorXd gbest = x.col(0);
   double gbest_cost = std::numeric_limits<double>::infinity();
+  Eigen::Index gbest_owner = 0;  // the particle whose evaluation set gbest
   std::vector<double> costs(static_cast<std::size_t>(n));
-  std::size_t searches = 0, improvements = 0;
+  std::size_t searches = 0, improvements = 0, local_evaluations = 0;
   bool resume_refinement = false;
   const double chi = options.inertia == InertiaSchedule::kConstriction ? constriction_factor(options.c1 + options.c2) : 1.0;
+
+  // Ring topology: the index of the best personal best around each particle, refreshed
+  // before each velocity update from the previous iteration's personal bests (synchronous,
+  // like the global best).
+  const bool ring = options.topology != SwarmTopology::kGlobal;
+  std::vector<Eigen::Index> social(static_cast<std::size_t>(n), 0);
 
   StopReason reason = StopReason::kMaxIterations;
   for (std::uint64_t iteration = 0;; ++iteration) {
     if (iteration > 0) {
       const double w = options.inertia_start + (options.inertia_end - options.inertia_start) * recorder.progress();
+      if (ring) {
+        Eigen::Index neighbours = Eigen::Index(options.neighbours);
+        if (options.topology == SwarmTopology::kGrowingRing) {
+          // Radius n/2 covers the whole swarm: the growing ring ends as the global best.
+          const double g = std::max(0.0, recorder.progress() - options.growth_start) / (1.0 - options.growth_start);
+          const double r = double(options.neighbours) + (double(n / 2) - double(options.neighbours)) * g;
+          neighbours = std::min(Eigen::Index(n / 2), Eigen::Index(std::lround(r)));
+        }
+        for (Eigen::Index i = 0; i < n; ++i) {
+          Eigen::Index best = i;
+          for (Eigen::Index o = -neighbours; o <= neighbours; ++o) {
+            const Eigen::Index j = ((i + o) % n + n) % n;
+            if (pbest_cost[std::size_t(j)] < pbest_cost[std::size_t(best)]) best = j;
+          }
+          social[std::size_t(i)] = best;
+        }
+      }
       for (Eigen::Index i = 0; i < n; ++i) {
         RandomStream stream(seed, iteration, std::uint64_t(i), StreamPurpose::kVelocityUpdate);
+        // pbest is column-major: a column's coefficients are contiguous.
+        const double* attractor = ring ? pbest.col(social[std::size_t(i)]).data() : gbest.data();
         for (Eigen::Index k = 0; k < d; ++k) {
           const double r1 = stream.uniform();
           const double r2 = stream.uniform();
-          const double pull = options.c1 * r1 * (pbest(k, i) - x(k, i)) + options.c2 * r2 * (gbest[k] - x(k, i));
+          const double pull = options.c1 * r1 * (pbest(k, i) - x(k, i)) + options.c2 * r2 * (attractor[k] - x(k, i));
           double vk = options.inertia == InertiaSchedule::kConstriction ? chi * (v(k, i) + pull) : w * v(k, i) + pull;
           vk = std::clamp(vk, -vmax, vmax);
           double xk = x(k, i) + vk;
@@ -114,12 +146,20 @@ Summary run_swarm(const Problem& problem, const PsoOptions& options, const Stopp
       if (costs[i] < gbest_cost) {
         gbest_cost = costs[i];
         gbest = x.col(ii);
+        gbest_owner = ii;
         improved = true;
       }
     }
     if ((improved || resume_refinement) && refiner && !recorder.target_reached()) {
       const RefineOutcome outcome = refiner(objective, gbest, gbest_cost);
+      // In a ring nobody follows gbest itself: the refined point becomes the personal best
+      // of the particle that found gbest, so that its neighbours are pulled to it.
+      if (ring && outcome.improved && outcome.share_with_swarm) {
+        pbest.col(gbest_owner) = gbest;
+        pbest_cost[std::size_t(gbest_owner)] = gbest_cost;
+      }
       searches += outcome.ran ? 1 : 0;
+      local_evaluations += outcome.evaluations;
       improvements += outcome.improved ? 1 : 0;
       resume_refinement = outcome.resume;
     }
@@ -132,6 +172,7 @@ Summary run_swarm(const Problem& problem, const PsoOptions& options, const Stopp
   Summary summary = recorder.finish(name, reason);
   summary.local_searches = searches;
   summary.local_improvements = improvements;
+  summary.local_evaluations = local_evaluations;
   return summary;
 }
 

@@ -52,6 +52,15 @@ struct PsoOptions {
   // Reflect by default: clamping piles particles on the walls (every overshoot lands on the
   // same face), reflection keeps them inside where the swarm can still sample.
   BoundHandling bounds = BoundHandling::kReflect;
+  // Social term: the paper's global best, or a ring of neighbours (lbest), which spreads a
+  // good point through the swarm more slowly and so keeps several basins explored longer.
+  SwarmTopology topology = SwarmTopology::kGlobal;
+  // Ring radius: each particle sees this many neighbours on each side (kRing, and the start
+  // of kGrowingRing).
+  std::size_t neighbours = 2;
+  // kGrowingRing: the fraction of the run after which the radius starts to grow (it reaches
+  // the whole swarm at the end).
+  double growth_start = 0.0;
 
   OptionIssues validate() const;
 };
@@ -68,6 +77,11 @@ namespace detail {
 struct RefineOutcome {
   bool ran = false;       // a local search was started
   bool improved = false;  // it replaced the global best
+  std::size_t evaluations = 0;  // what it spent
+  // Ring topologies: make the refined global best the personal best of the particle that
+  // found it, so its neighbours are pulled to it. false: the refinement is kept apart from
+  // the swarm (it still becomes the global best that the next refinement starts from).
+  bool share_with_swarm = true;
   // The descent was cut short by its iteration limit while still improving: the global
   // best counts as updated again, so the next iteration resumes the descent.
   bool resume = false;

@@ -29,6 +29,9 @@ OptionIssues SteepestDescentOptions::validate() const {
   }
   if (!(step_tolerance >= 0.0)) issues.push_back({"step_tolerance", issue_value(step_tolerance), "must be >= 0"});
   if (!(cost_tolerance >= 0.0)) issues.push_back({"cost_tolerance", issue_value(cost_tolerance), "must be >= 0"});
+  if (max_expansions > 60) {
+    issues.push_back({"max_expansions", issue_value(max_expansions), "must be <= 60 (the step is capped at initial_step anyway)"});
+  }
   return issues;
 }
 
@@ -36,12 +39,12 @@ namespace {
 
 // Fills the FD points as one batch and returns the gradient, or false if the budget cannot
 // pay for the whole batch (a partial gradient is useless, so nothing is evaluated).
-bool fd_gradient(CountedObjective& objective, const Eigen::VectorXd& x, double cost,
+bool fd_gradient(CountedObjective& objective, std::size_t allowed, const Eigen::VectorXd& x, double cost,
                  const SteepestDescentOptions& options, Eigen::VectorXd& gradient) {
   const Eigen::Index d = x.size();
   const bool central = options.gradient == GradientScheme::kCentral;
   const Eigen::Index per_dim = central ? 2 : 1;
-  if (objective.remaining() < std::size_t(per_dim * d)) return false;
+  if (allowed < std::size_t(per_dim * d)) return false;
 
   const double h = options.fd_step;
   Eigen::MatrixXd points(d, per_dim * d);
@@ -85,14 +88,24 @@ bool fd_gradient(CountedObjective& objective, const Eigen::VectorXd& x, double c
 }  // namespace
 
 DescentResult descend(CountedObjective& objective, const Eigen::VectorXd& x0, double cost0,
-                      const SteepestDescentOptions& options, double target_cost) {
-  DescentResult result{x0, cost0, 0, StopReason::kMaxIterations, {}};
+                      const SteepestDescentOptions& options, const DescentLimits& limits) {
+  DescentResult result{x0, cost0, 0, 0, 0.0, StopReason::kMaxIterations, {}};
   Eigen::VectorXd& x = result.x;
   double& cost = result.cost;
-  double t0 = options.initial_step;
+  const double target_cost = limits.target_cost;
+  double t0 = limits.first_step > 0.0 ? std::min(limits.first_step, options.initial_step) : options.initial_step;
   Eigen::VectorXd gradient;
+  const std::size_t evaluations0 = objective.evaluations();
+  // Evaluations this descent may still spend: the budget's and its own limit's.
+  auto allowed = [&] {
+    const std::size_t left = objective.remaining();
+    if (limits.max_evaluations == 0) return left;
+    const std::size_t spent = objective.evaluations() - evaluations0;
+    return std::min(left, limits.max_evaluations > spent ? limits.max_evaluations - spent : std::size_t(0));
+  };
 
   auto stop = [&](StopReason reason, std::string message) {
+    result.evaluations = objective.evaluations() - evaluations0;
     result.reason = reason;
     result.message = std::move(message);
     return result;
@@ -100,7 +113,7 @@ DescentResult descend(CountedObjective& objective, const Eigen::VectorXd& x0, do
 
   for (std::size_t it = 0; it < options.max_iterations; ++it) {
     if (cost <= target_cost) return stop(StopReason::kTargetReached, "target reached");
-    if (!fd_gradient(objective, x, cost, options, gradient)) {
+    if (!fd_gradient(objective, allowed(), x, cost, options, gradient)) {
       return stop(StopReason::kMaxEvaluations, "budget too small for the next gradient");
     }
 
@@ -119,21 +132,38 @@ DescentResult descend(CountedObjective& objective, const Eigen::VectorXd& x0, do
 
     bool accepted = false;
     double t = t0;
+    const Eigen::VectorXd start = x;
     for (std::size_t bt = 0; bt < options.max_backtracks; ++bt, t *= options.backtrack) {
-      const Eigen::VectorXd y = (x + t * direction).cwiseMax(0.0).cwiseMin(1.0);
-      const Eigen::VectorXd step = y - x;
+      const Eigen::VectorXd y = (start + t * direction).cwiseMax(0.0).cwiseMin(1.0);
+      const Eigen::VectorXd step = y - start;
       if (step.norm() < options.step_tolerance) break;
       double trial = 0.0;
-      if (!objective.evaluate_one(y, trial)) {
+      if (allowed() == 0 || !objective.evaluate_one(y, trial)) {
         result.iterations = it;
         return stop(StopReason::kMaxEvaluations, "budget spent in the line search");
       }
       if (trial <= cost + options.armijo * gradient.dot(step)) {
-        const double decrease = cost - trial;
         const double previous = cost;
         x = y;
         cost = trial;
         accepted = true;
+        // Growth: the first trial was accepted, so the step may be too short; walk on along
+        // the same direction while longer steps keep lowering the cost.
+        if (bt == 0) {
+          for (std::size_t e = 0; e < options.max_expansions && t < options.initial_step; ++e) {
+            const double longer = std::min(options.initial_step, t / options.backtrack);
+            const Eigen::VectorXd z = (start + longer * direction).cwiseMax(0.0).cwiseMin(1.0);
+            if ((z - x).norm() < options.step_tolerance) break;
+            double further = 0.0;
+            if (allowed() == 0 || !objective.evaluate_one(z, further)) break;  // the next gradient check ends the run
+            if (!(further < cost)) break;
+            x = z;
+            cost = further;
+            t = longer;
+          }
+        }
+        const double decrease = previous - cost;
+        result.last_step = t;
         t0 = std::min(options.initial_step, t / options.backtrack);
         result.iterations = it + 1;
         if (options.cost_tolerance > 0.0 &&
@@ -162,7 +192,7 @@ Summary minimize_steepest_descent(const Problem& problem, const SteepestDescentO
   CountedObjective objective(problem, stop.max_evaluations);
   RunRecorder recorder(stop, objective);
   const std::size_t d = problem.dim();
-  std::size_t searches = 0, improvements = 0;
+  std::size_t searches = 0, improvements = 0, local_evaluations = 0;
   StopReason reason = StopReason::kMaxIterations;
 
   for (std::size_t start = 0;; ++start) {
@@ -172,8 +202,9 @@ Summary minimize_steepest_descent(const Problem& problem, const SteepestDescentO
     double cost = 0.0;
     double final_cost = objective.best_cost();
     if (objective.evaluate_one(x, cost)) {
-      const DescentResult r = descend(objective, x, cost, options, stop.target_cost);
+      const DescentResult r = descend(objective, x, cost, options, DescentLimits{stop.target_cost, 0.0, 0});
       ++searches;
+      local_evaluations += r.evaluations;
       if (r.cost < cost) ++improvements;
       final_cost = r.cost;
     }
@@ -185,6 +216,7 @@ Summary minimize_steepest_descent(const Problem& problem, const SteepestDescentO
   Summary summary = recorder.finish("sd", reason);
   summary.local_searches = searches;
   summary.local_improvements = improvements;
+  summary.local_evaluations = local_evaluations;
   return summary;
 }
 

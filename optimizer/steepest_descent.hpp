@@ -58,6 +58,11 @@ struct SteepestDescentOptions {
   double step_tolerance = 1e-14;
   // Stop when an accepted step decreases the cost by less than this * max(1, |f|). 0 = off.
   double cost_tolerance = 0.0;
+  // Step growth: when the first trial step of an iteration is accepted, try up to this many
+  // longer steps (each 1/backtrack times the last, capped at initial_step) along the same
+  // direction while each still decreases the cost, keeping the best. A start that was too
+  // short then costs a few line points instead of a new gradient. 0 = off (plain Armijo).
+  std::size_t max_expansions = 0;
 
   OptionIssues validate() const;
 };
@@ -66,16 +71,29 @@ struct DescentResult {
   Eigen::VectorXd x;  // final point, unit coordinates
   double cost = 0.0;  // its cost
   std::size_t iterations = 0;
+  std::size_t evaluations = 0;  // gradient and line points spent
+  double last_step = 0.0;       // length of the last accepted step (0: none accepted)
   StopReason reason = StopReason::kMaxIterations;  // kConverged covers every tolerance
   std::string message;
 };
 
+// Per-call limits and starting step of one descent (the options are per optimiser).
+struct DescentLimits {
+  // Stop as soon as the cost is <= this.
+  double target_cost = -std::numeric_limits<double>::infinity();
+  // The first iteration's trial step; 0 = options.initial_step (and it is capped there), so
+  // a caller refining the same region again can start from the step length that worked
+  // last time (DescentResult::last_step).
+  double first_step = 0.0;
+  // At most this many evaluations for this descent (a gradient that does not fit is not
+  // started, as at the budget); 0 = only the objective's budget.
+  std::size_t max_evaluations = 0;
+};
+
 // Descends from `x` (unit coordinates, cost already known, not re-evaluated). All
-// evaluations go through `objective` (budget, box check). Stops early once the cost is
-// <= target_cost.
+// evaluations go through `objective` (budget, box check).
 DescentResult descend(CountedObjective& objective, const Eigen::VectorXd& x, double cost,
-                      const SteepestDescentOptions& options,
-                      double target_cost = -std::numeric_limits<double>::infinity());
+                      const SteepestDescentOptions& options, const DescentLimits& limits = {});
 
 // The `sd` optimiser: multi-start steepest descent. Iteration k starts from a uniform
 // random point keyed by (seed, k) and descends; the history's mean_cost is that start's

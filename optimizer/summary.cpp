@@ -13,7 +13,8 @@ std::string Summary::brief_report() const {
                 evaluations, iterations, wall_seconds);
   out += line;
   if (local_searches > 0) {
-    std::snprintf(line, sizeof line, "steepest descent: %zu runs, %zu improved\n", local_searches, local_improvements);
+    std::snprintf(line, sizeof line, "steepest descent: %zu runs, %zu improved, %zu evaluations\n", local_searches,
+                  local_improvements, local_evaluations);
     out += line;
   }
   return out;

@@ -33,6 +33,8 @@ struct Summary {
   // and how many of them improved on their starting cost.
   std::size_t local_searches = 0;
   std::size_t local_improvements = 0;
+  // Evaluations those refinements spent (gradients and line points), part of `evaluations`.
+  std::size_t local_evaluations = 0;
 
   // One line per fact, e.g. for a terminal:
   //   hpso: stalled (no improvement > 0 for 20 iterations)

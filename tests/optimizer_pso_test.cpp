@@ -78,6 +78,32 @@ TEST(Hpso, BeatsPsoOnRosenbrockWhenBudgetsAreEqual) {
   EXPECT_GE(hpso_wins, 4);
 }
 
+TEST(Hpso, KeepsItsDescentsWithinTheirShareWhenAShareIsSet) {
+  for (double share : {0.05, 0.1, 0.3}) {
+    const Problem problem = TestProblem(TestFunction::kRosenbrock, 5, 2).make_problem();
+    HpsoOptions o;
+    o.descent_share = share;
+    const Summary s = minimize_hpso(problem, o, budget_only(20000), 4);
+    EXPECT_GT(s.local_evaluations, 0u) << share;
+    EXPECT_LE(double(s.local_evaluations), share * double(s.evaluations)) << share;
+    // The allowance is used, not just respected (Rosenbrock's valley keeps the descents busy;
+    // measured 0.988 of it at share 0.3, where the last iterations improve gbest rarely).
+    EXPECT_GT(double(s.local_evaluations), 0.95 * share * double(s.evaluations)) << share;
+  }
+}
+
+TEST(Pso, ReachesTheSphereOptimumWhenTheTopologyIsARing) {
+  for (SwarmTopology topology : {SwarmTopology::kRing, SwarmTopology::kGrowingRing}) {
+    const TestProblem sphere(TestFunction::kSphere, 4, 5);
+    PsoOptions o;
+    o.topology = topology;
+    o.inertia = InertiaSchedule::kConstriction;
+    o.c1 = o.c2 = 2.05;
+    const Summary s = minimize_pso(sphere.make_problem(), o, budget_only(20000), 2);
+    EXPECT_LT(s.best_cost, 1e-6) << to_string(topology);
+  }
+}
+
 // An objective that records every point it is handed outside the user's box. The minimum
 // is the upper corner, so the swarm keeps hitting the walls; two dimensions are log-scaled.
 struct WallHugger {
@@ -156,9 +182,13 @@ TEST(Minimize, SpendsExactlyTheBudgetWhenItIsNotAMultipleOfTheSwarm) {
 }
 
 TEST(Minimize, GivesBitIdenticalResultsWhenRunOnOneAndTwoThreads) {
-  for (const char* name : {"pso", "hpso", "sd", "nlopt:GN_CRS2_LM", "nlopt:G_MLSL_LDS+LN_BOBYQA"}) {
+  for (const char* name : {"pso", "hpso", "sd", "nlopt:GN_CRS2_LM", "nlopt:G_MLSL_LDS+LN_BOBYQA", "ring-hpso"}) {
     OptimizerOptions o;
     o.optimizer = name;
+    if (o.optimizer == "ring-hpso") {
+      o.optimizer = "hpso";
+      o.pso.topology = SwarmTopology::kRing;
+    }
     o.seed = 77;
     o.stop = budget_only(4000);
     const TestProblem rastrigin(TestFunction::kRastrigin, 6, 3);
@@ -237,12 +267,14 @@ TEST(PsoOptions, NamesEveryBrokenFieldWhenSeveralAreInvalid) {
   o.swarm_size = 1;
   o.c1 = -1.0;
   o.velocity_clamp = 2.0;
+  o.topology = SwarmTopology::kRing;  // radius 2 needs a swarm of at least 5
   const OptionIssues issues = o.validate();
-  ASSERT_EQ(issues.size(), 3u);
+  ASSERT_EQ(issues.size(), 4u);
   EXPECT_EQ(issues[0].field, "swarm_size");
   EXPECT_EQ(issues[0].value, "1");
   EXPECT_EQ(issues[1].field, "c1");
-  EXPECT_EQ(issues[2].field, "velocity_clamp");
+  EXPECT_EQ(issues[2].field, "neighbours");
+  EXPECT_EQ(issues[3].field, "velocity_clamp");
   o = PsoOptions{};
   o.inertia = InertiaSchedule::kConstriction;  // c1 + c2 = 4: chi undefined
   ASSERT_EQ(o.validate().size(), 1u);

@@ -2,6 +2,7 @@
 // batch per gradient.
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -117,6 +118,51 @@ TEST(SteepestDescent, MultiStartFindsTheQuadraticMinimumWhenRunAsSd) {
   EXPECT_EQ(s.local_searches, 3u);
   EXPECT_LT(s.best_cost, 1e-12);
   EXPECT_EQ(s.stop_reason, StopReason::kMaxIterations);
+}
+
+TEST(SteepestDescent, StopsAtItsOwnEvaluationLimitWhenGivenOne) {
+  for (std::size_t limit : {3u, 4u, 10u, 25u}) {
+    const Quadratic q{{0.1, 0.2, 0.3}};
+    const Problem problem = q.problem();
+    CountedObjective objective(problem, 0);
+    SteepestDescentOptions options;
+    options.gradient = GradientScheme::kForward;
+    options.max_iterations = 100;
+    const Eigen::Vector3d x0(0.9, 0.9, 0.9);
+    double f0 = 0.0;
+    objective.evaluate_one(x0, f0);
+    const DescentResult r = descend(objective, x0, f0, options, DescentLimits{-INFINITY, 0.0, limit});
+    EXPECT_LE(r.evaluations, limit) << limit;
+    EXPECT_EQ(objective.evaluations() - 1, r.evaluations) << limit;
+    // A forward gradient is 3 points: the limit leaves fewer than 3 unusable, not overspent.
+    EXPECT_GE(r.evaluations + 3, limit) << limit;
+    EXPECT_EQ(r.reason, StopReason::kMaxEvaluations) << limit;
+  }
+}
+
+TEST(SteepestDescent, GrowsAShortFirstStepWhenExpansionIsOn) {
+  // From 0.9 towards the minimiser at 0.1 (unit 0.3667) along one axis: a first step of 0.01
+  // is accepted, and growth doubles it while the cost keeps falling.
+  const Quadratic q{{0.1}};
+  const Problem problem = q.problem();
+  SteepestDescentOptions options;
+  options.gradient = GradientScheme::kForward;
+  options.max_iterations = 1;
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(1, (0.9 + 1.0) / 3.0);
+  double f0 = 0.0;
+  CountedObjective plain(problem, 0);
+  plain.evaluate_one(x0, f0);
+  const DescentResult short_step = descend(plain, x0, f0, options, DescentLimits{-INFINITY, 0.01, 0});
+  options.max_expansions = 5;
+  CountedObjective grown(problem, 0);
+  grown.evaluate_one(x0, f0);
+  const DescentResult longer = descend(grown, x0, f0, options, DescentLimits{-INFINITY, 0.01, 0});
+  EXPECT_NEAR(x0[0] - short_step.x[0], 0.01, 1e-12);
+  // The minimiser is 0.2667 away: steps 0.02, 0.04, 0.08, 0.16 each lower the cost, and 0.32
+  // (0.053 past it) is still closer than 0.16 (0.107 short): all five expansions are taken.
+  EXPECT_NEAR(longer.last_step, 0.32, 1e-12);
+  EXPECT_LT(longer.cost, short_step.cost);
+  EXPECT_EQ(longer.evaluations, short_step.evaluations + 5);
 }
 
 TEST(SteepestDescentOptions, ListsEveryIssueWhenSeveralFieldsAreWrong) {
