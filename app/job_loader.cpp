@@ -105,6 +105,7 @@ const std::pair<const char*, const char*> kOptimizerKeys[] = {
     {"pso.velocity_clamp", "velocity_clamp"},
     {"pso.neighbours", "neighbours"},
     {"pso.growth_start", "growth_start"},
+    {"pso.growth_end", "growth_end"},
     {"sd.initial_step", "initial_step"},
     {"sd.max_iterations", "descent_iterations"},
     {"sd.fd_step", "fd_step"},
@@ -142,19 +143,27 @@ void parse_optimizer(ObjectReader& r, optimizer::OptimizerOptions& o) {
   }
   o.pso.neighbours = static_cast<std::size_t>(r.integer("neighbours", static_cast<long long>(o.pso.neighbours), 1, 100000));
   o.pso.growth_start = r.non_negative("growth_start", o.pso.growth_start);
-  o.sd.initial_step = r.positive("initial_step", o.sd.initial_step);
-  o.sd.max_iterations = static_cast<std::size_t>(r.integer("descent_iterations", static_cast<long long>(o.sd.max_iterations), 1, 100000));
+  o.pso.growth_end = r.positive("growth_end", o.pso.growth_end);
+  // The descent keys set both descents, hpso's refinement and the `sd` optimiser's, which
+  // otherwise keep their own defaults (docs/optimizer.md). Each key is read once.
+  auto both = [&o](auto member, auto value) { o.sd.*member = o.hpso_descent.*member = value; };
+  using SD = optimizer::SteepestDescentOptions;
+  if (r.has("initial_step")) both(&SD::initial_step, r.positive("initial_step", o.sd.initial_step));
+  if (r.has("descent_iterations")) {
+    both(&SD::max_iterations, static_cast<std::size_t>(r.integer("descent_iterations", static_cast<long long>(o.sd.max_iterations), 1, 100000)));
+  }
   if (r.has("gradient")) {
     const std::string s = r.string("gradient", "");
-    if (auto v = optimizer::parse_gradient_scheme(s)) o.sd.gradient = *v;
+    if (auto v = optimizer::parse_gradient_scheme(s)) both(&SD::gradient, *v);
     else add_unknown_name(r.issues(), r.pointer("gradient"), "gradient scheme", s, optimizer::gradient_scheme_names());
   }
-  o.sd.fd_step = r.positive("fd_step", o.sd.fd_step);
-  o.sd.max_expansions = static_cast<std::size_t>(r.integer("descent_expansions", static_cast<long long>(o.sd.max_expansions), 0, 60));
+  if (r.has("fd_step")) both(&SD::fd_step, r.positive("fd_step", o.sd.fd_step));
+  if (r.has("descent_expansions")) {
+    both(&SD::max_expansions, static_cast<std::size_t>(r.integer("descent_expansions", static_cast<long long>(o.sd.max_expansions), 0, 60)));
+  }
   o.hpso_resume_descent = r.boolean("resume_descent", o.hpso_resume_descent);
   o.hpso_descent_share = r.positive("descent_share", o.hpso_descent_share);
   o.hpso_carry_step = r.boolean("carry_step", o.hpso_carry_step);
-  o.hpso_share_refined = r.boolean("share_refined", o.hpso_share_refined);
 }
 
 void report_optimizer_issues(ObjectReader& r, const optimizer::OptimizerOptions& o) {

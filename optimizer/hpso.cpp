@@ -19,7 +19,6 @@ Summary minimize_hpso(const Problem& problem, const HpsoOptions& options, const 
   const bool resume = options.resume_descent;
   const double share = options.descent_share;
   const bool carry = options.carry_step;
-  const bool share_refined = options.share_refined;
   // Shared by the copies std::function may make of the refiner: what the descents have
   // spent, and the step length to start the next one with.
   struct Memory {
@@ -27,7 +26,7 @@ Summary minimize_hpso(const Problem& problem, const HpsoOptions& options, const 
     double next_step = 0.0;  // 0 = initial_step
   };
   auto memory = std::make_shared<Memory>();
-  detail::GlobalBestRefiner refine = [descent, target, resume, share, carry, share_refined, memory](
+  detail::GlobalBestRefiner refine = [descent, target, resume, share, carry, memory](
                                          CountedObjective& objective, Eigen::VectorXd& best_unit, double& best_cost) {
     detail::RefineOutcome outcome;
     if (objective.exhausted()) return outcome;
@@ -43,7 +42,6 @@ Summary minimize_hpso(const Problem& problem, const HpsoOptions& options, const 
     if (carry && r.last_step > 0.0) memory->next_step = r.last_step / descent.backtrack;
     outcome.ran = true;
     outcome.evaluations = r.evaluations;
-    outcome.share_with_swarm = share_refined;
     if (r.cost < best_cost) {
       best_unit = r.x;
       best_cost = r.cost;

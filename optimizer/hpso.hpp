@@ -1,14 +1,20 @@
 #pragma once
-// Hybrid PSO of the paper (section 3.2, steps 1-5): a global-best PSO (pso.hpp) whose
-// global best, after every iteration in which the swarm improved it (the paper's "P_g
-// updated" flag), is refined by steepest descent (steepest_descent.hpp) before the next
-// velocity update. The refined point replaces the global best only if its cost is lower;
-// personal bests are left alone, so the swarm keeps its diversity. A refinement that
-// improved the global best counts as an update too (HpsoOptions::resume_descent).
+// Hybrid PSO of the paper (section 3.2, steps 1-5): a particle swarm (pso.hpp) whose global
+// best P_g, after every iteration in which the swarm improved it (the paper's "P_g updated"
+// flag), is refined by steepest descent (steepest_descent.hpp) before the next velocity
+// update. The refined point replaces P_g only if its cost is lower. With a ring topology it
+// also becomes the personal best of the particle that found P_g, so that its neighbours are
+// pulled to it; other personal bests are left alone, so the swarm keeps its diversity.
 //
-// Defaults are Table 2: swarm 100, 100 iterations (StoppingCriteria), c1 = c2 = 2, initial
-// step l = 1.0 in normalised coordinates. Every descent evaluation (gradient batches and
+// Table 2: swarm 100, 100 iterations (StoppingCriteria), c1 = c2 = 2, initial step
+// l = 1.0 in normalised coordinates. Every descent evaluation (gradient batches and
 // line-search points) counts against the same budget as the swarm.
+//
+// Departures from a literal reading, each measured on the x-vx-theta stage of
+// configs/paper.json (docs/optimizer.md, docs/benchmarks.md): the swarm's social term is a
+// ring that grows into the global best (PsoOptions), the refinement is a short, cheap
+// descent (hpso_descent_defaults) and the descents together get at most descent_share of
+// the evaluations.
 
 #include <cstdint>
 
@@ -21,29 +27,38 @@
 
 namespace ladrc::optimizer {
 
+// The refinement HPSO runs by default, cheaper than the `sd` optimiser's descent to
+// convergence: forward differences (d points instead of 2d), 3 iterations per refinement,
+// and up to 4 step doublings when the first trial step is accepted. On the tuning costs a
+// gradient carries only a short way (rotor-saturation penalties make them piecewise
+// constant on a fine scale), so many short refinements beat a few long ones.
+inline SteepestDescentOptions hpso_descent_defaults() {
+  SteepestDescentOptions d;
+  d.gradient = GradientScheme::kForward;
+  d.max_iterations = 3;
+  d.max_expansions = 4;
+  return d;
+}
+
 struct HpsoOptions {
-  PsoOptions swarm;                  // Table 2 defaults
-  SteepestDescentOptions descent;    // initial_step = Table 2's l = 1.0
-  // The paper refines P_g whenever it "has been updated"; a descent that improved P_g and
-  // stopped only on its iteration limit has updated it too, so the next iteration resumes
-  // from there. Without this, a long valley (Rosenbrock) is walked only
-  // descent.max_iterations steps per swarm improvement, and the swarm seldom beats the
-  // refined point again. false = refine only after the swarm itself improved P_g.
-  bool resume_descent = true;
+  PsoOptions swarm;                                        // Table 2 defaults
+  SteepestDescentOptions descent = hpso_descent_defaults();  // initial_step = Table 2's l = 1.0
+  // The paper refines P_g whenever it "has been updated"; true counts an update by the
+  // descent itself: a descent that improved P_g and stopped on its iteration limit resumes
+  // at the next iteration (walks a long valley such as Rosenbrock's further). Off by
+  // default: with short descents on a rugged cost, each resumed descent mostly drags the
+  // swarm's best deeper into the basin it happens to be in.
+  bool resume_descent = false;
   // Budget share of the refinements: a refinement starts only while the descents have used
-  // at most this fraction of the evaluations spent so far, so the swarm keeps the rest
-  // whatever the landscape does to the descents. 1 = no limit (the paper's rule alone).
-  double descent_share = 1.0;
+  // less than this fraction of the evaluations spent so far, and stops at it, so the swarm
+  // keeps the rest whatever the landscape does to the descents. 1 = no limit (the paper's
+  // rule alone).
+  double descent_share = 0.1;
   // Start each refinement's line search from the step that the previous refinement last
-  // accepted (one growth factor longer) instead of from initial_step: the global best moves
-  // little between refinements, so the step that fitted there fits again, and the halvings
-  // from l = 1.0 down to it are saved. The very first refinement starts from l.
-  bool carry_step = false;
-  // Ring topologies only (pso.hpp): hand the refined global best to the swarm as the
-  // personal best of the particle that found it. Off, the swarm explores on its own and the
-  // descents refine the best point found so far on the side, so a descent into one basin
-  // does not pull the neighbours there too.
-  bool share_refined = true;
+  // accepted (one growth factor longer) instead of from initial_step: P_g moves little
+  // between refinements, so the step that fitted there fits again, and the halvings from
+  // l = 1.0 down to it are saved. The first refinement starts from l.
+  bool carry_step = true;
 
   OptionIssues validate() const {
     OptionIssues issues;

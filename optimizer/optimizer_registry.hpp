@@ -25,16 +25,16 @@ struct OptimizerOptions {
   std::uint64_t seed = 0;
   StoppingCriteria stop;
   PsoOptions pso;             // pso, and the swarm of hpso
-  SteepestDescentOptions sd;  // sd, and the refinement of hpso
+  SteepestDescentOptions sd;  // sd (multi-start steepest descent)
+  SteepestDescentOptions hpso_descent = hpso_descent_defaults();  // the refinement of hpso
   NloptOptions nlopt;         // nlopt:* (tolerances, population, block size)
-  bool hpso_resume_descent = true;  // HpsoOptions::resume_descent
-  double hpso_descent_share = 1.0;  // HpsoOptions::descent_share
-  bool hpso_carry_step = false;     // HpsoOptions::carry_step
-  bool hpso_share_refined = true;   // HpsoOptions::share_refined
+  bool hpso_resume_descent = HpsoOptions{}.resume_descent;
+  double hpso_descent_share = HpsoOptions{}.descent_share;
+  bool hpso_carry_step = HpsoOptions{}.carry_step;
 
   // The hpso options these fields make.
   HpsoOptions hpso() const {
-    return HpsoOptions{pso, sd, hpso_resume_descent, hpso_descent_share, hpso_carry_step, hpso_share_refined};
+    return HpsoOptions{pso, hpso_descent, hpso_resume_descent, hpso_descent_share, hpso_carry_step};
   }
 
   // Every issue, with fields prefixed "stop.", "pso.", "sd.", "nlopt." ("optimizer" for

@@ -32,6 +32,9 @@ OptionIssues PsoOptions::validate() const {
   if (!(growth_start >= 0.0 && growth_start < 1.0)) {
     issues.push_back({"growth_start", issue_value(growth_start), "must be in [0, 1)"});
   }
+  if (!(growth_end > growth_start && growth_end <= 1.0)) {
+    issues.push_back({"growth_end", issue_value(growth_end), "must be in (growth_start, 1]"});
+  }
   if (!(velocity_clamp > 0.0 && velocity_clamp <= 1.0)) {
     issues.push_back({"velocity_clamp", issue_value(velocity_clamp),
                       "must be in (0, 1] (fraction of the unit box; > 1 could jump past a reflection)"});
@@ -104,7 +107,8 @@ Summary run_swarm(const Problem& problem, const PsoOptions& options, const Stopp
         Eigen::Index neighbours = Eigen::Index(options.neighbours);
         if (options.topology == SwarmTopology::kGrowingRing) {
           // Radius n/2 covers the whole swarm: the growing ring ends as the global best.
-          const double g = std::max(0.0, recorder.progress() - options.growth_start) / (1.0 - options.growth_start);
+          const double g = std::clamp((recorder.progress() - options.growth_start) /
+                                          (options.growth_end - options.growth_start), 0.0, 1.0);
           const double r = double(options.neighbours) + (double(n / 2) - double(options.neighbours)) * g;
           neighbours = std::min(Eigen::Index(n / 2), Eigen::Index(std::lround(r)));
         }
@@ -154,7 +158,7 @@ Summary run_swarm(const Problem& problem, const PsoOptions& options, const Stopp
       const RefineOutcome outcome = refiner(objective, gbest, gbest_cost);
       // In a ring nobody follows gbest itself: the refined point becomes the personal best
       // of the particle that found gbest, so that its neighbours are pulled to it.
-      if (ring && outcome.improved && outcome.share_with_swarm) {
+      if (ring && outcome.improved) {
         pbest.col(gbest_owner) = gbest;
         pbest_cost[std::size_t(gbest_owner)] = gbest_cost;
       }

@@ -1,19 +1,27 @@
 #pragma once
-// Global-best particle swarm optimisation in normalised coordinates (the `pso` optimiser,
-// and the swarm half of `hpso`).
+// Particle swarm optimisation in normalised coordinates (the `pso` optimiser, and the swarm
+// half of `hpso`).
 //
 // Iteration 0 places swarm_size particles uniformly in [0,1]^d with velocities uniform in
 // [-velocity_clamp, velocity_clamp] and evaluates them as one batch. Each later iteration
 // updates every particle i, per dimension, with r1, r2 ~ U[0,1) drawn from the stream keyed
 // (seed, iteration, i):
-//   linear inertia:  v <- w v + c1 r1 (p_i - x) + c2 r2 (g - x)
-//   constriction:    v <- chi (v + c1 r1 (p_i - x) + c2 r2 (g - x)),
+//   linear inertia:  v <- w v + c1 r1 (p_i - x) + c2 r2 (g_i - x)
+//   constriction:    v <- chi (v + c1 r1 (p_i - x) + c2 r2 (g_i - x)),
 //                    chi = 2 / |2 - phi - sqrt(phi^2 - 4 phi)|, phi = c1 + c2 > 4 (Clerc)
 // clamps |v| <= velocity_clamp, moves x <- x + v, applies bound handling, and evaluates the
 // whole swarm as one batch (truncated if the budget runs out), then updates personal bests
-// p_i and the global best g. The update is synchronous (every particle sees the g of the
-// previous iteration), which is what makes the batch, and the thread count, irrelevant to
-// the result.
+// p_i and the global best g. The social attractor g_i is g itself (global topology) or the
+// best personal best among particle i and its ring neighbours (i - r .. i + r in index
+// order). The update is synchronous (every particle sees the bests of the previous
+// iteration), which is what makes the batch, and the thread count, irrelevant to the
+// result.
+//
+// Default topology: a ring of radius 2 for the first 30 % of the run, growing linearly to
+// the whole swarm (the global best) at the end. A global best from the start makes the
+// whole swarm follow the first good point: on the x stage of configs/paper.json that is a
+// basin about 2.5 % worse than the best one in half the seeds; the ring finds the better
+// basin far more often, and the growth to the global best converges in it.
 //
 // The inertia weight w falls linearly from inertia_start to inertia_end with the run's
 // progress (the larger of the iteration and evaluation fractions used, so it ends on time
@@ -52,15 +60,17 @@ struct PsoOptions {
   // Reflect by default: clamping piles particles on the walls (every overshoot lands on the
   // same face), reflection keeps them inside where the swarm can still sample.
   BoundHandling bounds = BoundHandling::kReflect;
-  // Social term: the paper's global best, or a ring of neighbours (lbest), which spreads a
-  // good point through the swarm more slowly and so keeps several basins explored longer.
-  SwarmTopology topology = SwarmTopology::kGlobal;
+  // Social term: the global best, a ring of neighbours (lbest), which spreads a good point
+  // through the swarm more slowly and so keeps several basins explored longer, or a ring
+  // growing into the global best (the default; see above).
+  SwarmTopology topology = SwarmTopology::kGrowingRing;
   // Ring radius: each particle sees this many neighbours on each side (kRing, and the start
   // of kGrowingRing).
   std::size_t neighbours = 2;
-  // kGrowingRing: the fraction of the run after which the radius starts to grow (it reaches
-  // the whole swarm at the end).
-  double growth_start = 0.0;
+  // kGrowingRing: the radius grows linearly from `neighbours` at growth_start to the whole
+  // swarm at growth_end (fractions of the run); from there on the swarm is global-best.
+  double growth_start = 0.3;
+  double growth_end = 1.0;
 
   OptionIssues validate() const;
 };
@@ -78,10 +88,6 @@ struct RefineOutcome {
   bool ran = false;       // a local search was started
   bool improved = false;  // it replaced the global best
   std::size_t evaluations = 0;  // what it spent
-  // Ring topologies: make the refined global best the personal best of the particle that
-  // found it, so its neighbours are pulled to it. false: the refinement is kept apart from
-  // the swarm (it still becomes the global best that the next refinement starts from).
-  bool share_with_swarm = true;
   // The descent was cut short by its iteration limit while still improving: the global
   // best counts as updated again, so the next iteration resumes the descent.
   bool resume = false;

@@ -39,11 +39,21 @@ StoppingCriteria budget_only(std::size_t budget) {
 
 TEST(Hpso, ReachesTheSphereOptimumWhenGivenFiveThousandEvaluations) {
   const TestProblem sphere(TestFunction::kSphere, 5, 11);  // shifted: the box centre is no help
+  // The default refinements are short and capped at a tenth of the evaluations (tuned on the
+  // rugged tuning costs), so they polish a smooth bowl less far than long central-difference
+  // descents do: measured 6.2e-8 (default) against below 1e-12 (long descents, no cap).
   const Summary s = minimize_hpso(sphere.make_problem(), HpsoOptions{}, budget_only(5000), 1);
-  EXPECT_LT(s.best_cost, 1e-12);
-  EXPECT_LT(distance(s.best_x, sphere.minimizer()), 1e-6);
+  EXPECT_LT(s.best_cost, 1e-6);
   EXPECT_EQ(s.evaluations, 5000u);
   EXPECT_GT(s.local_improvements, 0u);
+
+  HpsoOptions long_descents;
+  long_descents.descent = SteepestDescentOptions{};  // central differences, 20 iterations
+  long_descents.descent_share = 1.0;
+  long_descents.resume_descent = true;
+  const Summary p = minimize_hpso(sphere.make_problem(), long_descents, budget_only(5000), 1);
+  EXPECT_LT(p.best_cost, 1e-12);
+  EXPECT_LT(distance(p.best_x, sphere.minimizer()), 1e-6);
 }
 
 TEST(Hpso, ReachesTheRosenbrockOptimumWhenGivenTwentyThousandEvaluations) {
@@ -59,9 +69,9 @@ TEST(Hpso, ReachesTheRosenbrockOptimumWhenGivenTwentyThousandEvaluations) {
 }
 
 TEST(Hpso, BeatsPsoOnRosenbrockWhenBudgetsAreEqual) {
-  // Shifted 5-D Rosenbrock, 20000 evaluations each, seeds 1..5. Measured best costs:
-  //   pso : 0.73 0.62 0.44 5.2 0.32      median 0.62
-  //   hpso: 0.084 0.057 0.059 0.58 0.055 median 0.059
+  // Shifted 5-D Rosenbrock, 20000 evaluations each, seeds 1..5, default options (growing
+  // ring, short refinements within a tenth of the evaluations). Measured medians: pso 0.62,
+  // hpso 0.32; hpso won 5 of 5.
   std::vector<double> pso, hpso;
   int hpso_wins = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
@@ -74,7 +84,7 @@ TEST(Hpso, BeatsPsoOnRosenbrockWhenBudgetsAreEqual) {
   }
   std::printf("rosenbrock-5 @20000: median pso %.3g, median hpso %.3g, hpso wins %d/5\n", median(pso),
               median(hpso), hpso_wins);
-  EXPECT_LT(median(hpso), 0.5 * median(pso));
+  EXPECT_LT(median(hpso), 0.7 * median(pso));
   EXPECT_GE(hpso_wins, 4);
 }
 
@@ -83,6 +93,10 @@ TEST(Hpso, KeepsItsDescentsWithinTheirShareWhenAShareIsSet) {
     const Problem problem = TestProblem(TestFunction::kRosenbrock, 5, 2).make_problem();
     HpsoOptions o;
     o.descent_share = share;
+    // Descents long enough to want more than any of these shares (the default ones stop
+    // after three iterations and would not test the cap).
+    o.descent = SteepestDescentOptions{};
+    o.resume_descent = true;
     const Summary s = minimize_hpso(problem, o, budget_only(20000), 4);
     EXPECT_GT(s.local_evaluations, 0u) << share;
     EXPECT_LE(double(s.local_evaluations), share * double(s.evaluations)) << share;
