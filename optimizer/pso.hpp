@@ -19,9 +19,10 @@
 //
 // Default topology: a ring of radius 2 for the first 30 % of the run, growing linearly to
 // the whole swarm (the global best) at the end. A global best from the start makes the
-// whole swarm follow the first good point: on the x stage of configs/paper.json that is a
-// basin about 2.5 % worse than the best one in half the seeds; the ring finds the better
-// basin far more often, and the growth to the global best converges in it.
+// whole swarm follow the first good point: the x stage of configs/paper.json has two basins
+// about 2 % apart, and with the global best hpso ended in the better one for 1 seed of 5,
+// with the growing ring for 3 of 5 (docs/optimizer.md); the growth to the global best then
+// converges in it.
 //
 // The inertia weight w falls linearly from inertia_start to inertia_end with the run's
 // progress (the larger of the iteration and evaluation fractions used, so it ends on time
