@@ -17,6 +17,7 @@
 #include "app/atomic_file.hpp"
 #include "app/bench_optimizers.hpp"
 #include "app/commands.hpp"
+#include "app/convergence_axis.hpp"
 #include "app/input_error.hpp"
 #include "app/job_loader.hpp"
 #include "app/number_format.hpp"
@@ -68,38 +69,6 @@ std::string cell(double v, const char* format = "%.6g") {
 
 // Early costs can be divergence penalties (1e6) next to final costs of order one: show the
 // last decade of improvement, on a log axis only when the curves span more than that.
-std::string y_axis(const std::vector<std::vector<double>>& curves) {
-  double low = INFINITY, high = -INFINITY;
-  std::vector<double> finals;
-  for (const auto& curve : curves) {
-    double last = NAN;
-    for (double v : curve) {
-      if (!std::isfinite(v)) continue;
-      low = std::min(low, v);
-      high = std::max(high, v);
-      last = v;
-    }
-    if (std::isfinite(last)) finals.push_back(last);
-  }
-  if (!std::isfinite(low) || low <= 0.0) return "";
-  std::sort(finals.begin(), finals.end());
-  const double typical_final = finals.empty() ? high : finals[finals.size() / 2];
-  char range[160];
-  if (high > 10.0 * low && typical_final < 2.0 * low) {
-    // Most methods end within a few per cent of each other (a tuning stage): a linear axis
-    // over the span of the typical final costs shows their ranking; the first, steep
-    // iterations and the stragglers leave the top of the plot.
-    const double top = low + 8.0 * (typical_final - low) + 1e-9 * low;
-    std::snprintf(range, sizeof range, "set yrange [%.6g:%.6g]\n", low - 0.05 * (top - low), top);
-  } else if (high > 10.0 * low) {
-    std::snprintf(range, sizeof range, "set logscale y\nset yrange [%.6g:%.6g]\n", 0.95 * low, 10.0 * low);
-  } else {
-    const double pad = 0.05 * (high - low) + 1e-12 * low;
-    std::snprintf(range, sizeof range, "set yrange [%.6g:%.6g]\n", low - pad, high + pad);
-  }
-  return range;
-}
-
 bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 int run(const CompareOptions& o) {
@@ -274,7 +243,7 @@ int run(const CompareOptions& o) {
   if (have_gnuplot()) {
     std::ostringstream gp;
     gp << "set terminal pngcairo size 1000,560 noenhanced\nset output '" << o.out << "/convergence.png.tmp'\n"
-       << "set datafile separator ','\nset grid\nset key outside right top\n" << y_axis(curves)
+       << "set datafile separator ','\nset grid\nset key outside right top\n" << convergence_y_axis(curves)
        << "set title 'Median best cost over " << o.seeds << " seeds, " << label << "'\n"
        << "set xlabel 'evaluations'\nset ylabel 'best cost'\nplot ";
     for (std::size_t i = 0; i < names.size(); ++i) {

@@ -2,9 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
+#include <sstream>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "app/convergence_axis.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -33,6 +39,40 @@ TEST(CliCompare, WritesStatisticsForEveryOptimiserAtEqualBudget) {
   EXPECT_TRUE(std::filesystem::exists(dir.file("out/compare.md")));
   const std::string csv = read_text(dir.file("out/convergence.csv"));
   EXPECT_EQ(csv.rfind("evaluations,hpso,nlopt:GN_CRS2_LM\n", 0), 0u);
+}
+
+TEST(CliCompare, PlotScriptGivesEveryLineItsOwnStyle) {
+  // Nine optimisers: more lines than gnuplot has default colours, so the ninth must differ
+  // from the first by its dash.
+  TempDir dir;
+  const auto r = run_cli("compare " + source_path("configs/quick.json") +
+                         " --stage yaw --optimizers hpso,pso,sd,nlopt:GN_CRS2_LM,nlopt:GN_ISRES,nlopt:LN_BOBYQA,"
+                         "nlopt:GN_DIRECT_L,nlopt:LN_SBPLX,nlopt:LN_NELDERMEAD --seeds 1 --budget 60 --quiet"
+                         " --threads 1 --out " + dir.file("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string gp = read_text(dir.file("out/convergence.gp"));
+  EXPECT_NE(gp.find("lc 1 dt 1 title 'hpso'"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("lc 1 dt 2 title 'nlopt:LN_NELDERMEAD'"), std::string::npos) << gp;
+}
+
+TEST(ConvergenceAxis, CloseFinalCostsAfterAWideStartGetALinearAxisOverTheFinalSpan) {
+  // A tuning stage: the first candidates cost 100x the final ones, which end within 3 %.
+  const std::vector<std::vector<double>> curves = {{NAN, 400.0, 5.0, 4.40}, {NAN, 90.0, 4.8, 4.32}, {500.0, 6.0, 4.5, 4.45}};
+  const std::string axis = ladrc::app::convergence_y_axis(curves);
+  EXPECT_EQ(axis.find("logscale"), std::string::npos) << axis;
+  // From just below the lowest cost (4.32) to 4.32 + 8 x (4.40 - 4.32) = 4.96.
+  EXPECT_NE(axis.find(":4.96]"), std::string::npos) << axis;
+}
+
+TEST(ConvergenceAxis, CostsConvergingByDecadesGetALogarithmicAxis) {
+  const std::vector<std::vector<double>> curves = {{10.0, 1e-3, 1e-9}, {12.0, 1.0, 0.5}, {9.0, 2.0, 1.0}};
+  EXPECT_NE(ladrc::app::convergence_y_axis(curves).find("set logscale y"), std::string::npos);
+}
+
+TEST(ConvergenceAxis, NarrowCurvesGetALinearAxisOverTheirSpan) {
+  const std::string axis = ladrc::app::convergence_y_axis({{2.0, 1.5, 1.0}, {1.8, 1.2}});
+  EXPECT_EQ(axis.find("logscale"), std::string::npos) << axis;
+  EXPECT_NE(axis.find("[0.95:2.05]"), std::string::npos) << axis;
 }
 
 TEST(CliCompare, SameSeedsGiveTheSameStatisticsOnOneAndTwoThreads) {
