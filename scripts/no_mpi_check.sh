@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The promise of LADRC_WITH_MPI=OFF (docs/distributed.md): without MPI the tool builds and
 # tunes as before, and refuses to run as one of several ranks rather than have each rank
-# run the whole job alone. Builds ladrc-tune alone into BUILD_DIR (default build-nompi).
+# run the whole job alone. Builds ladrc-tune alone into BUILD_DIR (default build-nompi),
+# also without the optional pagmo2 peers, so that a build with neither is checked too.
 set -euo pipefail
 LADRC_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${1:-$LADRC_ROOT/build-nompi}"
-cmake -S "$LADRC_ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DLADRC_WITH_MPI=OFF \
+cmake -S "$LADRC_ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DLADRC_WITH_MPI=OFF -DLADRC_WITH_PAGMO=OFF \
   -DLADRC_BUILD_TESTS=OFF -DLADRC_BUILD_BENCH=OFF >/dev/null
 cmake --build "$BUILD_DIR" -j"$(nproc)" --target ladrc-tune >/dev/null
 tool="$BUILD_DIR/bin/ladrc-tune"

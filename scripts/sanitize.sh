@@ -48,6 +48,9 @@ fi
 # in components it dlcloses, fail LeakSanitizer), and without them no rank is ever started, so
 # the MPI code would only be compiled; the normal build compiles and tests it, and this build
 # tests the tool as built without MPI, which scripts/no_mpi_check.sh only smoke-tests.
+# Without pagmo2 (LADRC_WITH_PAGMO=OFF): a bench peer, not part of tuning; its adapter is
+# built and tested in the normal build, and its headers (Boost, TBB) are the slowest to
+# compile under instrumentation, for code that is not ours.
 start=$SECONDS
 targets=()
 [[ " $PARTS " == *" test "* ]] && targets+=(ladrc_tests ladrc-tune)
@@ -55,7 +58,7 @@ targets=()
 [ ${#targets[@]} -gt 0 ] || fail "LADRC_SANITIZE_PARTS='$PARTS' names no part (use: test, fuzz)"
 echo "== sanitize: clang ASan+UBSan build in $SAN_DIR (${targets[*]})" >&2
 cmake -S "$LADRC_ROOT" -B "$SAN_DIR" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
-  -DLADRC_BUILD_BENCH=OFF -DLADRC_WARNINGS_AS_ERRORS=ON -DLADRC_WITH_MPI=OFF \
+  -DLADRC_BUILD_BENCH=OFF -DLADRC_WARNINGS_AS_ERRORS=ON -DLADRC_WITH_MPI=OFF -DLADRC_WITH_PAGMO=OFF \
   -DLADRC_SANITIZE=address,undefined -DLADRC_FUZZ=ON ${LADRC_SAN_CMAKE_ARGS:-} >"$SAN_DIR/configure.log" 2>&1 || {
   cat "$SAN_DIR/configure.log" >&2
   fail "configuring the clang ASan+UBSan build in $SAN_DIR (log above)"
