@@ -87,7 +87,7 @@ if(LADRC_FUZZ)
   # fuzz executables add -fsanitize=fuzzer themselves (tests/fuzz/CMakeLists.txt), which
   # brings libFuzzer's main. The rollout libraries stay without it: the test suite, built in
   # the same folder, spends its time in their loops, and trace-pc/trace-cmp callbacks there
-  # made a tune run 1.4 times slower (docs/hardening.md) for feedback the parsers do not need.
+  # would cost a call per comparison of the hot loop for feedback the parsers do not need.
   # cmake/fuzz_coverage_ignorelist.txt keeps the flight code's inline copies in app's objects
   # uninstrumented, since the linker may choose those copies for the executables.
   target_compile_options(ladrc_app_lib PRIVATE -fsanitize=fuzzer-no-link

@@ -20,7 +20,7 @@ ladrc_install_missing "${LADRC_SANITIZE_PACKAGES[@]}"
 
 JOBS="${LADRC_JOBS:-$(nproc)}"
 PARTS="${LADRC_SANITIZE_PARTS:-test fuzz}"
-FUZZ_SECONDS="${LADRC_FUZZ_SECONDS:-20}"
+FUZZ_SECONDS="${LADRC_FUZZ_SECONDS:-30}"
 SAN_DIR="${LADRC_SAN_DIR:-$LADRC_ROOT/build-san}"
 
 fail() {
@@ -41,9 +41,10 @@ if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && command -v llvm-symbolizer >/dev/null; 
   export ASAN_SYMBOLIZER_PATH="$(command -v llvm-symbolizer)"
 fi
 
-# One build serves the suite and the fuzzers (docs/hardening.md has the measurements): clang,
-# which libFuzzer needs anyway and which compiles the instrumented code faster than g++;
-# optimisation levels are set per target by cmake/LadrcSanitizers.cmake. Benches are not built.
+# One build serves the suite and the fuzzers (docs/hardening.md has its measured times): clang,
+# which libFuzzer needs anyway, so that the project compiles once instrumented rather than
+# twice; optimisation levels are set per target by cmake/LadrcSanitizers.cmake. Benches are
+# not built.
 # Without MPI (LADRC_WITH_MPI=OFF): the MPI tests cannot run here (Open MPI's own allocations,
 # in components it dlcloses, fail LeakSanitizer), and without them no rank is ever started, so
 # the MPI code would only be compiled; the normal build compiles and tests it, and this build
@@ -98,6 +99,10 @@ if [[ " $PARTS " == *" fuzz "* ]]; then
     [scenario]="$LADRC_ROOT/configs/scenarios"
     [gains]="$LADRC_ROOT/configs/gains/hand_picked.json $LADRC_ROOT/configs/gains/paper_tuned.json"
   )
+  # The three run at once: each is one process on one core, so on 2 cores three concurrent
+  # runs of FUZZ_SECONDS do about the work of three runs of 2/3 of it one after the other, in
+  # a third of the wall time of those.
+  declare -A pids=()
   for parser in job scenario gains; do
     corpus="$SAN_DIR/corpus/$parser"
     mkdir -p "$corpus" "$SAN_DIR/artifacts"
@@ -109,14 +114,21 @@ if [[ " $PARTS " == *" fuzz "* ]]; then
     # -rss_limit_mb: a parser must not need gigabytes for a few kilobytes of JSON.
     "$SAN_DIR/bin/fuzz_$parser" "$corpus" -dict="$dict" -max_total_time="$FUZZ_SECONDS" -max_len=16384 \
       -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$SAN_DIR/artifacts/$parser-" \
-      2>"$SAN_DIR/fuzz_$parser.log" || {
-      tail -60 "$SAN_DIR/fuzz_$parser.log" >&2
-      fail "fuzz_$parser found an input that crashes or hangs the $parser parser (report above, whole log in
-  $SAN_DIR/fuzz_$parser.log); the input is in $SAN_DIR/artifacts/. Copy it to
-  tests/fuzz/crashes/$parser-<what-it-broke>.json (tests/fuzz_regression_test.cpp replays it), fix, and
-  list it in docs/hardening.md"
-    }
-    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$SAN_DIR/fuzz_$parser.log" >&2 || true
+      2>"$SAN_DIR/fuzz_$parser.log" &
+    pids[$parser]=$!
   done
+  crashed=()
+  for parser in job scenario gains; do
+    if wait "${pids[$parser]}"; then
+      echo "== sanitize: fuzz_$parser: $(grep -hoE "stat::(number_of_executed_units|peak_rss_mb): *[0-9]+" "$SAN_DIR/fuzz_$parser.log" | sed 's/stat:://; s/: */ /' | tr '\n' ' ')" >&2
+    else
+      tail -60 "$SAN_DIR/fuzz_$parser.log" >&2
+      crashed+=("$parser")
+    fi
+  done
+  [ ${#crashed[@]} -eq 0 ] || fail "fuzz_${crashed[*]} found an input that crashes or hangs the parser (report above, whole log in
+  $SAN_DIR/fuzz_<parser>.log); the input is in $SAN_DIR/artifacts/<parser>-*. Copy it to
+  tests/fuzz/crashes/<parser>-<what-it-broke>.json (tests/fuzz_regression_test.cpp replays it), fix, and
+  list it in docs/hardening.md"
   took "fuzzing" "$start"
 fi
