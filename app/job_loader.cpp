@@ -146,7 +146,7 @@ void parse_optimizer(ObjectReader& r, optimizer::OptimizerOptions& o) {
   o.pso.growth_end = r.positive("growth_end", o.pso.growth_end);
   // The descent keys set both descents, hpso's refinement and the `sd` optimiser's, which
   // otherwise keep their own defaults (docs/optimizer.md). Each key is read once.
-  auto both = [&o](auto member, auto value) { o.sd.*member = o.hpso_descent.*member = value; };
+  auto both = [&o](auto member, auto value) { o.sd.*member = o.hpso.descent.*member = value; };
   using SD = optimizer::SteepestDescentOptions;
   if (r.has("initial_step")) both(&SD::initial_step, r.positive("initial_step", o.sd.initial_step));
   if (r.has("descent_iterations")) {
@@ -161,9 +161,9 @@ void parse_optimizer(ObjectReader& r, optimizer::OptimizerOptions& o) {
   if (r.has("descent_expansions")) {
     both(&SD::max_expansions, static_cast<std::size_t>(r.integer("descent_expansions", static_cast<long long>(o.sd.max_expansions), 0, 60)));
   }
-  o.hpso_resume_descent = r.boolean("resume_descent", o.hpso_resume_descent);
-  o.hpso_descent_share = r.positive("descent_share", o.hpso_descent_share);
-  o.hpso_carry_step = r.boolean("carry_step", o.hpso_carry_step);
+  o.hpso.resume_descent = r.boolean("resume_descent", o.hpso.resume_descent);
+  o.hpso.descent_share = r.positive("descent_share", o.hpso.descent_share);
+  o.hpso.carry_step = r.boolean("carry_step", o.hpso.carry_step);
 }
 
 void report_optimizer_issues(ObjectReader& r, const optimizer::OptimizerOptions& o) {

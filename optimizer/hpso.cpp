@@ -7,18 +7,15 @@ namespace ladrc::optimizer {
 
 Summary minimize_hpso(const Problem& problem, const HpsoOptions& options, const StoppingCriteria& stop,
                       std::uint64_t seed) {
-  OptionIssues issues;
-  append_prefixed(issues, options.descent.validate(), "sd");
-  if (!(options.descent_share > 0.0 && options.descent_share <= 1.0)) {
-    issues.push_back({"hpso.descent_share", issue_value(options.descent_share), "must be in (0, 1]"});
-  }
+  const OptionIssues issues = options.refinement.validate();
   if (!issues.empty()) throw std::invalid_argument("hpso: invalid options: " + join(issues));
 
-  const SteepestDescentOptions descent = options.descent;
+  const HpsoRefinement& refinement = options.refinement;
+  const SteepestDescentOptions descent = refinement.descent;
   const double target = stop.target_cost;
-  const bool resume = options.resume_descent;
-  const double share = options.descent_share;
-  const bool carry = options.carry_step;
+  const bool resume = refinement.resume_descent;
+  const double share = refinement.descent_share;
+  const bool carry = refinement.carry_step;
   // Shared by the copies std::function may make of the refiner: what the descents have
   // spent, and the step length to start the next one with.
   struct Memory {

@@ -40,8 +40,8 @@ inline SteepestDescentOptions hpso_descent_defaults() {
   return d;
 }
 
-struct HpsoOptions {
-  PsoOptions swarm;                                        // Table 2 defaults
+// What HPSO adds to the swarm: the refinements of P_g.
+struct HpsoRefinement {
   SteepestDescentOptions descent = hpso_descent_defaults();  // initial_step = Table 2's l = 1.0
   // The paper refines P_g whenever it "has been updated"; true counts an update by the
   // descent itself: a descent that improved P_g and stopped on its iteration limit resumes
@@ -62,11 +62,23 @@ struct HpsoOptions {
 
   OptionIssues validate() const {
     OptionIssues issues;
-    append_prefixed(issues, swarm.validate(), "pso");
     append_prefixed(issues, descent.validate(), "sd");
     if (!(descent_share > 0.0 && descent_share <= 1.0)) {
       issues.push_back({"hpso.descent_share", issue_value(descent_share), "must be in (0, 1]"});
     }
+    return issues;
+  }
+};
+
+struct HpsoOptions {
+  PsoOptions swarm;  // Table 2 defaults
+  HpsoRefinement refinement;
+
+  OptionIssues validate() const {
+    OptionIssues issues;
+    append_prefixed(issues, swarm.validate(), "pso");
+    const OptionIssues own = refinement.validate();
+    issues.insert(issues.end(), own.begin(), own.end());
     return issues;
   }
 };

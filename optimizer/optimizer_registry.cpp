@@ -19,7 +19,7 @@ OptionIssues OptimizerOptions::validate() const {
   if (optimizer == "pso") {
     append_prefixed(issues, pso.validate(), "pso");
   } else if (optimizer == "hpso") {
-    const OptionIssues hpso_issues = hpso().validate();
+    const OptionIssues hpso_issues = hpso_options().validate();
     issues.insert(issues.end(), hpso_issues.begin(), hpso_issues.end());
   } else if (optimizer == "sd") {
     append_prefixed(issues, sd.validate(), "sd");
@@ -48,7 +48,7 @@ Summary minimize(const Problem& problem, const OptimizerOptions& options) {
   if (!issues.empty()) throw std::invalid_argument("invalid optimiser options: " + join(issues));
   if (options.optimizer == "pso") return minimize_pso(problem, options.pso, options.stop, options.seed);
   if (options.optimizer == "hpso") {
-    return minimize_hpso(problem, options.hpso(), options.stop, options.seed);
+    return minimize_hpso(problem, options.hpso_options(), options.stop, options.seed);
   }
   if (options.optimizer == "sd") return minimize_steepest_descent(problem, options.sd, options.stop, options.seed);
   NloptOptions n;

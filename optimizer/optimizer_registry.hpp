@@ -26,16 +26,10 @@ struct OptimizerOptions {
   StoppingCriteria stop;
   PsoOptions pso;             // pso, and the swarm of hpso
   SteepestDescentOptions sd;  // sd (multi-start steepest descent)
-  SteepestDescentOptions hpso_descent = hpso_descent_defaults();  // the refinement of hpso
   NloptOptions nlopt;         // nlopt:* (tolerances, population, block size)
-  bool hpso_resume_descent = HpsoOptions{}.resume_descent;
-  double hpso_descent_share = HpsoOptions{}.descent_share;
-  bool hpso_carry_step = HpsoOptions{}.carry_step;
+  HpsoRefinement hpso;        // hpso's refinements (its swarm is `pso`)
 
-  // The hpso options these fields make.
-  HpsoOptions hpso() const {
-    return HpsoOptions{pso, hpso_descent, hpso_resume_descent, hpso_descent_share, hpso_carry_step};
-  }
+  HpsoOptions hpso_options() const { return HpsoOptions{pso, hpso}; }
 
   // Every issue, with fields prefixed "stop.", "pso.", "sd.", "nlopt." ("optimizer" for
   // the name). Only the sections the chosen optimiser uses are checked.

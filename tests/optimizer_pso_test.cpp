@@ -48,9 +48,9 @@ TEST(Hpso, ReachesTheSphereOptimumWhenGivenFiveThousandEvaluations) {
   EXPECT_GT(s.local_improvements, 0u);
 
   HpsoOptions long_descents;
-  long_descents.descent = SteepestDescentOptions{};  // central differences, 20 iterations
-  long_descents.descent_share = 1.0;
-  long_descents.resume_descent = true;
+  long_descents.refinement.descent = SteepestDescentOptions{};  // central differences, 20 iterations
+  long_descents.refinement.descent_share = 1.0;
+  long_descents.refinement.resume_descent = true;
   const Summary p = minimize_hpso(sphere.make_problem(), long_descents, budget_only(5000), 1);
   EXPECT_LT(p.best_cost, 1e-12);
   EXPECT_LT(distance(p.best_x, sphere.minimizer()), 1e-6);
@@ -92,11 +92,11 @@ TEST(Hpso, KeepsItsDescentsWithinTheirShareWhenAShareIsSet) {
   for (double share : {0.05, 0.1, 0.3}) {
     const Problem problem = TestProblem(TestFunction::kRosenbrock, 5, 2).make_problem();
     HpsoOptions o;
-    o.descent_share = share;
+    o.refinement.descent_share = share;
     // Descents long enough to want more than any of these shares (the default ones stop
     // after three iterations and would not test the cap).
-    o.descent = SteepestDescentOptions{};
-    o.resume_descent = true;
+    o.refinement.descent = SteepestDescentOptions{};
+    o.refinement.resume_descent = true;
     const Summary s = minimize_hpso(problem, o, budget_only(20000), 4);
     EXPECT_GT(s.local_evaluations, 0u) << share;
     EXPECT_LE(double(s.local_evaluations), share * double(s.evaluations)) << share;
