@@ -7,6 +7,7 @@
 #include "app/embedded_config_files.hpp"
 #include "app/fault_recovery.hpp"
 #include "app/input_error.hpp"
+#include "app/scenario_loader.hpp"
 #include "objectives/closed_loop.hpp"
 #include "objectives/controller_setup.hpp"
 #include "objectives/prepared_scenario.hpp"
@@ -45,17 +46,9 @@ namespace {
 
 // The scenario file `json` of `stem` parsed into `flight`: InputError naming `where`.
 void parse_flight_scenario(const Json& json, const std::string& where, const std::string& stem, Flight& flight) {
-  JsonIssues issues(where);
-  flight.scenario = parse_scenario(json, "", issues, stem);
-  if (json.is_object() && json.contains("plant")) {
-    ObjectReader plant_reader(json["plant"], "/plant", issues);
-    if (plant_reader.valid()) {
-      flight.plant = parse_plant_params(plant_reader, flight.plant);
-      plant_reader.finish();
-    }
-  }
-  if (issues.empty()) check_control_periods(flight.scenario, flight.plant, "", issues);
-  issues.throw_if_any();
+  LoadedScenario loaded = load_scenario_json(json, where, stem);
+  flight.scenario = std::move(loaded.scenario);
+  flight.plant = loaded.plant;
 }
 
 objectives::PreparedScenario prepare_flight(const Flight& flight, const std::string& where) {

@@ -281,10 +281,12 @@ void check_control_periods(const objectives::Scenario& s, const plant::Quadrotor
 }
 
 LoadedScenario load_scenario_text(const std::string& text, const std::string& source) {
-  const Json json = parse_json_text(text, source);
+  return load_scenario_json(parse_json_text(text, source), source, std::filesystem::path(source).stem().string());
+}
+
+LoadedScenario load_scenario_json(const Json& json, const std::string& source, const std::string& stem) {
   JsonIssues issues(source);
   LoadedScenario loaded;
-  const std::string stem = std::filesystem::path(source).stem().string();
   loaded.scenario = parse_scenario(json, "", issues, stem);
   if (json.is_object() && json.contains("plant")) {
     ObjectReader plant_reader(json["plant"], "/plant", issues);

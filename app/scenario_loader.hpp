@@ -21,6 +21,9 @@ struct LoadedScenario {
 LoadedScenario load_scenario(const std::string& path);
 // The same from a file's text; `source` names it in messages.
 LoadedScenario load_scenario_text(const std::string& text, const std::string& source);
+// The same from a file's parsed JSON (possibly edited by the caller); `stem` is the
+// scenario's default name.
+LoadedScenario load_scenario_json(const Json& json, const std::string& source, const std::string& stem);
 
 // Most control periods one flight may have (1e6: 10^4 s at Ts = 0.01 s, ~100 MB of noise).
 inline constexpr long long kMaxControlPeriods = 1000000;
