@@ -15,7 +15,8 @@ void write_file_atomically(const std::string& path, std::string_view content, bo
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.filename().empty()) throw InputError(path + ": is a directory, expected a file name");
-  const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+  const fs::path temp =
+      target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
   std::FILE* f = std::fopen(temp.c_str(), "wb");
   if (!f) throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
   const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size();

@@ -8,8 +8,9 @@ namespace ladrc::app {
 void Checkpoint::save(const std::string& dir, bool sync) const {
   Json stages = Json::array();
   for (const auto& batches : stage_batches) stages.push_back(batches_to_json(batches));
-  const Json j = {{"format", "ladrc-checkpoint"}, {"version", 1},       {"complete", complete},
-                  {"job_source", job_source},     {"job_base_dir", job_base_dir}, {"only_stage", only_stage},
+  const Json j = {{"format", "ladrc-checkpoint"}, {"version", 1},
+                  {"complete", complete},         {"job_source", job_source},
+                  {"job_base_dir", job_base_dir}, {"only_stage", only_stage},
                   {"job_text", job_text},         {"stage_batches", stages}};
   write_file_atomically(path_in(dir), j.dump() + "\n", sync);
 }

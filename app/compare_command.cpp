@@ -73,13 +73,16 @@ bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") =
 
 int run(const CompareOptions& o) {
   if (o.seeds < 1 || o.seeds > 1000) throw InputError("--seeds: must be in [1, 1000], got " + std::to_string(o.seeds));
-  if (o.budget < 1 || o.budget > 100000000) throw InputError("--budget: must be in [1, 1e8], got " + std::to_string(o.budget));
+  if (o.budget < 1 || o.budget > 100000000)
+    throw InputError("--budget: must be in [1, 1e8], got " + std::to_string(o.budget));
   if (o.threads < 0) throw InputError("--threads: must be >= 0, got " + std::to_string(o.threads));
   if (!std::isnan(o.target) && !std::isfinite(o.target)) throw InputError("--target: must be finite");
   // --out is spliced into the gnuplot script ('...' strings) and the shell command that runs
   // it: a quote would end the string and the rest would run as gnuplot or shell commands.
-  if (std::any_of(o.out.begin(), o.out.end(), [](char c) { return c == '\'' || c == '\\' || static_cast<unsigned char>(c) < 0x20; }))
-    throw InputError("--out " + o.out + ": must not contain a quote, a backslash or a control character (it is passed to gnuplot)");
+  if (std::any_of(o.out.begin(), o.out.end(),
+                  [](char c) { return c == '\'' || c == '\\' || static_cast<unsigned char>(c) < 0x20; }))
+    throw InputError("--out " + o.out +
+                     ": must not contain a quote, a backslash or a control character (it is passed to gnuplot)");
   const std::vector<std::string> names = split_names(o.optimizers);
   // The problem: one stage of a job, or a standard test function (--problem).
   std::optional<Job> job;
@@ -102,8 +105,9 @@ int run(const CompareOptions& o) {
     if (o.dim < 1 || o.dim > 1000) throw InputError("--dim: must be in [1, 1000], got " + std::to_string(o.dim));
     if (o.shift < 0) throw InputError("--shift: must be >= 0, got " + std::to_string(o.shift));
     try {
-      test_problem.emplace(*function, static_cast<std::size_t>(o.dim),
-                           o.shift > 0 ? std::optional<std::uint64_t>(static_cast<std::uint64_t>(o.shift)) : std::nullopt);
+      test_problem.emplace(
+          *function, static_cast<std::size_t>(o.dim),
+          o.shift > 0 ? std::optional<std::uint64_t>(static_cast<std::uint64_t>(o.shift)) : std::nullopt);
     } catch (const std::invalid_argument& e) {
       throw InputError(std::string("--dim: ") + e.what());
     }
@@ -112,7 +116,8 @@ int run(const CompareOptions& o) {
   } else {
     job = o.job.empty() ? builtin_job() : load_job(o.job);
     if (!o.stage.empty()) {
-      const auto it = std::find_if(job->stages.begin(), job->stages.end(), [&](const StageSpec& s) { return s.name == o.stage; });
+      const auto it =
+          std::find_if(job->stages.begin(), job->stages.end(), [&](const StageSpec& s) { return s.name == o.stage; });
       if (it == job->stages.end()) {
         std::string stage_names;
         for (const StageSpec& s : job->stages) stage_names += " " + s.name;
@@ -151,11 +156,12 @@ int run(const CompareOptions& o) {
     const StageSpec& stage = job->stages[index];
     objective = make_stage_objective(*job, stage, job->initial_gains, threads);
     const objectives::StageObjective* stage_objective = objective.get();
-    problem.emplace(stage_box(stage),
-                    [stage_objective](const Eigen::MatrixXd& points, std::span<double> costs) {
-                      stage_objective->evaluate(points, costs);
-                    },
-                    job->name + "/" + stage.name);
+    problem.emplace(
+        stage_box(stage),
+        [stage_objective](const Eigen::MatrixXd& points, std::span<double> costs) {
+          stage_objective->evaluate(points, costs);
+        },
+        job->name + "/" + stage.name);
   }
   std::vector<ComparisonRun> runs;
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -186,22 +192,31 @@ int run(const CompareOptions& o) {
   for (const ComparisonRun& r : runs) {
     Json conv = Json::array();
     for (const auto& [e, c] : r.convergence) conv.push_back({e, c});
-    runs_json.push_back({{"optimizer", r.optimizer}, {"seed", r.seed}, {"best_cost", r.best_cost},
-                         {"evaluations", r.evaluations}, {"wall_seconds", r.wall_seconds},
-                         {"stop_reason", r.stop_reason}, {"best_x", r.best_x},
-                         {"local_searches", r.local_searches}, {"local_evaluations", r.local_evaluations},
+    runs_json.push_back({{"optimizer", r.optimizer},
+                         {"seed", r.seed},
+                         {"best_cost", r.best_cost},
+                         {"evaluations", r.evaluations},
+                         {"wall_seconds", r.wall_seconds},
+                         {"stop_reason", r.stop_reason},
+                         {"best_x", r.best_x},
+                         {"local_searches", r.local_searches},
+                         {"local_evaluations", r.local_evaluations},
                          {"convergence", conv}});
   }
   Json stats_json = Json::array();
   for (const OptimizerStats& s : stats) {
-    stats_json.push_back({{"optimizer", s.optimizer}, {"median", s.median}, {"best", s.best}, {"worst", s.worst},
-                          {"median_wall_seconds", s.median_wall_seconds}, {"reached_target", s.reached},
+    stats_json.push_back({{"optimizer", s.optimizer},
+                          {"median", s.median},
+                          {"best", s.best},
+                          {"worst", s.worst},
+                          {"median_wall_seconds", s.median_wall_seconds},
+                          {"reached_target", s.reached},
                           {"runs", s.runs},
                           {"median_evaluations_to_target",
                            s.median_evaluations_to_target < 0 ? Json(nullptr) : Json(s.median_evaluations_to_target)}});
   }
-  Json report = {{"budget", o.budget}, {"seeds", o.seeds}, {"threads", threads},
-                 {"target", target}, {"statistics", stats_json}, {"runs", runs_json}};
+  Json report = {{"budget", o.budget}, {"seeds", o.seeds},         {"threads", threads},
+                 {"target", target},   {"statistics", stats_json}, {"runs", runs_json}};
   if (job) {
     report["job"] = job->source;
     report["stage"] = job->stages[index].name;
@@ -226,8 +241,8 @@ int run(const CompareOptions& o) {
 
   std::ostringstream md;
   md << "# Optimisers on " << title << "\n\n"
-     << "Budget " << o.budget << " evaluations per run, " << o.seeds << " seeds, target "
-     << cell(target) << (std::isnan(o.target) ? " (median of all final costs)" : "") << ".\n\n"
+     << "Budget " << o.budget << " evaluations per run, " << o.seeds << " seeds, target " << cell(target)
+     << (std::isnan(o.target) ? " (median of all final costs)" : "") << ".\n\n"
      << "| optimiser | median | best | worst | reached target | median evaluations to target | median wall [s] |\n"
      << "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const OptimizerStats& s : stats) {
@@ -243,20 +258,21 @@ int run(const CompareOptions& o) {
   if (have_gnuplot()) {
     std::ostringstream gp;
     gp << "set terminal pngcairo size 1000,560 noenhanced\nset output '" << o.out << "/convergence.png.tmp'\n"
-       << "set datafile separator ','\nset grid\nset key outside right top\n" << convergence_y_axis(curves)
-       << "set title 'Median best cost over " << o.seeds << " seeds, " << label << "'\n"
+       << "set datafile separator ','\nset grid\nset key outside right top\n"
+       << convergence_y_axis(curves) << "set title 'Median best cost over " << o.seeds << " seeds, " << label << "'\n"
        << "set xlabel 'evaluations'\nset ylabel 'best cost'\nplot ";
     for (std::size_t i = 0; i < names.size(); ++i) {
-      gp << (i ? ", " : "") << "'" << o.out << "/convergence.csv' using 1:" << i + 2 << " with lines lw 2 lc " << i % 8 + 1
-         << " dt " << i / 8 + 1 << " title '"
-         << names[i] << "'";
+      gp << (i ? ", " : "") << "'" << o.out << "/convergence.csv' using 1:" << i + 2 << " with lines lw 2 lc "
+         << i % 8 + 1 << " dt " << i / 8 + 1 << " title '" << names[i] << "'";
     }
     gp << "\n";
     write_file_atomically(o.out + "/convergence.gp", gp.str());
     plotted = std::system(("gnuplot '" + o.out + "/convergence.gp' 2>/dev/null").c_str()) == 0 &&
               std::rename((o.out + "/convergence.png.tmp").c_str(), (o.out + "/convergence.png").c_str()) == 0;
   }
-  md << "\n" << (plotted ? "![convergence](convergence.png)\n" : "gnuplot was not found: no convergence plot; the curves are in convergence.csv.\n");
+  md << "\n"
+     << (plotted ? "![convergence](convergence.png)\n"
+                 : "gnuplot was not found: no convergence plot; the curves are in convergence.csv.\n");
   write_file_atomically(o.out + "/compare.md", md.str());
   if (!o.quiet) std::cout << md.str();
   return kExitSuccess;
@@ -268,19 +284,21 @@ void add_compare_command(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<CompareOptions>();
   CLI::App* sub = root.add_subcommand("compare", "Compare optimisers on one stage of a job at equal budget over seeds");
   sub->add_option("job", options->job, "Job file; omitted: the built-in paper job");
-  sub->add_option("--optimizers", options->optimizers, std::string("Comma-separated: hpso, pso, sd, nlopt:NAME[+LOCAL]") +
-                                                     (have_pagmo() ? ", pagmo:pso|pso_gen|cmaes|sade|de1220" : ""));
+  sub->add_option("--optimizers", options->optimizers,
+                  std::string("Comma-separated: hpso, pso, sd, nlopt:NAME[+LOCAL]") +
+                      (have_pagmo() ? ", pagmo:pso|pso_gen|cmaes|sade|de1220" : ""));
   sub->add_option("--seeds", options->seeds, "Runs per optimiser (default 5)");
   sub->add_option("--budget", options->budget, "Evaluations per run (default 10000)");
   sub->add_option("--stage", options->stage, "Stage to compare on (default: the first)");
-  sub->add_option("--problem", options->problem,
-                  "Compare on a standard test function instead of a job: " + [] {
-                    std::string n;
-                    for (const std::string& f : optimizer::test_function_names()) n += (n.empty() ? "" : ", ") + f;
-                    return n;
-                  }());
+  sub->add_option(
+      "--problem", options->problem, "Compare on a standard test function instead of a job: " + [] {
+        std::string n;
+        for (const std::string& f : optimizer::test_function_names()) n += (n.empty() ? "" : ", ") + f;
+        return n;
+      }());
   sub->add_option("--dim", options->dim, "Dimension of --problem (default 10)");
-  sub->add_option("--shift", options->shift, "Shift seed of --problem's optimum, as optimize --shift (default 0 = none)");
+  sub->add_option("--shift", options->shift,
+                  "Shift seed of --problem's optimum, as optimize --shift (default 0 = none)");
   sub->add_option("--target", options->target, "Cost target for evaluations-to-target (default: median final cost)");
   sub->add_option("--out", options->out, "Output directory (default ./compare)");
   sub->add_option("--threads", options->threads, "Threads (default: the job's)");

@@ -4,8 +4,8 @@
 
 namespace ladrc::app {
 
-FaultRecovery analyse_fault_recovery(const PositionErrorRecorder& record, double fault_time, double duration,
-                                     double ts, double window) {
+FaultRecovery analyse_fault_recovery(const PositionErrorRecorder& record, double fault_time, double duration, double ts,
+                                     double window) {
   FaultRecovery f;
   f.fault_time = fault_time;
   f.window = window;

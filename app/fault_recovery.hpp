@@ -80,7 +80,7 @@ struct FaultRecovery {
 // `duration`: the scenario's [s], to tell a finished flight from a diverged one; `ts`: the
 // control period [s]. A record that does not cover the window before the fault yields NaN
 // figures.
-FaultRecovery analyse_fault_recovery(const PositionErrorRecorder& record, double fault_time, double duration,
-                                     double ts, double window = 5.0);
+FaultRecovery analyse_fault_recovery(const PositionErrorRecorder& record, double fault_time, double duration, double ts,
+                                     double window = 5.0);
 
 }  // namespace ladrc::app

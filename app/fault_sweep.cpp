@@ -16,9 +16,10 @@ std::vector<std::string> validate_fault_sweep(const FaultSweepOptions& o, const 
   if (!(std::isfinite(o.loss_max) && o.loss_max >= 0.0 && o.loss_max <= 1.0))
     errors.push_back("--sweep-max: must be a percentage in [0, 100], got " + std::to_string(100.0 * o.loss_max));
   if (!(std::isfinite(o.fault_time) && o.fault_time >= 0.0 && o.fault_time < base.duration))
-    errors.push_back("--fault-time: must be in [0, " + std::to_string(base.duration) + ") s (the scenario's duration), got " +
-                     std::to_string(o.fault_time));
-  if (o.threads < 0) errors.push_back("--threads: must be >= 0 (0: the OpenMP default), got " + std::to_string(o.threads));
+    errors.push_back("--fault-time: must be in [0, " + std::to_string(base.duration) +
+                     ") s (the scenario's duration), got " + std::to_string(o.fault_time));
+  if (o.threads < 0)
+    errors.push_back("--threads: must be >= 0 (0: the OpenMP default), got " + std::to_string(o.threads));
   return errors;
 }
 

@@ -30,15 +30,15 @@ struct FaultSweepOptions {
 };
 
 struct FaultSweepCell {
-  int rotor = 1;       // 1..4
-  double loss = 0.0;   // fraction of thrust lost, 1 - alpha
+  int rotor = 1;      // 1..4
+  double loss = 0.0;  // fraction of thrust lost, 1 - alpha
   bool processor = false;
   objectives::RolloutMetrics metrics{};
   FaultRecovery recovery{};
 };
 
 struct FaultSweepResult {
-  std::vector<double> losses;        // the grid, fractions
+  std::vector<double> losses;         // the grid, fractions
   std::vector<FaultSweepCell> cells;  // cell(rotor, loss index, processor), see index()
   // Per rotor (0-based) and processor (0 off, 1 on): the largest grid loss such that it and
   // every smaller one flew without divergence; -1 if even the first grid loss diverged.

@@ -25,9 +25,12 @@ GainsFile parse_gains(const Json& json, const std::string& source) {
   ObjectReader r(json, "", issues);
   if (r.valid()) {
     const std::string format = r.string("format", "");
-    if (format != "ladrc-gains") issues.add("/format", "must be \"ladrc-gains\", got " + (r.has("format") ? json["format"].dump() : std::string("nothing")));
+    if (format != "ladrc-gains")
+      issues.add("/format",
+                 "must be \"ladrc-gains\", got " + (r.has("format") ? json["format"].dump() : std::string("nothing")));
     const long long version = r.integer("version", 0, 0, 1000000);
-    if (r.has("version") && version != 1) issues.add("/version", "unsupported version " + std::to_string(version) + "; this tool reads version 1");
+    if (r.has("version") && version != 1)
+      issues.add("/version", "unsupported version " + std::to_string(version) + "; this tool reads version 1");
     if (!r.has("version")) issues.add("/version", "is required (1)");
     // "controllers": the tuned loops; "fixed": the loops a tuning job held fixed. Both
     // are gains the file's producer flew with.
@@ -50,7 +53,8 @@ GainsFile parse_gains(const Json& json, const std::string& source) {
         if (!c.valid()) continue;
         const int order = static_cast<int>(c.integer("order", control::loop_order(*loop), 1, 2));
         if (order != control::loop_order(*loop))
-          issues.add(c.pointer("order"), "loop " + key + " is of order " + std::to_string(control::loop_order(*loop)) + ", got " + std::to_string(order));
+          issues.add(c.pointer("order"), "loop " + key + " is of order " + std::to_string(control::loop_order(*loop)) +
+                                             ", got " + std::to_string(order));
         control::LadrcGains<double>& gains = g.ladrc[control::loop_index(*loop)];
         gains.b0 = c.positive("b0", 0.0);
         gains.w0 = c.positive("w0", 0.0);
@@ -61,14 +65,16 @@ GainsFile parse_gains(const Json& json, const std::string& source) {
         // Informational: the stage that tuned the loop. Never read, but it must be what tune
         // writes, so that a hand edit that broke it is not passed on as if it were intact.
         if (const Json* cascade = c.any("cascade"); cascade != nullptr && !cascade->is_string())
-          issues.add(c.pointer("cascade"), "must be a string (the stage that tuned the loop), got " + describe(*cascade));
+          issues.add(c.pointer("cascade"),
+                     "must be a string (the stage that tuned the loop), got " + describe(*cascade));
         c.finish();
         g.has_ladrc[control::loop_index(*loop)] = true;
       }
       loops->finish();
       return true;
     };
-    if (!read_loops("controllers") && !r.has("controllers")) issues.add("/controllers", "is required (an object of loops)");
+    if (!read_loops("controllers") && !r.has("controllers"))
+      issues.add("/controllers", "is required (an object of loops)");
     read_loops("fixed");
     if (auto pid = r.object("pid")) {
       for (const auto& [key, value] : json["pid"].items()) {
@@ -94,7 +100,8 @@ GainsFile parse_gains(const Json& json, const std::string& source) {
     // their contents are free; each must still have the type tune writes, like every other key.
     for (const char* informational : {"provenance", "cost", "optimizer", "job"}) {
       const Json* v = r.any(informational);
-      if (v != nullptr && !v->is_object()) issues.add(r.pointer(informational), "must be an object (what tune recorded), got " + describe(*v));
+      if (v != nullptr && !v->is_object())
+        issues.add(r.pointer(informational), "must be an object (what tune recorded), got " + describe(*v));
     }
     if (const Json* p = r.any("provenance")) g.provenance = *p;
     if (const Json* d = r.any("description"); d != nullptr && !d->is_string())

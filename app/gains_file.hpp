@@ -21,9 +21,9 @@ struct GainsFile {
   objectives::LadrcGainSet ladrc{};
   std::array<bool, control::kLoopCount> has_ladrc{};  // loop present in "controllers"
   PidGainSet pid{};
-  std::array<bool, control::kLoopCount> has_pid{};    // loop present in "pid"
-  Json provenance;                                    // as read, for display
-  std::string source;                                 // file name or "built-in"
+  std::array<bool, control::kLoopCount> has_pid{};  // loop present in "pid"
+  Json provenance;                                  // as read, for display
+  std::string source;                               // file name or "built-in"
 };
 
 // Throws InputError naming the file and field for every problem.

@@ -4,8 +4,8 @@
 // aggregation and optimiser. Stages run in order; each feeds its tuned gains to the next.
 
 #include <array>
-#include <optional>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,15 +52,15 @@ struct StageSpec {
 struct Job {
   std::string name = "job";
   std::string description;
-  std::string source;       // file path or "built-in configs/paper.json"
-  std::string text;         // the job as read, so a checkpoint can resume it unchanged
+  std::string source;  // file path or "built-in configs/paper.json"
+  std::string text;    // the job as read, so a checkpoint can resume it unchanged
   plant::QuadrotorParams plant;
   control::EsoDiscretisation eso = control::EsoDiscretisation::kZeroOrderHold;
   objectives::LadrcGainSet initial_gains{};  // what every loop starts from
   std::string initial_gains_source;
   std::uint64_t seed = 1;
-  int threads = 0;              // 0: every core OpenMP reports
-  int checkpoint_every = 5;     // optimiser batches between checkpoints
+  int threads = 0;           // 0: every core OpenMP reports
+  int checkpoint_every = 5;  // optimiser batches between checkpoints
   // Weight of the penalty on any flight of the job ending worse than with the initial gains
   // (objectives/regression_guard.hpp); 0 switches the guard off.
   double no_regression_weight = 1000.0;

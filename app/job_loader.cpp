@@ -23,7 +23,6 @@ std::vector<std::string> loop_names() {
   return names;
 }
 
-
 std::optional<std::string> embedded_config(std::string_view relative) {
   for (const auto& f : embedded::config_files) {
     if (f.path == relative) return std::string(f.content);
@@ -54,7 +53,8 @@ void parse_cost(ObjectReader& r, objectives::CostSpec& c) {
     add_unknown_name(r.issues(), r.pointer("criterion"), "criterion", criterion, {"itae", "iae", "ise", "itse"});
   if (auto w = r.object("weights")) {
     // Listing weights names the channels that count: the others get 0.
-    for (int i = 0; i < objectives::kChannelCount; ++i) c.weights[i] = w->non_negative(objectives::kChannelNames[i], 0.0);
+    for (int i = 0; i < objectives::kChannelCount; ++i)
+      c.weights[i] = w->non_negative(objectives::kChannelNames[i], 0.0);
     w->finish();
   }
   c.overshoot_weight = r.non_negative("overshoot_weight", c.overshoot_weight);
@@ -73,14 +73,17 @@ void parse_ensemble(ObjectReader& r, objectives::EnsembleSpec& e) {
   if (!objectives::aggregate_from_name(aggregate, e.aggregate))
     add_unknown_name(r.issues(), r.pointer("aggregate"), "aggregate", aggregate, {"mean", "worst", "cvar"});
   e.cvar_alpha = r.positive("cvar_alpha", e.cvar_alpha);
-  if (e.cvar_alpha > 1.0) r.issues().add(r.pointer("cvar_alpha"), "must be in (0, 1], got " + std::to_string(e.cvar_alpha));
+  if (e.cvar_alpha > 1.0)
+    r.issues().add(r.pointer("cvar_alpha"), "must be in (0, 1], got " + std::to_string(e.cvar_alpha));
 }
 
 void parse_fault_processor(ObjectReader& r, std::optional<objectives::FaultProcessorSpec>& spec) {
   objectives::FaultProcessorSpec s = spec.value_or(objectives::FaultProcessorSpec{});
   s.enabled = r.boolean("enabled", s.enabled);
   s.filter_tau = r.non_negative("filter_tau", s.filter_tau);
-  if (s.filter_tau > 10.0) r.issues().add(r.pointer("filter_tau"), "must be a time in [0, 10] s (0: unfiltered), got " + std::to_string(s.filter_tau));
+  if (s.filter_tau > 10.0)
+    r.issues().add(r.pointer("filter_tau"),
+                   "must be a time in [0, 10] s (0: unfiltered), got " + std::to_string(s.filter_tau));
   spec = s;
 }
 
@@ -115,33 +118,44 @@ const std::pair<const char*, const char*> kOptimizerKeys[] = {
 
 void parse_optimizer(ObjectReader& r, optimizer::OptimizerOptions& o) {
   o.optimizer = r.string("name", o.optimizer);
-  o.stop.max_iterations = static_cast<std::size_t>(r.integer("iterations", static_cast<long long>(o.stop.max_iterations), 0, 1000000));
-  o.stop.max_evaluations = static_cast<std::size_t>(r.integer("budget", static_cast<long long>(o.stop.max_evaluations), 0, 1000000000));
+  o.stop.max_iterations =
+      static_cast<std::size_t>(r.integer("iterations", static_cast<long long>(o.stop.max_iterations), 0, 1000000));
+  o.stop.max_evaluations =
+      static_cast<std::size_t>(r.integer("budget", static_cast<long long>(o.stop.max_evaluations), 0, 1000000000));
   if (r.has("target")) o.stop.target_cost = r.number("target", o.stop.target_cost);
-  o.stop.stall_iterations = static_cast<std::size_t>(r.integer("stall_iterations", static_cast<long long>(o.stop.stall_iterations), 0, 1000000));
+  o.stop.stall_iterations = static_cast<std::size_t>(
+      r.integer("stall_iterations", static_cast<long long>(o.stop.stall_iterations), 0, 1000000));
   o.stop.stall_tolerance = r.non_negative("stall_tolerance", o.stop.stall_tolerance);
-  o.pso.swarm_size = static_cast<std::size_t>(r.integer("swarm_size", static_cast<long long>(o.pso.swarm_size), 2, 100000));
+  o.pso.swarm_size =
+      static_cast<std::size_t>(r.integer("swarm_size", static_cast<long long>(o.pso.swarm_size), 2, 100000));
   o.pso.c1 = r.non_negative("c1", o.pso.c1);
   o.pso.c2 = r.non_negative("c2", o.pso.c2);
   if (r.has("inertia")) {
     const std::string s = r.string("inertia", "");
-    if (auto v = optimizer::parse_inertia_schedule(s)) o.pso.inertia = *v;
-    else add_unknown_name(r.issues(), r.pointer("inertia"), "inertia schedule", s, optimizer::inertia_schedule_names());
+    if (auto v = optimizer::parse_inertia_schedule(s))
+      o.pso.inertia = *v;
+    else
+      add_unknown_name(r.issues(), r.pointer("inertia"), "inertia schedule", s, optimizer::inertia_schedule_names());
   }
   o.pso.inertia_start = r.non_negative("inertia_start", o.pso.inertia_start);
   o.pso.inertia_end = r.non_negative("inertia_end", o.pso.inertia_end);
   o.pso.velocity_clamp = r.positive("velocity_clamp", o.pso.velocity_clamp);
   if (r.has("bounds")) {
     const std::string s = r.string("bounds", "");
-    if (auto v = optimizer::parse_bound_handling(s)) o.pso.bounds = *v;
-    else add_unknown_name(r.issues(), r.pointer("bounds"), "bound handling", s, optimizer::bound_handling_names());
+    if (auto v = optimizer::parse_bound_handling(s))
+      o.pso.bounds = *v;
+    else
+      add_unknown_name(r.issues(), r.pointer("bounds"), "bound handling", s, optimizer::bound_handling_names());
   }
   if (r.has("topology")) {
     const std::string s = r.string("topology", "");
-    if (auto v = optimizer::parse_swarm_topology(s)) o.pso.topology = *v;
-    else add_unknown_name(r.issues(), r.pointer("topology"), "swarm topology", s, optimizer::swarm_topology_names());
+    if (auto v = optimizer::parse_swarm_topology(s))
+      o.pso.topology = *v;
+    else
+      add_unknown_name(r.issues(), r.pointer("topology"), "swarm topology", s, optimizer::swarm_topology_names());
   }
-  o.pso.neighbours = static_cast<std::size_t>(r.integer("neighbours", static_cast<long long>(o.pso.neighbours), 1, 100000));
+  o.pso.neighbours =
+      static_cast<std::size_t>(r.integer("neighbours", static_cast<long long>(o.pso.neighbours), 1, 100000));
   o.pso.growth_start = r.non_negative("growth_start", o.pso.growth_start);
   o.pso.growth_end = r.positive("growth_end", o.pso.growth_end);
   // The descent keys set both descents, hpso's refinement and the `sd` optimiser's, which
@@ -150,16 +164,20 @@ void parse_optimizer(ObjectReader& r, optimizer::OptimizerOptions& o) {
   using SD = optimizer::SteepestDescentOptions;
   if (r.has("initial_step")) both(&SD::initial_step, r.positive("initial_step", o.sd.initial_step));
   if (r.has("descent_iterations")) {
-    both(&SD::max_iterations, static_cast<std::size_t>(r.integer("descent_iterations", static_cast<long long>(o.sd.max_iterations), 1, 100000)));
+    both(&SD::max_iterations, static_cast<std::size_t>(r.integer(
+                                  "descent_iterations", static_cast<long long>(o.sd.max_iterations), 1, 100000)));
   }
   if (r.has("gradient")) {
     const std::string s = r.string("gradient", "");
-    if (auto v = optimizer::parse_gradient_scheme(s)) both(&SD::gradient, *v);
-    else add_unknown_name(r.issues(), r.pointer("gradient"), "gradient scheme", s, optimizer::gradient_scheme_names());
+    if (auto v = optimizer::parse_gradient_scheme(s))
+      both(&SD::gradient, *v);
+    else
+      add_unknown_name(r.issues(), r.pointer("gradient"), "gradient scheme", s, optimizer::gradient_scheme_names());
   }
   if (r.has("fd_step")) both(&SD::fd_step, r.positive("fd_step", o.sd.fd_step));
   if (r.has("descent_expansions")) {
-    both(&SD::max_expansions, static_cast<std::size_t>(r.integer("descent_expansions", static_cast<long long>(o.sd.max_expansions), 0, 60)));
+    both(&SD::max_expansions,
+         static_cast<std::size_t>(r.integer("descent_expansions", static_cast<long long>(o.sd.max_expansions), 0, 60)));
   }
   o.hpso.resume_descent = r.boolean("resume_descent", o.hpso.resume_descent);
   o.hpso.descent_share = r.positive("descent_share", o.hpso.descent_share);
@@ -221,8 +239,10 @@ void add_variants(const objectives::Scenario& base, const plant::QuadrotorParams
       into.clear();
       for (std::size_t i = 0; i < list->size(); ++i) {
         const auto n = read_number((*list)[i], v.pointer(key) + "/" + std::to_string(i), v.issues());
-        if (n && *n > 0.0) into.push_back(*n);
-        else if (n) v.issues().add(v.pointer(key) + "/" + std::to_string(i), "must be positive");
+        if (n && *n > 0.0)
+          into.push_back(*n);
+        else if (n)
+          v.issues().add(v.pointer(key) + "/" + std::to_string(i), "must be positive");
       }
       if (list->empty()) v.issues().add(v.pointer(key), "must not be empty");
     }
@@ -231,8 +251,11 @@ void add_variants(const objectives::Scenario& base, const plant::QuadrotorParams
     seeds.clear();
     for (std::size_t i = 0; i < list->size(); ++i) {
       const Json& s = (*list)[i];
-      if (s.is_number_unsigned() || (s.is_number_integer() && s.get<long long>() >= 0)) seeds.push_back(s.get<std::uint64_t>());
-      else v.issues().add(v.pointer("noise_seeds") + "/" + std::to_string(i), "must be a non-negative integer, got " + describe(s));
+      if (s.is_number_unsigned() || (s.is_number_integer() && s.get<long long>() >= 0))
+        seeds.push_back(s.get<std::uint64_t>());
+      else
+        v.issues().add(v.pointer("noise_seeds") + "/" + std::to_string(i),
+                       "must be a non-negative integer, got " + describe(s));
     }
     if (list->empty()) v.issues().add(v.pointer("noise_seeds"), "must not be empty");
   }
@@ -280,8 +303,9 @@ void add_variants(const objectives::Scenario& base, const plant::QuadrotorParams
   }
 }
 
-void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIssues& issues, const std::string& base_dir,
-                           const plant::QuadrotorParams& job_plant, std::vector<StageScenarioSpec>& out) {
+void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIssues& issues,
+                           const std::string& base_dir, const plant::QuadrotorParams& job_plant,
+                           std::vector<StageScenarioSpec>& out) {
   if (!list.is_array()) {
     issues.add(pointer, "must be an array of scenario files, got " + describe(list));
     return;
@@ -306,12 +330,15 @@ void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIss
     if (!text) {
       std::vector<std::string> known;
       for (const auto& f : embedded::config_files) known.emplace_back(f.path);
-      std::string message = "scenario file \"" + file + "\" not found" + (base_dir.empty() ? " among the built-in configs" : " (relative to " + base_dir + ")");
+      std::string message = "scenario file \"" + file + "\" not found" +
+                            (base_dir.empty() ? " among the built-in configs" : " (relative to " + base_dir + ")");
       if (auto s = did_you_mean(file, known)) {
         // A job copied out of configs/ names the shipped scenarios by their relative paths:
         // suggesting the same name back would not help.
         if (*s == file && !base_dir.empty())
-          message += " (the built-in configs have a file of that name, but paths in a job file are relative to the job file: give the scenario's path)";
+          message +=
+              " (the built-in configs have a file of that name, but paths in a job file are relative to the job file: "
+              "give the scenario's path)";
         else
           message += " (did you mean \"" + *s + "\"?)";
       }
@@ -384,7 +411,8 @@ void parse_initial_gains(ObjectReader& r, Job& job, const std::string& base_dir)
 
 bool valid_identifier(const std::string& s) {
   if (s.empty() || s.size() > 64 || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
 }  // namespace
@@ -429,20 +457,25 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
     p->finish();
   }
   const std::string eso = r.string("eso", "zoh");
-  if (eso == "euler") job.eso = control::EsoDiscretisation::kEuler;
-  else if (eso != "zoh") add_unknown_name(issues, "/eso", "ESO discretisation", eso, {"zoh", "euler"});
+  if (eso == "euler")
+    job.eso = control::EsoDiscretisation::kEuler;
+  else if (eso != "zoh")
+    add_unknown_name(issues, "/eso", "ESO discretisation", eso, {"zoh", "euler"});
   job.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, (1LL << 53)));
   job.threads = static_cast<int>(r.integer("threads", 0, 0, 1024));
   job.checkpoint_every = static_cast<int>(r.integer("checkpoint_every", job.checkpoint_every, 1, 1000000));
   job.header_namespace = r.string("header_namespace", job.header_namespace);
   if (!valid_identifier(job.header_namespace))
-    issues.add("/header_namespace", "must be a C++ identifier (letters, digits, _; not starting with a digit; at most 64), got \"" + job.header_namespace + "\"");
+    issues.add("/header_namespace",
+               "must be a C++ identifier (letters, digits, _; not starting with a digit; at most 64), got \"" +
+                   job.header_namespace + "\"");
   parse_initial_gains(r, job, base_dir);
   if (auto g = r.object("no_regression")) {
     job.no_regression_weight = g->non_negative("weight", job.no_regression_weight);
     // Bounded so that weight x stage cost x regression stays far from overflow.
     if (job.no_regression_weight > 1e9) {
-      g->issues().add(g->pointer("weight"), "must be in [0, 1e9] (0: off), got " + std::to_string(job.no_regression_weight));
+      g->issues().add(g->pointer("weight"),
+                      "must be in [0, 1e9] (0: off), got " + std::to_string(job.no_regression_weight));
       job.no_regression_weight = 0.0;
     }
     g->finish();

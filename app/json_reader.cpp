@@ -16,9 +16,12 @@ namespace {
 std::string pointer_token(const std::string& key) {
   std::string out;
   for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
@@ -32,8 +35,10 @@ class ErrorLocator : public nlohmann::json_sax<Json> {
   std::string pointer() const {
     std::string p;
     for (const Frame& f : frames_) {
-      if (f.array) p += "/" + std::to_string(f.index);
-      else if (f.has_key && !(&f == &frames_.back() && f.done)) p += "/" + pointer_token(f.key);
+      if (f.array)
+        p += "/" + std::to_string(f.index);
+      else if (f.has_key && !(&f == &frames_.back() && f.done))
+        p += "/" + pointer_token(f.key);
     }
     return p;
   }
@@ -77,8 +82,10 @@ class ErrorLocator : public nlohmann::json_sax<Json> {
   // next one, so an error right after a value still points at it.
   bool value() {
     if (frames_.empty()) return true;
-    if (frames_.back().array) ++frames_.back().index;
-    else frames_.back().done = true;
+    if (frames_.back().array)
+      ++frames_.back().index;
+    else
+      frames_.back().done = true;
     return true;
   }
   bool close() {
@@ -97,7 +104,8 @@ std::string where(const std::string& content, std::size_t byte) {
   if (byte == 0) return at;
   const std::size_t end = std::min(byte - 1, content.size());
   const auto first = content.begin();
-  const std::size_t line = 1 + static_cast<std::size_t>(std::count(first, first + static_cast<std::ptrdiff_t>(end), '\n'));
+  const std::size_t line =
+      1 + static_cast<std::size_t>(std::count(first, first + static_cast<std::ptrdiff_t>(end), '\n'));
   const std::size_t line_start = end == 0 ? std::string::npos : content.rfind('\n', end - 1);
   const std::size_t column = line_start == std::string::npos ? end + 1 : end - line_start;
   return "line " + std::to_string(line) + ", column " + std::to_string(column) + ", " + at;
@@ -106,7 +114,8 @@ std::string where(const std::string& content, std::size_t byte) {
 }  // namespace
 
 Json parse_json_text(const std::string& content, const std::string& source) {
-  if (content.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(source + ": file is empty, expected a JSON object");
+  if (content.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(source + ": file is empty, expected a JSON object");
   try {
     return Json::parse(content);
   } catch (const Json::parse_error& e) {
@@ -141,7 +150,8 @@ void JsonIssues::add(const std::string& pointer, const std::string& message) {
 
 void JsonIssues::throw_if_any() const {
   if (messages_.empty()) return;
-  std::string text = file_ + ": " + std::to_string(messages_.size()) + (messages_.size() == 1 ? " problem" : " problems");
+  std::string text =
+      file_ + ": " + std::to_string(messages_.size()) + (messages_.size() == 1 ? " problem" : " problems");
   for (const std::string& m : messages_) text += "\n  " + file_ + ":" + m;
   throw InputError(text);
 }
@@ -255,9 +265,9 @@ double ObjectReader::non_negative(const char* key, double fallback) {
 long long ObjectReader::integer(const char* key, long long fallback, long long min, long long max) {
   const Json* v = any(key);
   if (!v) return fallback;
-  const bool integral = v->is_number_integer() ||
-                        (v->is_number_float() && std::isfinite(v->get<double>()) &&
-                         std::floor(v->get<double>()) == v->get<double>() && std::abs(v->get<double>()) < 9e15);
+  const bool integral =
+      v->is_number_integer() || (v->is_number_float() && std::isfinite(v->get<double>()) &&
+                                 std::floor(v->get<double>()) == v->get<double>() && std::abs(v->get<double>()) < 9e15);
   if (!integral) {
     issues_.add(pointer(key), "must be an integer, got " + describe(*v));
     return fallback;
@@ -266,7 +276,8 @@ long long ObjectReader::integer(const char* key, long long fallback, long long m
   if (v->is_number_unsigned()) {
     const auto u = v->get<unsigned long long>();
     if (u > static_cast<unsigned long long>(max)) {
-      issues_.add(pointer(key), "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + v->dump());
+      issues_.add(pointer(key),
+                  "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + v->dump());
       return fallback;
     }
     n = static_cast<long long>(u);
@@ -274,7 +285,8 @@ long long ObjectReader::integer(const char* key, long long fallback, long long m
     n = v->is_number_integer() ? v->get<long long>() : static_cast<long long>(v->get<double>());
   }
   if (n < min || n > max) {
-    issues_.add(pointer(key), "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + v->dump());
+    issues_.add(pointer(key),
+                "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + v->dump());
     return fallback;
   }
   return n;

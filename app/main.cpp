@@ -21,9 +21,10 @@ void refuse_ranks_outside_tune(int argc, char** argv) {
   if (!launched || (launched->rank == 0 && launched->size <= 1)) return;
   const std::string command = argc > 1 ? argv[1] : "";
   if (command == "tune") return;
-  throw ladrc::app::InputError("started as rank " + std::to_string(launched->rank) + " by an MPI launcher (" + launched->launcher +
-                               "), but only `tune` runs on several ranks; run `" +
-                               (command.empty() ? std::string("ladrc-tune") : "ladrc-tune " + command) + "` as one process");
+  throw ladrc::app::InputError("started as rank " + std::to_string(launched->rank) + " by an MPI launcher (" +
+                               launched->launcher + "), but only `tune` runs on several ranks; run `" +
+                               (command.empty() ? std::string("ladrc-tune") : "ladrc-tune " + command) +
+                               "` as one process");
 }
 
 }  // namespace

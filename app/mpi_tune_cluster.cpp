@@ -17,10 +17,10 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <optional>
 
 #include "app/input_error.hpp"
@@ -92,7 +92,8 @@ class TuneWorker final : public dist::FarmHandler {
       case kBeginStage: {
         if (!job_) throw std::runtime_error("stage begun before the job was loaded");
         const std::uint64_t index = body.u64();
-        if (index >= job_->stages.size()) throw std::runtime_error("stage index " + std::to_string(index) + " out of the job");
+        if (index >= job_->stages.size())
+          throw std::runtime_error("stage index " + std::to_string(index) + " out of the job");
         const objectives::LadrcGainSet base = take_gains(body);
         objective_ = make_stage_objective(*job_, job_->stages[index], base, threads_);
         dist::Packet reply;
@@ -103,8 +104,10 @@ class TuneWorker final : public dist::FarmHandler {
         batch_ = body.u64();
         const auto rows = static_cast<Eigen::Index>(body.u64());
         const std::vector<double> values = body.f64s();
-        if (rows <= 0 || values.size() % static_cast<std::size_t>(rows) != 0) throw std::runtime_error("batch of a bad shape");
-        points_ = Eigen::Map<const Eigen::MatrixXd>(values.data(), rows, static_cast<Eigen::Index>(values.size()) / rows);
+        if (rows <= 0 || values.size() % static_cast<std::size_t>(rows) != 0)
+          throw std::runtime_error("batch of a bad shape");
+        points_ =
+            Eigen::Map<const Eigen::MatrixXd>(values.data(), rows, static_cast<Eigen::Index>(values.size()) / rows);
         return std::nullopt;
       }
       default:
@@ -113,7 +116,8 @@ class TuneWorker final : public dist::FarmHandler {
   }
 
   void compute(std::uint64_t job, std::size_t first, std::size_t last, std::span<double> out) override {
-    if (!objective_ || job != batch_) throw std::runtime_error("chunk of batch " + std::to_string(job) + ", which this rank does not hold");
+    if (!objective_ || job != batch_)
+      throw std::runtime_error("chunk of batch " + std::to_string(job) + ", which this rank does not hold");
     objective_->fly_pairs(points_, first, last, out);
   }
 
@@ -206,14 +210,15 @@ class MpiStageDistributor final : public StageDistributor {
   // say what the work costs, where wall time says how much of a core it was given.
   std::string statistics(double wall_seconds) const {
     char text[640];
-    std::snprintf(text, sizeof text,
-                  "MPI: %llu live batches of %zu rollouts in all took %.2f s; rank 0 flew %zu of them (%.3f ms of CPU each) "
-                  "and took over %zu chunks from the other ranks; the rest of the run took %.2f s (%.2f s of CPU) on rank 0 "
-                  "alone",
-                  static_cast<unsigned long long>(batch_), pairs_, farm_seconds_, local_pairs_,
-                  local_pairs_ > 0 ? 1e3 * local_cpu_seconds_ / static_cast<double>(local_pairs_) : 0.0,
-                  farm_.chunks_taken_over(), wall_seconds - farm_seconds_,
-                  process_cpu_seconds() - start_cpu_ - farm_cpu_seconds_);
+    std::snprintf(
+        text, sizeof text,
+        "MPI: %llu live batches of %zu rollouts in all took %.2f s; rank 0 flew %zu of them (%.3f ms of CPU each) "
+        "and took over %zu chunks from the other ranks; the rest of the run took %.2f s (%.2f s of CPU) on rank 0 "
+        "alone",
+        static_cast<unsigned long long>(batch_), pairs_, farm_seconds_, local_pairs_,
+        local_pairs_ > 0 ? 1e3 * local_cpu_seconds_ / static_cast<double>(local_pairs_) : 0.0,
+        farm_.chunks_taken_over(), wall_seconds - farm_seconds_,
+        process_cpu_seconds() - start_cpu_ - farm_cpu_seconds_);
     return text;
   }
 
@@ -227,12 +232,14 @@ class MpiStageDistributor final : public StageDistributor {
     for (std::size_t w = 0; w < replies.size(); ++w) {
       const std::vector<double> theirs = replies[w].f64s();
       for (std::size_t s = 0; s < mine.size(); ++s) {
-        if (theirs.size() != mine.size() || std::bit_cast<std::uint64_t>(theirs[s]) != std::bit_cast<std::uint64_t>(mine[s])) {
-          throw InputError("rank " + std::to_string(farm_.workers()[w].rank) + " on " + hosts_[w] +
-                           " flies other rollouts than rank 0: scenario " + objective.scenarios()[s].name + " of stage " +
-                           stage_name() + " costs " + std::to_string(s < theirs.size() ? theirs[s] : NAN) +
-                           " there and " + std::to_string(mine[s]) +
-                           " here with the same gains; every rank must run the same build and read the same scenario files");
+        if (theirs.size() != mine.size() ||
+            std::bit_cast<std::uint64_t>(theirs[s]) != std::bit_cast<std::uint64_t>(mine[s])) {
+          throw InputError(
+              "rank " + std::to_string(farm_.workers()[w].rank) + " on " + hosts_[w] +
+              " flies other rollouts than rank 0: scenario " + objective.scenarios()[s].name + " of stage " +
+              stage_name() + " costs " + std::to_string(s < theirs.size() ? theirs[s] : NAN) + " there and " +
+              std::to_string(mine[s]) +
+              " here with the same gains; every rank must run the same build and read the same scenario files");
         }
       }
     }
@@ -311,7 +318,10 @@ class MpiTuneCluster final : public TuneCluster {
     local_threads_ = resolve_threads(threads_option, job);
     distributor_.set_job(job, local_threads_);
     dist::Packet load;
-    load.put_u64(kLoadJob).put_string(checkpoint.job_text).put_string(checkpoint.job_source).put_string(checkpoint.job_base_dir);
+    load.put_u64(kLoadJob)
+        .put_string(checkpoint.job_text)
+        .put_string(checkpoint.job_source)
+        .put_string(checkpoint.job_base_dir);
     std::vector<dist::Packet> replies;
     try {
       replies = farm_.command_all(load, true);
@@ -325,13 +335,13 @@ class MpiTuneCluster final : public TuneCluster {
       const auto threads = replies[w].u64();
       hosts_.push_back(replies[w].string());
       if (build != build_id())
-        throw InputError("rank " + std::to_string(farm_.workers()[w].rank) + " on " + hosts_.back() + " runs ladrc-tune " +
-                         build + ", rank 0 runs " + build_id() + ": every rank must run the same build");
+        throw InputError("rank " + std::to_string(farm_.workers()[w].rank) + " on " + hosts_.back() +
+                         " runs ladrc-tune " + build + ", rank 0 runs " + build_id() +
+                         ": every rank must run the same build");
       threads_.push_back(static_cast<int>(threads));
       farm_.set_threads(w, threads);
     }
   }
-
 
   StageDistributor* distributor() override { return runtime_.size() > 1 ? &distributor_ : nullptr; }
 
@@ -369,7 +379,8 @@ std::unique_ptr<TuneCluster> join_tune_cluster(double rank_timeout_seconds) {
   if (cluster->size() == 1) {
     // srun without an MPI plugin starts N processes that each see a world of one.
     throw InputError("started as rank " + std::to_string(launched->rank) + " of " + std::to_string(launched->size) +
-                     " (" + launched->launcher + "), but MPI sees a single rank: the launcher did not wire the ranks "
+                     " (" + launched->launcher +
+                     "), but MPI sees a single rank: the launcher did not wire the ranks "
                      "together (with SLURM use srun --mpi=pmix or --mpi=pmi2; docs/distributed.md)");
   }
   return cluster;

@@ -47,7 +47,7 @@ struct OptimizeArgs {
   std::string optimizer = "hpso";
   std::string budget_text = "0";  // 0 = no budget
   std::string seed_text = "1";
-  std::string threads_text = "0";  // 0 = OpenMP default (all cores)
+  std::string threads_text = "0";         // 0 = OpenMP default (all cores)
   std::optional<std::string> shift_text;  // absent = no shift
   std::optional<std::string> swarm_size_text;
   std::optional<std::string> iterations_text;
@@ -143,7 +143,8 @@ opt::OptimizerOptions build_options(const OptimizeArgs& a) {
   return o;
 }
 
-nlohmann::json summary_json(const opt::Summary& s, const OptimizeArgs& a, const opt::TestProblem& problem, int threads) {
+nlohmann::json summary_json(const opt::Summary& s, const OptimizeArgs& a, const opt::TestProblem& problem,
+                            int threads) {
   nlohmann::json history = nlohmann::json::array();
   for (const auto& h : s.history) {
     history.push_back({{"iteration", h.iteration},
@@ -225,15 +226,18 @@ void add_optimize_command(CLI::App& root, int& exit_code) {
   CLI::App* sub = root.add_subcommand(
       "optimize", "Run an optimiser on a standard test problem (benchmark the optimisers without a quadrotor)");
   sub->add_option("--problem", a->problem, "Test function: " + joined(opt::test_function_names()))->required();
-  sub->add_option("--dim", a->dim_text, "Dimension, 1 to " + std::to_string(kMaxDim) + " (default 10)")->type_name("INT");
-  sub->add_option("--optimizer", a->optimizer, std::string("pso, hpso (default), sd or nlopt:<NAME>[+<LOCAL>], e.g. nlopt:GN_CRS2_LM") +
-                                              (have_pagmo() ? ", or pagmo:pso|pso_gen|cmaes|sade|de1220" : ""));
+  sub->add_option("--dim", a->dim_text, "Dimension, 1 to " + std::to_string(kMaxDim) + " (default 10)")
+      ->type_name("INT");
+  sub->add_option("--optimizer", a->optimizer,
+                  std::string("pso, hpso (default), sd or nlopt:<NAME>[+<LOCAL>], e.g. nlopt:GN_CRS2_LM") +
+                      (have_pagmo() ? ", or pagmo:pso|pso_gen|cmaes|sade|de1220" : ""));
   sub->add_option("--budget", a->budget_text, "Evaluation budget, never exceeded (default 0 = none)")->type_name("INT");
   sub->add_option("--seed", a->seed_text, "Random seed (default 1); same seed => same best_x on any thread count")
       ->type_name("UINT64");
   sub->add_option("--threads", a->threads_text, "OpenMP threads for batch evaluation (default 0 = all cores)")
       ->type_name("INT");
-  sub->add_option("--shift", a->shift_text, "Move the optimum to a point drawn from the central half of the box with this seed")
+  sub->add_option("--shift", a->shift_text,
+                  "Move the optimum to a point drawn from the central half of the box with this seed")
       ->type_name("UINT64");
   sub->add_option("--swarm-size", a->swarm_size_text, "PSO/HPSO swarm size (default 100, Table 2)")->type_name("INT");
   sub->add_option("--iterations", a->iterations_text,

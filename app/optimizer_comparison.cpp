@@ -38,8 +38,8 @@ double median(std::vector<double> values) {
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-std::vector<OptimizerStats> summarise(const std::vector<ComparisonRun>& runs, const std::vector<std::string>& optimizers,
-                                      double target) {
+std::vector<OptimizerStats> summarise(const std::vector<ComparisonRun>& runs,
+                                      const std::vector<std::string>& optimizers, double target) {
   std::vector<OptimizerStats> stats;
   for (const std::string& name : optimizers) {
     OptimizerStats s;

@@ -20,7 +20,7 @@ struct ComparisonRun {
   std::size_t evaluations = 0;
   double wall_seconds = 0.0;
   std::string stop_reason;
-  std::vector<double> best_x;  // user coordinates (gains, for a job stage)
+  std::vector<double> best_x;                             // user coordinates (gains, for a job stage)
   std::size_t local_searches = 0, local_evaluations = 0;  // hpso's / sd's descents
   // (evaluations, best cost so far) at the end of each optimiser iteration.
   std::vector<std::pair<std::size_t, double>> convergence;
@@ -42,8 +42,8 @@ ComparisonRun make_run(const std::string& optimizer, std::uint64_t seed, const o
 long evaluations_to_reach(const ComparisonRun& run, double target);
 // Median of `values` (mean of the middle two for an even count); NaN if empty.
 double median(std::vector<double> values);
-std::vector<OptimizerStats> summarise(const std::vector<ComparisonRun>& runs, const std::vector<std::string>& optimizers,
-                                      double target);
+std::vector<OptimizerStats> summarise(const std::vector<ComparisonRun>& runs,
+                                      const std::vector<std::string>& optimizers, double target);
 // Best cost so far of each optimiser's runs at `points` evaluations from 0 to budget, median
 // over seeds; +inf where a run had not finished its first iteration.
 std::vector<std::vector<double>> median_convergence(const std::vector<ComparisonRun>& runs,

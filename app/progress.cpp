@@ -52,19 +52,28 @@ void Progress::batch(std::size_t evaluations, double best_cost, bool replayed) {
     stage_start_ = now;
   }
   const double seconds = std::chrono::duration<double>(now - stage_start_).count();
-  const double rate = live_started_ && seconds > 0.0 ? static_cast<double>(evaluations - live_evaluations_start_) / seconds : 0.0;
-  write_line({{"event", "batch"}, {"stage", stage_}, {"iteration", iteration_}, {"evaluations", evaluations}, {"best", best_cost},
-              {"evaluations_per_second", rate}, {"replayed", replayed}});
+  const double rate =
+      live_started_ && seconds > 0.0 ? static_cast<double>(evaluations - live_evaluations_start_) / seconds : 0.0;
+  write_line({{"event", "batch"},
+              {"stage", stage_},
+              {"iteration", iteration_},
+              {"evaluations", evaluations},
+              {"best", best_cost},
+              {"evaluations_per_second", rate},
+              {"replayed", replayed}});
   if (!terminal_) return;
   if (now - last_draw_ < std::chrono::milliseconds(100)) return;
   last_draw_ = now;
   char eta[32] = "?";
-  if (done >= 1.0) std::snprintf(eta, sizeof eta, "finishing");
+  if (done >= 1.0)
+    std::snprintf(eta, sizeof eta, "finishing");
   else if (done > live_done_start_ && live_started_ && seconds > 0.0)
     std::snprintf(eta, sizeof eta, "%.0f s", seconds * (1.0 - done) / (done - live_done_start_));
   char iteration[48] = "";
-  if (iterations_total_ > 0) std::snprintf(iteration, sizeof iteration, "iteration %zu/%zu  ", iteration_, iterations_total_);
-  else std::snprintf(iteration, sizeof iteration, "iteration %zu  ", iteration_);
+  if (iterations_total_ > 0)
+    std::snprintf(iteration, sizeof iteration, "iteration %zu/%zu  ", iteration_, iterations_total_);
+  else
+    std::snprintf(iteration, sizeof iteration, "iteration %zu  ", iteration_);
   std::fprintf(stderr, "\r\033[K[%d/%d %s] %sevaluations %zu%s%zu  best %.6g  %.0f/s  ETA %s%s", index_ + 1, count_,
                stage_.c_str(), iteration, evaluations, expected_ ? "/~" : "", expected_, best_cost, rate, eta,
                replayed ? "  (replaying checkpoint)" : "");

@@ -7,8 +7,7 @@
 
 namespace ladrc::app {
 
-RecoveryFigure recovery_after(const std::vector<double>& t, const std::vector<double>& e, double t0,
-                              double threshold) {
+RecoveryFigure recovery_after(const std::vector<double>& t, const std::vector<double>& e, double t0, double threshold) {
   if (t.size() != e.size()) throw std::invalid_argument("recovery_after: time and signal differ in length");
   const auto first = std::lower_bound(t.begin(), t.end(), t0 - 1e-9);
   if (first == t.end()) throw std::invalid_argument("recovery_after: no sample at or after t0");
@@ -87,10 +86,14 @@ std::vector<double> distance_series(const std::vector<double>& ax, const std::ve
 
 const char* verdict_name(Verdict v) {
   switch (v) {
-    case Verdict::kReproduced: return "reproduced";
-    case Verdict::kPartly: return "partly";
-    case Verdict::kNotReproduced: return "not reproduced";
-    case Verdict::kNotTested: return "not tested";
+    case Verdict::kReproduced:
+      return "reproduced";
+    case Verdict::kPartly:
+      return "partly";
+    case Verdict::kNotReproduced:
+      return "not reproduced";
+    case Verdict::kNotTested:
+      return "not tested";
   }
   return "";
 }
@@ -115,9 +118,12 @@ namespace {
 std::string escape_cell(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
   }
   return out;
 }
@@ -136,13 +142,15 @@ std::string csv_field(const std::string& s) {
 
 std::string claims_markdown(const std::vector<ClaimRow>& rows) {
   std::ostringstream out;
-  out << "| # | figure | the paper says | paper | ours: LADRC + TDC | ours: LADRC | ours: PID | verdict | rule | where we differ, and why |\n"
+  out << "| # | figure | the paper says | paper | ours: LADRC + TDC | ours: LADRC | ours: PID | verdict | rule | where "
+         "we differ, and why |\n"
       << "| ---: | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   int n = 0;
   for (const ClaimRow& r : rows) {
-    out << "| " << ++n << " | " << escape_cell(r.figure) << " | " << escape_cell(r.claim) << " | " << escape_cell(r.paper)
-        << " | " << escape_cell(r.ladrc_tdc) << " | " << escape_cell(r.ladrc) << " | " << escape_cell(r.pid) << " | **"
-        << verdict_name(r.verdict) << "** | " << escape_cell(r.rule) << " | " << escape_cell(r.note) << " |\n";
+    out << "| " << ++n << " | " << escape_cell(r.figure) << " | " << escape_cell(r.claim) << " | "
+        << escape_cell(r.paper) << " | " << escape_cell(r.ladrc_tdc) << " | " << escape_cell(r.ladrc) << " | "
+        << escape_cell(r.pid) << " | **" << verdict_name(r.verdict) << "** | " << escape_cell(r.rule) << " | "
+        << escape_cell(r.note) << " |\n";
   }
   return out.str();
 }
@@ -150,9 +158,9 @@ std::string claims_markdown(const std::vector<ClaimRow>& rows) {
 std::string claims_csv(const std::vector<ClaimRow>& rows) {
   std::string out = "figure,claim,paper,ladrc_tdc,ladrc,pid,verdict,rule,note\n";
   for (const ClaimRow& r : rows) {
-    out += csv_field(r.figure) + "," + csv_field(r.claim) + "," + csv_field(r.paper) + "," + csv_field(r.ladrc_tdc) + "," +
-           csv_field(r.ladrc) + "," + csv_field(r.pid) + "," + verdict_name(r.verdict) + "," + csv_field(r.rule) + "," +
-           csv_field(r.note) + "\n";
+    out += csv_field(r.figure) + "," + csv_field(r.claim) + "," + csv_field(r.paper) + "," + csv_field(r.ladrc_tdc) +
+           "," + csv_field(r.ladrc) + "," + csv_field(r.pid) + "," + verdict_name(r.verdict) + "," + csv_field(r.rule) +
+           "," + csv_field(r.note) + "\n";
   }
   return out;
 }

@@ -21,8 +21,7 @@ struct RecoveryFigure {
 
 // `t` and `e` have the same length; samples before t0 are ignored. Throws
 // std::invalid_argument when the lengths differ or no sample lies at or after t0.
-RecoveryFigure recovery_after(const std::vector<double>& t, const std::vector<double>& e, double t0,
-                              double threshold);
+RecoveryFigure recovery_after(const std::vector<double>& t, const std::vector<double>& e, double t0, double threshold);
 
 // max |v| over samples with t0 <= t < t1 (0 when none).
 double max_abs_in_window(const std::vector<double>& t, const std::vector<double>& v, double t0, double t1);
@@ -50,15 +49,15 @@ const char* verdict_name(Verdict v);
 // One row: the paper's statement and number, our measurement per controller, the verdict
 // and the reason. `rule` says how the verdict follows from the numbers.
 struct ClaimRow {
-  std::string figure;    // "Fig. 7"
-  std::string claim;     // what the paper says
-  std::string paper;     // its number, as printed
-  std::string ladrc_tdc; // ours: LADRC + fault processor (the paper's controller)
-  std::string ladrc;     // ours: LADRC alone
-  std::string pid;       // ours: the PID baseline
+  std::string figure;     // "Fig. 7"
+  std::string claim;      // what the paper says
+  std::string paper;      // its number, as printed
+  std::string ladrc_tdc;  // ours: LADRC + fault processor (the paper's controller)
+  std::string ladrc;      // ours: LADRC alone
+  std::string pid;        // ours: the PID baseline
   Verdict verdict = Verdict::kNotTested;
-  std::string rule;      // how the verdict was decided
-  std::string note;      // where we differ, by how much and why we think so
+  std::string rule;  // how the verdict was decided
+  std::string note;  // where we differ, by how much and why we think so
 };
 
 // Verdict for a "ours at most `limit`" claim (a bound the paper states): reproduced when

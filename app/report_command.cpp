@@ -52,8 +52,9 @@ std::string default_gains_path() {
   if (fs::exists(kShippedGains, error)) return kShippedGains;
   const fs::path built = fs::path(LADRC_SOURCE_DIR) / kShippedGains;
   if (fs::exists(built, error)) return built.string();
-  throw InputError(std::string("--gains: the default ") + kShippedGains + " is neither in the working directory nor in " +
-                   LADRC_SOURCE_DIR + "; give --gains FILE or --retune");
+  throw InputError(std::string("--gains: the default ") + kShippedGains +
+                   " is neither in the working directory nor in " + LADRC_SOURCE_DIR +
+                   "; give --gains FILE or --retune");
 }
 
 // history.csv beside a gains file: `<stem>.history.csv` (the shipped one), else the
@@ -70,7 +71,8 @@ std::string default_history_for(const std::string& gains) {
 
 void prepare_dir(const std::string& dir, const std::string& flag) {
   std::error_code error;
-  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) throw InputError(flag + " " + dir + ": exists and is not a directory");
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error))
+    throw InputError(flag + " " + dir + ": exists and is not a directory");
   fs::create_directories(dir, error);
   if (error) throw InputError(flag + " " + dir + ": cannot create (" + error.message() + ")");
   if (::access(dir.c_str(), W_OK) != 0) throw InputError(flag + " " + dir + ": directory is not writable");
@@ -83,7 +85,8 @@ std::string provenance_line(const GainsFile& g) {
   bool first = true;
   for (const char* k : keys) {
     if (!g.provenance.contains(k)) continue;
-    s << (first ? "" : ", ") << k << " " << (g.provenance[k].is_string() ? g.provenance[k].get<std::string>() : g.provenance[k].dump());
+    s << (first ? "" : ", ") << k << " "
+      << (g.provenance[k].is_string() ? g.provenance[k].get<std::string>() : g.provenance[k].dump());
     first = false;
   }
   return first ? g.provenance.dump() : s.str();
@@ -138,15 +141,18 @@ std::string image_link(const std::string& markdown_path, const std::string& png_
 int run_report(ReportOptions o, bool gains_given, bool history_given, bool markdown_given, bool gnuplot_given,
                bool scenarios_given) {
   const auto started = std::chrono::steady_clock::now();
-  if (o.retune && gains_given) throw InputError("--retune: reports on the gains it tunes; do not also give --gains " + o.gains);
+  if (o.retune && gains_given)
+    throw InputError("--retune: reports on the gains it tunes; do not also give --gains " + o.gains);
   if (o.threads < 0) throw InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
   if (o.out.empty()) throw InputError("--out: must name a directory");
-  if (scenarios_given && !fs::is_directory(o.scenarios)) throw InputError("--scenarios " + o.scenarios + ": not a directory");
+  if (scenarios_given && !fs::is_directory(o.scenarios))
+    throw InputError("--scenarios " + o.scenarios + ": not a directory");
   if (o.gnuplot.empty()) throw InputError("--gnuplot: must name a program");
   if (!markdown_given) o.markdown = (fs::path(o.out) / "report.md").string();
   if (markdown_given) {
     const fs::path parent = fs::path(o.markdown).parent_path();
-    if (!parent.empty() && !fs::is_directory(parent)) throw InputError("--markdown " + o.markdown + ": directory " + parent.string() + " does not exist");
+    if (!parent.empty() && !fs::is_directory(parent))
+      throw InputError("--markdown " + o.markdown + ": directory " + parent.string() + " does not exist");
   }
 
   // Every input is read and checked before anything is written.
@@ -197,8 +203,9 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   write_file_atomically((out / "claims.md").string(), claims_markdown(content.claims));
   for (const FigureSection& s : content.figures) {
     write_file_atomically((out / "data" / (s.figure.stem + ".dat")).string(), figure_data(s.figure));
-    write_file_atomically((out / "plots" / (s.figure.stem + ".gp")).string(),
-                          figure_script(s.figure, "../data/" + s.figure.stem + ".dat", "../" + s.figure.stem + ".png.tmp"));
+    write_file_atomically(
+        (out / "plots" / (s.figure.stem + ".gp")).string(),
+        figure_script(s.figure, "../data/" + s.figure.stem + ".dat", "../" + s.figure.stem + ".png.tmp"));
   }
   if (o.traces) {
     prepare_dir((out / "traces").string(), "--out");
@@ -226,33 +233,40 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   std::vector<PlotRun> runs(content.figures.size());
   for (std::size_t i = 0; i < content.figures.size() && have_gnuplot; ++i) {
     const std::string& stem = content.figures[i].figure.stem;
-    runs[i] = run_gnuplot(o.gnuplot, (out / "plots").string(), stem + ".gp", "../" + stem + ".png.tmp", "../" + stem + ".png",
-                          stem + ".log");
+    runs[i] = run_gnuplot(o.gnuplot, (out / "plots").string(), stem + ".gp", "../" + stem + ".png.tmp",
+                          "../" + stem + ".png", stem + ".log");
   }
   int drawn = 0;
   for (const PlotRun& r : runs) drawn += r.drawn;
 
   std::ostringstream md;
   md << "# Reproduction of the paper's section 4 (Figures 6-13)\n\n"
-     << "Generated by `ladrc-tune " << kToolVersion << "` with\n\n    " << command_line(o, gains_given, history_given, markdown_given, gnuplot_given, scenarios_given)
+     << "Generated by `ladrc-tune " << kToolVersion << "` with\n\n    "
+     << command_line(o, gains_given, history_given, markdown_given, gnuplot_given, scenarios_given)
      << "\n\nfrom the repository root. Do not edit by hand: re-run the command.\n\n"
      << "- Gains under test: `" << gains_path << "` (" << provenance_line(tuned)
      << "); loops it does not list fly the hand-picked gains.\n"
      << "- Before optimisation (Fig. 6): the hand-picked set `configs/gains/hand_picked.json`, the paper job's "
         "`initial_gains`.\n"
-     << "- Tuning history (Fig. 6 b): " << (history_path.empty() ? std::string("none") : "`" + history_path + "`") << ".\n"
-     << "- Scenarios: " << (scenarios_given ? "`" + o.scenarios + "`" : std::string("the built-in copies of `configs/scenarios/paper_*.json`"))
+     << "- Tuning history (Fig. 6 b): " << (history_path.empty() ? std::string("none") : "`" + history_path + "`")
+     << ".\n"
+     << "- Scenarios: "
+     << (scenarios_given ? "`" + o.scenarios + "`"
+                         : std::string("the built-in copies of `configs/scenarios/paper_*.json`"))
      << "; " << content.flights.size() << " flights.\n";
   if (!have_gnuplot) {
-    md << "- **Plots: gnuplot was not found (`" << o.gnuplot << "` could not be started), so no PNG was drawn.** "
+    md << "- **Plots: gnuplot was not found (`" << o.gnuplot
+       << "` could not be started), so no PNG was drawn.** "
           "Every table below is complete; the figure data (`data/*.dat`) and gnuplot scripts (`plots/*.gp`) are "
           "written. Install gnuplot (Debian: `gnuplot-nox`, scripts/deps.sh) and re-run, or run `gnuplot NAME.gp` "
           "in `plots/`.\n";
   } else {
-    md << "- Plots: " << drawn << " of " << content.figures.size() << " drawn with " << gnuplot_version << " (pngcairo).\n";
+    md << "- Plots: " << drawn << " of " << content.figures.size() << " drawn with " << gnuplot_version
+       << " (pngcairo).\n";
   }
   if (!content.warnings_markdown.empty()) md << "\n## Read this first\n\n" << content.warnings_markdown;
-  md << "\n## Claims, paper against ours\n\n" << claims_markdown(content.claims) << "\n## How the numbers are measured\n\n"
+  md << "\n## Claims, paper against ours\n\n"
+     << claims_markdown(content.claims) << "\n## How the numbers are measured\n\n"
      << content.definitions_markdown << "\n";
   for (std::size_t i = 0; i < content.figures.size(); ++i) {
     const FigureSection& s = content.figures[i];
@@ -268,8 +282,7 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   md << "## Every flight\n\n" << content.flights_markdown;
   write_file_atomically(o.markdown, md.str());
 
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!o.quiet) {
     int reproduced = 0, partly = 0, not_reproduced = 0;
     for (const ClaimRow& c : content.claims) {
@@ -277,15 +290,18 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
       partly += c.verdict == Verdict::kPartly;
       not_reproduced += c.verdict == Verdict::kNotReproduced;
     }
-    std::cout << "report: " << content.claims.size() << " claims: " << reproduced << " reproduced, " << partly << " partly, "
-              << not_reproduced << " not reproduced; " << content.flights.size() << " flights; ";
-    if (have_gnuplot) std::cout << drawn << " of " << content.figures.size() << " figures drawn";
-    else std::cout << "gnuplot not found (" << o.gnuplot << "): tables only, no figures";
+    std::cout << "report: " << content.claims.size() << " claims: " << reproduced << " reproduced, " << partly
+              << " partly, " << not_reproduced << " not reproduced; " << content.flights.size() << " flights; ";
+    if (have_gnuplot)
+      std::cout << drawn << " of " << content.figures.size() << " figures drawn";
+    else
+      std::cout << "gnuplot not found (" << o.gnuplot << "): tables only, no figures";
     std::cout << "; " << std::fixed;
     std::cout.precision(2);
     std::cout << seconds << " s\nwrote " << o.markdown << " and " << (out / "claims.csv").string() << "\n";
     for (std::size_t i = 0; i < runs.size(); ++i) {
-      if (have_gnuplot && !runs[i].drawn) std::cout << "  " << content.figures[i].figure.stem << ": " << runs[i].message << "\n";
+      if (have_gnuplot && !runs[i].drawn)
+        std::cout << "  " << content.figures[i].figure.stem << ": " << runs[i].message << "\n";
     }
   }
   return kExitSuccess;
@@ -295,16 +311,21 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
 
 void add_report_command(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<ReportOptions>();
-  CLI::App* sub = root.add_subcommand(
-      "report", "Re-run the paper's section-4 experiments (Figures 6-13) on a gain set and write report.md with plots and a claims table");
+  CLI::App* sub = root.add_subcommand("report",
+                                      "Re-run the paper's section-4 experiments (Figures 6-13) on a gain set and write "
+                                      "report.md with plots and a claims table");
   sub->add_option("--gains", o->gains, std::string("Gains file under test (default ") + kShippedGains + ")");
   sub->add_option("--out", o->out, "Output directory (default ./report)");
   sub->add_flag("--retune", o->retune, "Run the paper's tuning job first (minutes) and report on its gains");
-  sub->add_option("--history", o->history,
-                  "Tuning history.csv for Fig. 6 (default: <gains stem>.history.csv or history.csv beside the gains file)");
-  sub->add_option("--markdown", o->markdown, "Where report.md goes (default OUT/report.md); image links are relative to it");
-  sub->add_option("--gnuplot", o->gnuplot, "gnuplot program (default: gnuplot on PATH); when it cannot run, tables only");
-  sub->add_option("--scenarios", o->scenarios, "Directory of the paper_*.json scenarios (default: the built-in copies)");
+  sub->add_option(
+      "--history", o->history,
+      "Tuning history.csv for Fig. 6 (default: <gains stem>.history.csv or history.csv beside the gains file)");
+  sub->add_option("--markdown", o->markdown,
+                  "Where report.md goes (default OUT/report.md); image links are relative to it");
+  sub->add_option("--gnuplot", o->gnuplot,
+                  "gnuplot program (default: gnuplot on PATH); when it cannot run, tables only");
+  sub->add_option("--scenarios", o->scenarios,
+                  "Directory of the paper_*.json scenarios (default: the built-in copies)");
   sub->add_flag("--traces", o->traces, "Also write every flight's full trace CSV to OUT/traces/");
   sub->add_option("--threads", o->threads, "--retune: OpenMP threads (default 0 = the job's)");
   sub->add_flag("--quiet", o->quiet, "Print nothing on success");

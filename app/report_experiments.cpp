@@ -27,9 +27,9 @@ constexpr const char* kAxisColour[3] = {"#1f77b4", "#d62728", "#2ca02c"};
 constexpr double kOvershootTolerancePp = 2.0;  // |ours - paper| in percentage points
 constexpr double kCoincideFraction = 0.02;     // "curves coincide": max |dpsi| <= 2 % of the step
 constexpr double kCoincidePartlyFraction = 0.05;
-constexpr double kCouplingFraction = 0.05;     // "almost no effect": off-axis error <= 5 % of the pulse
-constexpr double kFaultThreshold = 0.005;      // fault-induced deviation back below 5 mm
-constexpr double kQuietTime = 2.0;             // s a reference must hold before its error counts as coupling
+constexpr double kCouplingFraction = 0.05;  // "almost no effect": off-axis error <= 5 % of the pulse
+constexpr double kFaultThreshold = 0.005;   // fault-induced deviation back below 5 mm
+constexpr double kQuietTime = 2.0;          // s a reference must hold before its error counts as coupling
 
 struct Variant {
   const char* key;
@@ -94,7 +94,9 @@ std::vector<double> scaled(std::vector<double> v, double k) {
   return v;
 }
 
-const objectives::ChannelMetrics& channel(const Flight& f, Channel c) { return f.metrics.channels[static_cast<int>(c)]; }
+const objectives::ChannelMetrics& channel(const Flight& f, Channel c) {
+  return f.metrics.channels[static_cast<int>(c)];
+}
 
 std::string pct(double v) { return cell(v, 3) + " %"; }
 std::string mm(double metres) { return cell(1000.0 * metres, 3) + " mm"; }
@@ -164,7 +166,8 @@ FigureSection figure6(const FlightBook& book, const ReportInputs& in, std::vecto
   f.panels.push_back(a);
   Panel b;
   b.column = 1;
-  b.title = in.history.empty() ? "(b) cost vs iteration: no tuning history given" : "(b) best cost per stage vs iteration";
+  b.title =
+      in.history.empty() ? "(b) cost vs iteration: no tuning history given" : "(b) best cost per stage vs iteration";
   b.xlabel = "optimiser iteration";
   b.ylabel = "best stage cost (mean ITAE) [s²·unit]";
   b.log_y = true;
@@ -216,8 +219,9 @@ FigureSection figure6(const FlightBook& book, const ReportInputs& in, std::vecto
   const bool calmer = ca.overshoot_percent <= cb.overshoot_percent + 1e-9;
   c.verdict = faster && calmer ? Verdict::kReproduced : (faster || calmer ? Verdict::kPartly : Verdict::kNotReproduced);
   c.rule = "reproduced if the tuned settling time is shorter and its overshoot no larger";
-  c.note = "Our 'before' is our hand-picked set, not the paper's (unstated) initial gains; the shape of the comparison, "
-           "not its numbers, is what can be compared.";
+  c.note =
+      "Our 'before' is our hand-picked set, not the paper's (unstated) initial gains; the shape of the comparison, "
+      "not its numbers, is what can be compared.";
   if (!faster) c.note += " The tuned gains do not settle faster on this step.";
   if (!calmer) c.note += " The tuned gains overshoot more: the job's ITAE cost has no overshoot term.";
   claims.push_back(c);
@@ -285,24 +289,27 @@ FigureSection figure7(const FlightBook& book, const ReportInputs& in, std::vecto
   for (int k = 0; k < 3; ++k) {
     rows.push_back({axis_names[k], pct(paper[k]), pct(channel(tdc, axes[k]).overshoot_percent),
                     pct(channel(plain, axes[k]).overshoot_percent), pct(channel(pid, axes[k]).overshoot_percent),
-                    cell(1000 * coupling[kTdc][k], 3), cell(1000 * coupling[kLadrc][k], 3), cell(1000 * coupling[kPid][k], 3)});
+                    cell(1000 * coupling[kTdc][k], 3), cell(1000 * coupling[kLadrc][k], 3),
+                    cell(1000 * coupling[kPid][k], 3)});
   }
   std::ostringstream md;
   md << "Attitude mode (`paper_attitude_steps.json`): the angle loops follow the references directly, x and y are "
         "not controlled. Overshoot is the worst of each pulse's two edges (rollout metrics, `simulate` prints the "
         "same); coupling is the largest error of an axis while its own reference has been still for at least "
-        << kQuietTime << " s, i.e. what the other axes' pulses push into it (plus noise: none here).\n\n";
+     << kQuietTime << " s, i.e. what the other axes' pulses push into it (plus noise: none here).\n\n";
   md << markdown_table({"axis", "paper overshoot", "LADRC + TDC", "LADRC", "PID", "coupling LADRC+TDC [mrad]",
                         "coupling LADRC [mrad]", "coupling PID [mrad]"},
                        rows);
-  md << "\n" << commands_block(book, {id("attitude_steps", kTdc), id("attitude_steps", kLadrc), id("attitude_steps", kPid)},
-                               in.gains_argument);
+  md << "\n"
+     << commands_block(book, {id("attitude_steps", kTdc), id("attitude_steps", kLadrc), id("attitude_steps", kPid)},
+                       in.gains_argument);
   s.markdown = md.str();
 
   for (int k = 0; k < 3; ++k) {
     ClaimRow c;
     c.figure = "Fig. 7";
-    c.claim = std::string(axis_names[k]) + " overshoot on the rectangular wave (the paper lists 10.02, 7.56, 7.48 % "
+    c.claim = std::string(axis_names[k]) +
+              " overshoot on the rectangular wave (the paper lists 10.02, 7.56, 7.48 % "
               "'respectively'; we read yaw, roll, pitch, the order of the steps)";
     c.paper = cell(paper[k], 4) + " %";
     const double ours = channel(tdc, axes[k]).overshoot_percent;
@@ -310,12 +317,14 @@ FigureSection figure7(const FlightBook& book, const ReportInputs& in, std::vecto
     c.ladrc = pct(channel(plain, axes[k]).overshoot_percent);
     c.pid = pct(channel(pid, axes[k]).overshoot_percent);
     c.verdict = matches_or_below(ours, paper[k], kOvershootTolerancePp);
-    c.rule = "reproduced if within ±" + cell(kOvershootTolerancePp) + " pp of the paper; partly if lower (the 'small "
+    c.rule = "reproduced if within ±" + cell(kOvershootTolerancePp) +
+             " pp of the paper; partly if lower (the 'small "
              "overshoot' holds, the number does not)";
     const double diff = ours - paper[k];
-    c.note = "ours " + cell(std::fabs(diff), 3) + " pp " + (diff < 0 ? "below" : "above") +
-             " the paper. The paper gives neither its pulse amplitude nor usable gains (Table 3 lost rows); our gains "
-             "minimise ITAE on our 0.2 rad pulses with no overshoot term, so the overshoot is whatever that optimum has.";
+    c.note =
+        "ours " + cell(std::fabs(diff), 3) + " pp " + (diff < 0 ? "below" : "above") +
+        " the paper. The paper gives neither its pulse amplitude nor usable gains (Table 3 lost rows); our gains "
+        "minimise ITAE on our 0.2 rad pulses with no overshoot term, so the overshoot is whatever that optimum has.";
     claims.push_back(c);
   }
   ClaimRow c;
@@ -331,7 +340,8 @@ FigureSection figure7(const FlightBook& book, const ReportInputs& in, std::vecto
   c.verdict = small && better ? Verdict::kReproduced : (small || better ? Verdict::kPartly : Verdict::kNotReproduced);
   c.rule = "reproduced if the worst off-axis error is below " + pct(100 * kCouplingFraction) +
            " of the 0.2 rad pulse and below PID's";
-  c.note = better ? "LADRC's coupling is " + cell(worst(kPid) / std::max(worst(kTdc), 1e-12), 3) + " times smaller than PID's."
+  c.note = better ? "LADRC's coupling is " + cell(worst(kPid) / std::max(worst(kTdc), 1e-12), 3) +
+                        " times smaller than PID's."
                   : "PID couples less than LADRC here; the paper's claim does not hold for our gains.";
   claims.push_back(c);
   return s;
@@ -387,7 +397,8 @@ FigureSection figure8(const FlightBook& book, const ReportInputs& in, std::vecto
       worst_overshoot[v] = std::max(worst_overshoot[v], m.overshoot_percent);
       settle[v] = std::max(settle[v], m.settled ? m.settling_time : INFINITY);
       per_axis += (per_axis.empty() ? "" : " / ") + cell(m.overshoot_percent, 3);
-      settle_axis += (settle_axis.empty() ? "" : " / ") + (m.settled ? cell(m.settling_time, 3) : std::string("unsettled"));
+      settle_axis +=
+          (settle_axis.empty() ? "" : " / ") + (m.settled ? cell(m.settling_time, 3) : std::string("unsettled"));
     }
     rms_late[v] = rms_from(fl.column("t"), position_error(fl), 10.0);
     rows.push_back({kVariants[v].label, per_axis, settle_axis, mm(rms_late[v]), cell(total_iae(fl), 4)});
@@ -396,11 +407,12 @@ FigureSection figure8(const FlightBook& book, const ReportInputs& in, std::vecto
   md << "`paper_hover_noise.json`: noise sigma 0.1 m on x and y (5 % of the 2 m step), 0.05 m on z, 0.05 m/s on the "
         "velocities, 0.005 rad on the angles (docs/scenarios.md). The curves are the true positions; settling uses a "
         "2 % band of the step, which the noise alone may keep a flight from entering.\n\n";
-  md << markdown_table({"controller", "overshoot x / y / z [%]", "settling x / y / z [s]", "RMS |r - p| over [10, 20] s",
-                        "IAE x+y+z+ψ"},
-                       rows);
-  md << "\n" << commands_block(book, {id("hover_noise", kTdc), id("hover_noise", kLadrc), id("hover_noise", kPid)},
-                               in.gains_argument);
+  md << markdown_table(
+      {"controller", "overshoot x / y / z [%]", "settling x / y / z [s]", "RMS |r - p| over [10, 20] s", "IAE x+y+z+ψ"},
+      rows);
+  md << "\n"
+     << commands_block(book, {id("hover_noise", kTdc), id("hover_noise", kLadrc), id("hover_noise", kPid)},
+                       in.gains_argument);
   s.markdown = md.str();
 
   ClaimRow c;
@@ -413,11 +425,14 @@ FigureSection figure8(const FlightBook& book, const ReportInputs& in, std::vecto
   }
   const bool less_overshoot = worst_overshoot[kTdc] <= worst_overshoot[kPid];
   const bool less_noise = rms_late[kTdc] <= rms_late[kPid];
-  c.verdict = less_overshoot && less_noise ? Verdict::kReproduced
-                                           : (less_overshoot || less_noise ? Verdict::kPartly : Verdict::kNotReproduced);
+  c.verdict = less_overshoot && less_noise
+                  ? Verdict::kReproduced
+                  : (less_overshoot || less_noise ? Verdict::kPartly : Verdict::kNotReproduced);
   c.rule = "reproduced if LADRC + TDC has no more overshoot and no larger hover error under noise than PID";
-  c.note = std::string(less_overshoot ? "" : "PID overshoots less. ") + (less_noise ? "" : "PID holds the hover closer under noise. ") +
-           "The noise scales are our choice (the paper gives none); the TDC adds thrust noise (docs/fault_tolerance.md).";
+  c.note =
+      std::string(less_overshoot ? "" : "PID overshoots less. ") +
+      (less_noise ? "" : "PID holds the hover closer under noise. ") +
+      "The noise scales are our choice (the paper gives none); the TDC adds thrust noise (docs/fault_tolerance.md).";
   claims.push_back(c);
   return s;
 }
@@ -429,7 +444,8 @@ FigureSection figure9(const FlightBook& book, const ReportInputs& in, std::vecto
   s.heading = "Figure 9: yaw disturbance rejection and the ESO's total-disturbance estimate";
   Figure& f = s.figure;
   f.stem = "fig09_disturbance";
-  f.title = "Fig. 9 - yaw step to 0.5 rad at 1 s, 3 rad/s² yaw disturbance pulse over [8, 8.5] s, 5 % noise on measured yaw";
+  f.title =
+      "Fig. 9 - yaw step to 0.5 rad at 1 s, 3 rad/s² yaw disturbance pulse over [8, 8.5] s, 5 % noise on measured yaw";
   f.rows = 2;
   f.columns = 2;
   f.width = 1300;
@@ -447,7 +463,9 @@ FigureSection figure9(const FlightBook& book, const ReportInputs& in, std::vecto
   a.ylabel = "yaw ψ [rad]";
   a.key = "bottom right";
   a.series.push_back(reference("reference ψ_ref", t, tdc.column("psi_ref")));
-  for (int v : {kPid, kLadrc, kTdc}) a.series.push_back(line(kVariants[v].label, flights[v]->column("t"), flights[v]->column("psi"), kVariants[v].colour));
+  for (int v : {kPid, kLadrc, kTdc})
+    a.series.push_back(
+        line(kVariants[v].label, flights[v]->column("t"), flights[v]->column("psi"), kVariants[v].colour));
   a.vertical_markers = {kOnset};
   a.ymin = -0.05;
   a.ymax = 0.75;
@@ -476,7 +494,9 @@ FigureSection figure9(const FlightBook& book, const ReportInputs& in, std::vecto
   Panel c;
   c.row = 1;
   c.column_span = 2;
-  c.title = "(c) yaw total disturbance f of the ESO's model ψ'' = f + b0·u: estimate z3 (solid), true f seen through the observer's poles (dashed)";
+  c.title =
+      "(c) yaw total disturbance f of the ESO's model ψ'' = f + b0·u: estimate z3 (solid), true f seen through the "
+      "observer's poles (dashed)";
   c.xlabel = "t [s]";
   c.ylabel = "f [rad/s²]";
   c.xmin = 6.0;
@@ -527,15 +547,18 @@ FigureSection figure9(const FlightBook& book, const ReportInputs& in, std::vecto
         "the command u = Uc4 the loop issued; b0 = "
      << cell(b0, 4) << " (the gains under test; the nominal 1/Jz is " << cell(1.0 / tdc.plant.inertia_z, 4)
      << "). Raw f_true is dominated by (1/Jz - b0)·u with a noisy u, far faster than any observer can follow; "
-        "an observer with all poles at w0 = " << cell(w0, 4) << " rad/s reports at best f_true filtered by "
+        "an observer with all poles at w0 = "
+     << cell(w0, 4)
+     << " rad/s reports at best f_true filtered by "
         "w0³/(s + w0)³ (the ESO's transfer from f to z3), delayed one period (z3(k) has seen the period ending at "
         "k). Panel (c) draws that, as the dashed \"true f\". With the TDC on, the processor cancels most of W3 "
         "before the ESO sees it, so its f is smaller.\n\n";
   md << markdown_table({"controller", "band [rad]", "peak error after onset [rad]", "peak at [s after onset]",
                         "back within band [s after onset]"},
                        rows);
-  md << "\nESO vs true f (as seen through the observer's poles) over [7.5, 10) s: RMS difference " << cell(eso_rms[kLadrc], 3) << " rad/s² (LADRC), "
-     << cell(eso_rms[kTdc], 3) << " rad/s² (LADRC + TDC), against a 3 rad/s² pulse: what "
+  md << "\nESO vs true f (as seen through the observer's poles) over [7.5, 10) s: RMS difference "
+     << cell(eso_rms[kLadrc], 3) << " rad/s² (LADRC), " << cell(eso_rms[kTdc], 3)
+     << " rad/s² (LADRC + TDC), against a 3 rad/s² pulse: what "
         "remains is the 5 % yaw measurement noise passed through the observer.\n\n";
   md << commands_block(book, {id("disturbance", kTdc), id("disturbance", kLadrc), id("disturbance", kPid)},
                        in.gains_argument);
@@ -551,7 +574,8 @@ FigureSection figure9(const FlightBook& book, const ReportInputs& in, std::vecto
   r1.pid = recovery_text(kPid);
   r1.verdict = rec[kTdc].recovered ? at_most(rec[kTdc].time, 2.0, 1.0) : Verdict::kNotReproduced;
   r1.rule = "reproduced if back within the pre-disturbance noise band ≤ 2 s after the onset; partly if ≤ 3 s";
-  r1.note = "Band " + cell(band[kTdc], 3) + " rad. The paper's disturbance size and its 'stable' criterion are not given; "
+  r1.note = "Band " + cell(band[kTdc], 3) +
+            " rad. The paper's disturbance size and its 'stable' criterion are not given; "
             "ours is 3 rad/s² for 0.5 s and the noise band.";
   claims.push_back(r1);
   ClaimRow r2;
@@ -563,8 +587,9 @@ FigureSection figure9(const FlightBook& book, const ReportInputs& in, std::vecto
   r2.pid = cell(rec[kPid].peak, 3) + " rad";
   r2.verdict = at_most(rec[kTdc].peak, 0.07, 0.01);
   r2.rule = "reproduced if the peak |ψ_ref - ψ| from the onset on is ≤ 0.07 rad; partly if ≤ 0.08";
-  r2.note = "The peak scales with the disturbance, whose size the paper does not give: with ours (3 rad/s², 0.5 s) "
-            "the bound is a statement about our scenario, not a reproduction of theirs.";
+  r2.note =
+      "The peak scales with the disturbance, whose size the paper does not give: with ours (3 rad/s², 0.5 s) "
+      "the bound is a statement about our scenario, not a reproduction of theirs.";
   claims.push_back(r2);
   ClaimRow r3;
   r3.figure = "Fig. 9";
@@ -583,15 +608,20 @@ FigureSection figure9(const FlightBook& book, const ReportInputs& in, std::vecto
   r4.figure = "Fig. 9(c)";
   r4.claim = "the LESO estimates the total disturbance";
   r4.paper = "curve only";
-  r4.ladrc_tdc = "RMS(z3 - f_true) " + cell(eso_rms[kTdc], 3) + " rad/s² (against raw f_true: " + cell(eso_raw_rms[kTdc], 3) + ")";
+  r4.ladrc_tdc =
+      "RMS(z3 - f_true) " + cell(eso_rms[kTdc], 3) + " rad/s² (against raw f_true: " + cell(eso_raw_rms[kTdc], 3) + ")";
   r4.ladrc = "RMS(z3 - f_true) " + cell(eso_rms[kLadrc], 3) + " rad/s² (raw: " + cell(eso_raw_rms[kLadrc], 3) + ")";
   r4.pid = "no observer";
   r4.verdict = at_most(eso_rms[kLadrc], 0.3 * pulse, 0.2 * pulse);
-  r4.rule = "reproduced if the RMS of z3 - f_true (filtered by w0³/(s + w0)³) over [7.5, 10) s is ≤ 30 % of the 3 rad/s² pulse (plain LADRC, "
-            "whose ESO carries the whole disturbance); partly if ≤ 50 %";
-  r4.note = "Compared with the true f filtered by the observer's own poles (an exact observer's view), so the residual is the yaw measurement noise passed through the observer, not its lag. Against the raw, "
-            "unfiltered f_true (in brackets) the error is as large as the pulse: the raw f is dominated by (1/Jz - b0)·u "
-            "with a noisy command u, which no observer of this bandwidth can follow (and the figure shows).";
+  r4.rule =
+      "reproduced if the RMS of z3 - f_true (filtered by w0³/(s + w0)³) over [7.5, 10) s is ≤ 30 % of the 3 rad/s² "
+      "pulse (plain LADRC, "
+      "whose ESO carries the whole disturbance); partly if ≤ 50 %";
+  r4.note =
+      "Compared with the true f filtered by the observer's own poles (an exact observer's view), so the residual is "
+      "the yaw measurement noise passed through the observer, not its lag. Against the raw, "
+      "unfiltered f_true (in brackets) the error is as large as the pulse: the raw f is dominated by (1/Jz - b0)·u "
+      "with a noisy command u, which no observer of this bandwidth can follow (and the figure shows).";
   claims.push_back(r4);
   return s;
 }
@@ -603,7 +633,9 @@ FigureSection figure10(const FlightBook& book, const ReportInputs& in, std::vect
   s.heading = "Figure 10: yaw with mass +30 % and inertia -30 %, gains unchanged";
   Figure& f = s.figure;
   f.stem = "fig10_parameter_robustness";
-  f.title = "Fig. 10 - yaw step of 0.5 rad at 1 s on the nominal plant, mass +30 % and inertia -30 % (controllers keep the nominal model)";
+  f.title =
+      "Fig. 10 - yaw step of 0.5 rad at 1 s on the nominal plant, mass +30 % and inertia -30 % (controllers keep the "
+      "nominal model)";
   f.rows = 2;
   f.columns = 2;
   f.width = 1300;
@@ -623,7 +655,8 @@ FigureSection figure10(const FlightBook& book, const ReportInputs& in, std::vect
     p.series.push_back(reference("reference ψ_ref", nominal.column("t"), nominal.column("psi_ref"), kGrey));
     for (int k = 0; k < 3; ++k) {
       const Flight& fl = book.get(id(plants[k], v));
-      p.series.push_back(line(plant_labels[k], fl.column("t"), fl.column("psi"), plant_colours[k], dashes[k], k == 0 ? 2.6 : 1.5));
+      p.series.push_back(
+          line(plant_labels[k], fl.column("t"), fl.column("psi"), plant_colours[k], dashes[k], k == 0 ? 2.6 : 1.5));
     }
     p.ymin = -0.05;
     p.ymax = 0.7;
@@ -660,13 +693,16 @@ FigureSection figure10(const FlightBook& book, const ReportInputs& in, std::vect
                     cell(diff[v][1], 3) + " (" + pct(100 * diff[v][1] / 0.5) + ")"});
   }
   std::ostringstream md;
-  md << "`paper_mass_plus30.json` and `paper_inertia_minus30.json` change the true plant only; the nominal curve is the "
+  md << "`paper_mass_plus30.json` and `paper_inertia_minus30.json` change the true plant only; the nominal curve is "
+        "the "
         "same file with `plant_variation` removed. \"Coincide\" is measured as the largest |ψ_varied - ψ_nominal| over "
         "the flight, in rad and as a fraction of the 0.5 rad step. With the TDC on, the processor also cancels the "
-        "model mismatch (docs/fault_tolerance.md), so panel (a) is expected to coincide more closely than plain LADRC.\n\n";
+        "model mismatch (docs/fault_tolerance.md), so panel (a) is expected to coincide more closely than plain "
+        "LADRC.\n\n";
   md << markdown_table({"controller", "max |Δψ|, mass +30 % [rad]", "max |Δψ|, inertia -30 % [rad]"}, rows);
-  md << "\n" << commands_block(book, {id("mass_plus30", kTdc), id("inertia_minus30", kTdc), id("yaw_nominal", kTdc)},
-                               in.gains_argument);
+  md << "\n"
+     << commands_block(book, {id("mass_plus30", kTdc), id("inertia_minus30", kTdc), id("yaw_nominal", kTdc)},
+                       in.gains_argument);
   s.markdown = md.str();
 
   for (int k = 0; k < 2; ++k) {
@@ -683,20 +719,25 @@ FigureSection figure10(const FlightBook& book, const ReportInputs& in, std::vect
     c2.rule = "reproduced if max |Δψ| ≤ 2 % of the 0.5 rad step; partly if ≤ 5 %";
     const bool tdc_ok = diff[kTdc][k] <= kCoincideFraction * 0.5;
     const bool plain_ok = diff[kLadrc][k] <= kCoincideFraction * 0.5;
-    c2.note = tdc_ok && !plain_ok ? "Plain LADRC differs by " + pct(100 * diff[kLadrc][k] / 0.5) + " of the step: the TDC, not the ESO alone, makes the curves coincide. "
+    c2.note = tdc_ok && !plain_ok ? "Plain LADRC differs by " + pct(100 * diff[kLadrc][k] / 0.5) +
+                                        " of the step: the TDC, not the ESO alone, makes the curves coincide. "
               : tdc_ok ? std::string("Plain LADRC coincides as well: the ESO alone absorbs the variation. ")
-                       : "Neither LADRC variant coincides (the difference is " + pct(100 * diff[kTdc][k] / 0.5) + " of the step with TDC, " +
-                             pct(100 * diff[kLadrc][k] / 0.5) + " without) and PID differs less (" + pct(100 * diff[kPid][k] / 0.5) + "). ";
+                       : "Neither LADRC variant coincides (the difference is " + pct(100 * diff[kTdc][k] / 0.5) +
+                             " of the step with TDC, " + pct(100 * diff[kLadrc][k] / 0.5) +
+                             " without) and PID differs less (" + pct(100 * diff[kPid][k] / 0.5) + "). ";
     const Flight& nominal = book.get(id("yaw_nominal", kTdc));
     const Flight& varied = book.get(id(plants[k + 1], kTdc));
-    c2.note += std::string("The differences sit in the first second of the step (panel c), where the tuned yaw loop (wc ") +
-               cell(in.tuned->ladrc[control::loop_index(control::Loop::kPsi)].wc, 3) + " rad/s) acts hardest " +
-               "(saturated periods with TDC: nominal " + pct(100 * nominal.metrics.saturation_fraction) + ", varied " +
-               pct(100 * varied.metrics.saturation_fraction) + "). ";
-    c2.note += k == 0 ? "Mass enters yaw only through the rotor limits: a heavier aircraft hovers at faster rotors, leaving less "
-                        "yaw-torque authority below w_max."
-                      : "Inertia -30 % makes the true yaw gain 1/Jz 43 % larger than the controller assumes, and the "
-                        "tuned b0 already differs from the nominal 1/Jz.";
+    c2.note +=
+        std::string("The differences sit in the first second of the step (panel c), where the tuned yaw loop (wc ") +
+        cell(in.tuned->ladrc[control::loop_index(control::Loop::kPsi)].wc, 3) + " rad/s) acts hardest " +
+        "(saturated periods with TDC: nominal " + pct(100 * nominal.metrics.saturation_fraction) + ", varied " +
+        pct(100 * varied.metrics.saturation_fraction) + "). ";
+    c2.note +=
+        k == 0
+            ? "Mass enters yaw only through the rotor limits: a heavier aircraft hovers at faster rotors, leaving less "
+              "yaw-torque authority below w_max."
+            : "Inertia -30 % makes the true yaw gain 1/Jz 43 % larger than the controller assumes, and the "
+              "tuned b0 already differs from the nominal 1/Jz.";
     claims.push_back(c2);
   }
   return s;
@@ -735,7 +776,8 @@ FigureSection figure11(const FlightBook& book, const ReportInputs& in, std::vect
   double extent = 0.02;
   for (const Flight* fl : {&tdc, &pid}) {
     const std::vector<double> tt = fl->column("t");
-    for (const char* angle : {"phi", "theta", "psi"}) extent = std::max(extent, max_abs_in_window(tt, fl->column(angle), 15.0, 40.0));
+    for (const char* angle : {"phi", "theta", "psi"})
+      extent = std::max(extent, max_abs_in_window(tt, fl->column(angle), 15.0, 40.0));
   }
   c.ymin = d.ymin = -1.1 * extent;
   c.ymax = d.ymax = 1.1 * extent;
@@ -744,7 +786,9 @@ FigureSection figure11(const FlightBook& book, const ReportInputs& in, std::vect
   Panel e;
   e.row = 2;
   e.column_span = 2;
-  e.title = "(e) fault-induced deviation |p_faulty - p_healthy| (same noise, fault removed); dotted: 5 mm; dashed: fault, fault + 8 s";
+  e.title =
+      "(e) fault-induced deviation |p_faulty - p_healthy| (same noise, fault removed); dotted: 5 mm; dashed: fault, "
+      "fault + 8 s";
   e.xlabel = "t [s]";
   e.ylabel = "deviation [mm] (log scale)";
   e.log_y = true;
@@ -794,12 +838,13 @@ FigureSection figure11(const FlightBook& book, const ReportInputs& in, std::vect
     rows[v].insert(rows[v].begin() + 4, mm(noise_rms[v]));
     rows[v].insert(rows[v].begin() + 5, noise_rec[v].recovered ? cell(noise_rec[v].time, 3) : std::string("never"));
   }
-  md << markdown_table({"controller", "peak fault-induced deviation", "peak at [s after fault]", "below 5 mm for good after [s]",
-                        "pre-fault RMS error (noise)", "below it for good after [s]", "pre-fault band (max)",
-                        "back within band after [s]"},
+  md << markdown_table({"controller", "peak fault-induced deviation", "peak at [s after fault]",
+                        "below 5 mm for good after [s]", "pre-fault RMS error (noise)", "below it for good after [s]",
+                        "pre-fault band (max)", "back within band after [s]"},
                        rows);
-  md << "\n" << commands_block(book, {id("rotor_fault", kTdc), id("rotor_fault", kTdc, "healthy"), id("rotor_fault", kPid)},
-                               in.gains_argument);
+  md << "\n"
+     << commands_block(book, {id("rotor_fault", kTdc), id("rotor_fault", kTdc, "healthy"), id("rotor_fault", kPid)},
+                       in.gains_argument);
   s.markdown = md.str();
 
   ClaimRow c1;
@@ -807,7 +852,7 @@ FigureSection figure11(const FlightBook& book, const ReportInputs& in, std::vect
   c1.claim = "after the rotor fault, fault-tolerant control reaches stable flight within 8 s";
   c1.paper = "≤ 8 s";
   auto text = [&](int v) {
-    const std::string back = !noise_rec[v].recovered ? std::string("never")
+    const std::string back = !noise_rec[v].recovered    ? std::string("never")
                              : noise_rec[v].time == 0.0 ? std::string("0 s: never above the noise level")
                                                         : cell(noise_rec[v].time, 3) + " s";
     return back + " (peak " + mm(rec[v].peak) +
@@ -817,12 +862,14 @@ FigureSection figure11(const FlightBook& book, const ReportInputs& in, std::vect
   c1.ladrc = text(kLadrc);
   c1.pid = text(kPid);
   c1.verdict = noise_rec[kTdc].recovered ? at_most(noise_rec[kTdc].time, 8.0, 2.0) : Verdict::kNotReproduced;
-  c1.rule = "reproduced if the fault-induced deviation stays below the flight's pre-fault RMS position error (the noise "
-            "level, at least 5 mm) from ≤ 8 s after the fault on; partly if ≤ 10 s";
-  c1.note = "The paper's 'stable' criterion is not given. The stricter 5 mm rule of docs/fault_tolerance.md is shown in "
-            "brackets: with these gains the faulty and healthy twins keep differing by several mm for good, because "
-            "the same noise meets saturated rotors differently, so that rule never passes. The pre-fault band rule gives " +
-            (band_rec[kTdc].recovered ? cell(band_rec[kTdc].time, 3) + " s" : std::string("never")) + " for LADRC + TDC.";
+  c1.rule =
+      "reproduced if the fault-induced deviation stays below the flight's pre-fault RMS position error (the noise "
+      "level, at least 5 mm) from ≤ 8 s after the fault on; partly if ≤ 10 s";
+  c1.note =
+      "The paper's 'stable' criterion is not given. The stricter 5 mm rule of docs/fault_tolerance.md is shown in "
+      "brackets: with these gains the faulty and healthy twins keep differing by several mm for good, because "
+      "the same noise meets saturated rotors differently, so that rule never passes. The pre-fault band rule gives " +
+      (band_rec[kTdc].recovered ? cell(band_rec[kTdc].time, 3) + " s" : std::string("never")) + " for LADRC + TDC.";
   claims.push_back(c1);
   return s;
 }
@@ -879,8 +926,10 @@ FigureSection figure12(const FlightBook& book, const ReportInputs& in, std::vect
     const std::vector<double> t = faulty.column("t");
     const std::vector<double> err = position_error(faulty);
     const std::vector<double> d = fault_deviation(faulty, healthy);
-    b.series.push_back(line(v == kLadrc ? "LADRC without fault tolerance" : kVariants[v].label, t, err, kVariants[v].colour));
-    c.series.push_back(line(v == kLadrc ? "LADRC without fault tolerance" : kVariants[v].label, t, scaled(d, 1000.0), kVariants[v].colour));
+    b.series.push_back(
+        line(v == kLadrc ? "LADRC without fault tolerance" : kVariants[v].label, t, err, kVariants[v].colour));
+    c.series.push_back(line(v == kLadrc ? "LADRC without fault tolerance" : kVariants[v].label, t, scaled(d, 1000.0),
+                            kVariants[v].colour));
     const RecoveryFigure r = recovery_after(t, d, kFault, kFaultThreshold);
     peak[v] = r.peak;
     rms_dev[v] = rms_from(t, d, kFault);
@@ -890,16 +939,19 @@ FigureSection figure12(const FlightBook& book, const ReportInputs& in, std::vect
 
   std::vector<std::vector<std::string>> rows;
   for (int v = 0; v < 3; ++v) {
-    rows.push_back({v == kLadrc ? "LADRC without fault tolerance" : kVariants[v].label, cell(rms_track[v], 3), mm(peak[v]), mm(rms_dev[v])});
+    rows.push_back({v == kLadrc ? "LADRC without fault tolerance" : kVariants[v].label, cell(rms_track[v], 3),
+                    mm(peak[v]), mm(rms_dev[v])});
   }
   std::ostringstream md;
   md << "`paper_ellipse_fault.json`. The paper's Fig. 12 compares LADRC with fault tolerance (blue) and without "
         "(green); PID is added in red. Panel (b) is the whole tracking error (mostly the position loops' lag on a "
         "6 m/s path), panel (c) what the fault adds to it.\n\n";
-  md << markdown_table({"controller", "RMS |r - p| after the fault [m]", "peak fault-induced deviation", "RMS fault-induced deviation"},
-                       rows);
-  md << "\n" << commands_block(book, {id("ellipse_fault", kTdc), id("ellipse_fault", kLadrc), id("ellipse_fault", kPid)},
-                               in.gains_argument);
+  md << markdown_table(
+      {"controller", "RMS |r - p| after the fault [m]", "peak fault-induced deviation", "RMS fault-induced deviation"},
+      rows);
+  md << "\n"
+     << commands_block(book, {id("ellipse_fault", kTdc), id("ellipse_fault", kLadrc), id("ellipse_fault", kPid)},
+                       in.gains_argument);
   s.markdown = md.str();
 
   ClaimRow c1;
@@ -912,15 +964,19 @@ FigureSection figure12(const FlightBook& book, const ReportInputs& in, std::vect
   c1.pid = text(kPid);
   const bool smaller = peak[kTdc] < peak[kLadrc];
   const bool not_worse = rms_track[kTdc] <= rms_track[kLadrc] * 1.01;
-  c1.verdict = smaller && not_worse ? Verdict::kReproduced : (smaller || not_worse ? Verdict::kPartly : Verdict::kNotReproduced);
-  c1.rule = "reproduced if the TDC shrinks the fault-induced deviation and the tracking error after the fault is no "
-            "worse (within 1 %) than without it";
-  c1.note = (smaller ? "The TDC divides the fault's peak effect by " + cell(peak[kLadrc] / std::max(peak[kTdc], 1e-12), 3) + "; "
-                     : "The TDC does not shrink the fault's effect here (peak " + mm(peak[kTdc]) + " with, " + mm(peak[kLadrc]) +
-                           " without): with rotors saturated most of the time (see 'Read this first') it has no authority "
-                           "left to cancel the deficit. ") +
-            "The total tracking error is dominated by the position loops' lag, which the TDC does not change, so the "
-            "two paths look alike at the scale of the ellipse: the fault's effect is millimetres.";
+  c1.verdict =
+      smaller && not_worse ? Verdict::kReproduced : (smaller || not_worse ? Verdict::kPartly : Verdict::kNotReproduced);
+  c1.rule =
+      "reproduced if the TDC shrinks the fault-induced deviation and the tracking error after the fault is no "
+      "worse (within 1 %) than without it";
+  c1.note =
+      (smaller
+           ? "The TDC divides the fault's peak effect by " + cell(peak[kLadrc] / std::max(peak[kTdc], 1e-12), 3) + "; "
+           : "The TDC does not shrink the fault's effect here (peak " + mm(peak[kTdc]) + " with, " + mm(peak[kLadrc]) +
+                 " without): with rotors saturated most of the time (see 'Read this first') it has no authority "
+                 "left to cancel the deficit. ") +
+      "The total tracking error is dominated by the position loops' lag, which the TDC does not change, so the "
+      "two paths look alike at the scale of the ellipse: the fault's effect is millimetres.";
   claims.push_back(c1);
   return s;
 }
@@ -932,7 +988,8 @@ FigureSection figure13(const FlightBook& book, const ReportInputs& in, std::vect
   s.heading = "Figure 13: the control inputs on the faulty ellipse";
   Figure& f = s.figure;
   f.stem = "fig13_control_inputs";
-  f.title = "Fig. 13 - commands sent to the mixer U1..U4 on the faulty ellipse (rotor 1 at 80 % from 20 s, dashed line)";
+  f.title =
+      "Fig. 13 - commands sent to the mixer U1..U4 on the faulty ellipse (rotor 1 at 80 % from 20 s, dashed line)";
   f.rows = 4;
   f.columns = 2;
   f.width = 1300;
@@ -950,7 +1007,8 @@ FigureSection figure13(const FlightBook& book, const ReportInputs& in, std::vect
       p.xlabel = k == 3 ? "t [s]" : "";
       p.ylabel = labels[k];
       p.vertical_markers = {20.0};
-      p.series.push_back(line("", flights[col]->column("t"), flights[col]->column(names[k]), kVariants[variants[col]].colour, 1, 1.0));
+      p.series.push_back(
+          line("", flights[col]->column("t"), flights[col]->column(names[k]), kVariants[variants[col]].colour, 1, 1.0));
       // Same vertical range in both columns, so that the comparison is honest.
       double lo = INFINITY, hi = -INFINITY;
       for (const Flight* fl : flights) {
@@ -992,8 +1050,9 @@ FigureSection figure13(const FlightBook& book, const ReportInputs& in, std::vect
   md << "The commands U1..U4 sent to the mixer (the fault processor's U_A for LADRC + TDC), as in the trace columns "
         "U1..U4. The standard deviations over [10, 20) s, before the fault, show how much of the measurement noise "
         "reaches the actuators.\n\n";
-  md << markdown_table({"controller", "sd U1 [N]", "sd U2 [N m]", "sd U3 [N m]", "sd U4 [N m]", "saturated periods", "effort [s]"},
-                       rows);
+  md << markdown_table(
+      {"controller", "sd U1 [N]", "sd U2 [N m]", "sd U3 [N m]", "sd U4 [N m]", "saturated periods", "effort [s]"},
+      rows);
   md << "\n";
   s.markdown = md.str();
 
@@ -1006,23 +1065,26 @@ FigureSection figure13(const FlightBook& book, const ReportInputs& in, std::vect
   c1.pid = "sd U1 " + rows[1][1] + " N, saturated " + rows[1][5];
   c1.verdict = Verdict::kNotTested;
   c1.rule = "nothing to test: the paper states no property of the inputs";
-  c1.note = "Shown for inspection; the TDC passes thrust noise of about m·sigma_dz/tau to U1 (docs/fault_tolerance.md).";
+  c1.note =
+      "Shown for inspection; the TDC passes thrust noise of about m·sigma_dz/tau to U1 (docs/fault_tolerance.md).";
   claims.push_back(c1);
   (void)in;
   return s;
 }
 
 ClaimRow overall_claim(const FlightBook& book) {
-  const char* experiments[] = {"attitude_steps", "hover_noise", "disturbance", "mass_plus30", "inertia_minus30",
-                               "rotor_fault", "ellipse_fault"};
+  const char* experiments[] = {"attitude_steps",  "hover_noise", "disturbance",  "mass_plus30",
+                               "inertia_minus30", "rotor_fault", "ellipse_fault"};
   int wins = 0, total = 0;
   std::string losses;
   for (const char* e : experiments) {
     ++total;
     const double tdc = total_iae(book.get(id(e, kTdc)));
     const double pid = total_iae(book.get(id(e, kPid)));
-    if (tdc < pid) ++wins;
-    else losses += (losses.empty() ? "" : ", ") + std::string(e) + " (" + cell(tdc, 3) + " vs " + cell(pid, 3) + ")";
+    if (tdc < pid)
+      ++wins;
+    else
+      losses += (losses.empty() ? "" : ", ") + std::string(e) + " (" + cell(tdc, 3) + " vs " + cell(pid, 3) + ")";
   }
   int plain_wins = 0;
   for (const char* e : experiments) plain_wins += total_iae(book.get(id(e, kLadrc))) < total_iae(book.get(id(e, kPid)));
@@ -1034,7 +1096,9 @@ ClaimRow overall_claim(const FlightBook& book) {
   c.ladrc = "lower IAE than PID in " + std::to_string(plain_wins) + " of " + std::to_string(total);
   c.pid = "baseline";
   c.verdict = wins == total ? Verdict::kReproduced : (2 * wins > total ? Verdict::kPartly : Verdict::kNotReproduced);
-  c.rule = "reproduced if LADRC + TDC has the lower total IAE of the tracked channels in every experiment; partly in a majority";
+  c.rule =
+      "reproduced if LADRC + TDC has the lower total IAE of the tracked channels in every experiment; partly in a "
+      "majority";
   c.note = (losses.empty() ? std::string("No exception. ") : "PID is better in: " + losses + ". ") +
            "Our PID baseline is hand-picked, not tuned, so this compares a tuned controller with an untuned one.";
   return c;
@@ -1053,7 +1117,8 @@ std::string definitions() {
         "(docs/model.md), i.e. what `simulate` prints.\n"
      << "- **Verdicts**: *reproduced* when our number meets the rule in the row; *partly* when the qualitative claim "
         "holds but the number misses, or one of two conditions holds; *not reproduced* otherwise. The thresholds: "
-        "overshoot within ±" << kOvershootTolerancePp << " pp; coupling below " << 100 * kCouplingFraction
+        "overshoot within ±"
+     << kOvershootTolerancePp << " pp; coupling below " << 100 * kCouplingFraction
      << " % of the pulse; curves coincide when max |Δψ| ≤ " << 100 * kCoincideFraction
      << " % of the step; fault recovery when the fault-induced deviation is below " << 1000 * kFaultThreshold
      << " mm for good.\n";
@@ -1155,7 +1220,8 @@ ReportContent build_report(const ReportInputs& in) {
       if (!m.tracked) continue;
       channels += (channels.empty() ? "" : ", ") + std::string(objectives::kChannelNames[c]) + " " + cell(m.iae, 3);
     }
-    rows.push_back({"`" + f.spec.id + "`", f.metrics.diverged ? "**diverged** at " + cell(f.metrics.divergence_time, 4) + " s" : "no",
+    rows.push_back({"`" + f.spec.id + "`",
+                    f.metrics.diverged ? "**diverged** at " + cell(f.metrics.divergence_time, 4) + " s" : "no",
                     channels, cell(f.metrics.effort, 3), pct(100 * f.metrics.saturation_fraction)});
   }
   std::string saturated;
@@ -1163,7 +1229,8 @@ ReportContent build_report(const ReportInputs& in) {
   for (const Flight& f : book.all()) {
     if (f.metrics.saturation_fraction > 0.1) {
       ++saturated_count;
-      saturated += (saturated.empty() ? "" : ", ") + std::string("`") + f.spec.id + "` " + pct(100 * f.metrics.saturation_fraction);
+      saturated += (saturated.empty() ? "" : ", ") + std::string("`") + f.spec.id + "` " +
+                   pct(100 * f.metrics.saturation_fraction);
     }
   }
   if (saturated_count > 0) {
@@ -1174,7 +1241,8 @@ ReportContent build_report(const ReportInputs& in) {
         "shows U1 and U3); the tuning cost (ITAE of the tracking error only) neither sees nor penalises it. Numbers "
         "from those flights describe a bang-bang controller, not the linear LADRC of the paper.\n";
   }
-  out.flights_markdown = markdown_table({"flight", "diverged", "IAE per tracked channel", "effort [s]", "saturated periods"}, rows);
+  out.flights_markdown =
+      markdown_table({"flight", "diverged", "IAE per tracked channel", "effort [s]", "saturated periods"}, rows);
   out.flights = std::move(book.all());
   return out;
 }

@@ -17,8 +17,8 @@ namespace ladrc::app {
 enum class ReportController { kLadrc, kPid };
 
 struct FlightSpec {
-  std::string id;         // unique key: "attitude_steps/ladrc_tdc"
-  std::string scenario;   // paper scenario stem: "paper_attitude_steps"
+  std::string id;        // unique key: "attitude_steps/ladrc_tdc"
+  std::string scenario;  // paper scenario stem: "paper_attitude_steps"
   ReportController controller = ReportController::kLadrc;
   bool fault_processor = false;
   bool remove_faults = false;           // healthy twin (same name, hence the same noise)

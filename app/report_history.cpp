@@ -26,7 +26,8 @@ double number(const std::string& s, const std::string& where, const char* what) 
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != s.size() || !std::isfinite(v)) throw InputError(where + ": " + what + " must be a finite number, got \"" + s + "\"");
+  if (used == 0 || used != s.size() || !std::isfinite(v))
+    throw InputError(where + ": " + what + " must be a finite number, got \"" + s + "\"");
   return v;
 }
 

@@ -101,8 +101,10 @@ std::string figure_script(const Figure& f, const std::string& data_file, const s
   for (const Panel& p : f.panels) {
     out << "reset\n"
         << "set origin " << p.column * cell_w << "," << 1.0 - top - (p.row + 1) * cell_h << "\n";
-    if (p.equal_axes) out << "set size ratio -1 " << p.column_span * cell_w << "," << cell_h << "\n";
-    else out << "set size " << p.column_span * cell_w << "," << cell_h << "\n";
+    if (p.equal_axes)
+      out << "set size ratio -1 " << p.column_span * cell_w << "," << cell_h << "\n";
+    else
+      out << "set size " << p.column_span * cell_w << "," << cell_h << "\n";
     out << "set title " << quoted(p.title) << "\n"
         << "set xlabel " << quoted(p.xlabel) << "\n"
         << "set ylabel " << quoted(p.ylabel) << "\n"
@@ -156,8 +158,10 @@ PlotRun run_gnuplot(const std::string& gnuplot, const std::string& directory, co
     run.message = "gnuplot wrote no picture, see " + log_file;
   } else {
     fs::rename(temporary, fs::path(directory) / final_png, error);
-    if (error) run.message = "cannot rename " + temporary.string() + ": " + error.message();
-    else run.drawn = true;
+    if (error)
+      run.message = "cannot rename " + temporary.string() + ": " + error.message();
+    else
+      run.drawn = true;
   }
   if (!run.drawn) fs::remove(temporary, error);
   return run;

@@ -31,9 +31,9 @@ struct Panel {
   int row = 0, column = 0, column_span = 1;
   bool equal_axes = false;  // x and y on the same scale (a flight path)
   bool log_y = false;
-  double xmin = 0.0, xmax = 0.0;  // xmin < xmax: fixed x range, else autoscale
-  double ymin = 0.0, ymax = 0.0;  // ymin < ymax: fixed y range
-  std::string key = "top right";  // gnuplot `set key` position
+  double xmin = 0.0, xmax = 0.0;         // xmin < xmax: fixed x range, else autoscale
+  double ymin = 0.0, ymax = 0.0;         // ymin < ymax: fixed y range
+  std::string key = "top right";         // gnuplot `set key` position
   std::vector<double> vertical_markers;  // dashed grey lines at these x (a fault, a deadline)
 };
 

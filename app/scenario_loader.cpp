@@ -24,7 +24,6 @@ int state_index(const std::string& name) {
   return -1;
 }
 
-
 ReferenceSignal parse_reference(const Json& json, const std::string& pointer, JsonIssues& issues, double hold) {
   ReferenceSignal ref;
   ref.initial = hold;
@@ -79,8 +78,10 @@ plant::DisturbanceChannel parse_disturbance_channel(ObjectReader& r, bool& ok) {
     if (name == allowed[i]) return static_cast<plant::DisturbanceChannel>(i);
   }
   ok = false;
-  if (!r.has("channel")) r.issues().add(r.pointer("channel"), "is required: one of roll pitch yaw x y z");
-  else add_unknown_name(r.issues(), r.pointer("channel"), "disturbance channel", name, allowed);
+  if (!r.has("channel"))
+    r.issues().add(r.pointer("channel"), "is required: one of roll pitch yaw x y z");
+  else
+    add_unknown_name(r.issues(), r.pointer("channel"), "disturbance channel", name, allowed);
   return plant::DisturbanceChannel::kRoll;
 }
 
@@ -114,15 +115,18 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
   s.name = r.string("name", default_name);
   s.description = r.string("description", "");
   s.duration = r.positive("duration", s.duration);
-  if (s.duration > 3600.0) issues.add(r.pointer("duration"), "must be at most 3600 s, got " + std::to_string(s.duration));
+  if (s.duration > 3600.0)
+    issues.add(r.pointer("duration"), "must be at most 3600 s, got " + std::to_string(s.duration));
 
   if (auto init = r.object("initial_state")) {
     for (int i = 0; i < plant::kStateSize; ++i) s.initial_state[i] = init->number(plant::kStateNames[i], 0.0);
     init->finish();
   }
   const std::string mode = r.string("mode", "position");
-  if (mode == "attitude") s.attitude_mode = true;
-  else if (mode != "position") add_unknown_name(issues, r.pointer("mode"), "mode", mode, {"position", "attitude"});
+  if (mode == "attitude")
+    s.attitude_mode = true;
+  else if (mode != "position")
+    add_unknown_name(issues, r.pointer("mode"), "mode", mode, {"position", "attitude"});
 
   // Each channel holds its initial value unless told otherwise.
   for (int c = 0; c < kChannelCount; ++c) s.references[c].initial = s.initial_state[objectives::kChannelState[c]];
@@ -136,8 +140,9 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
     if (!s.attitude_mode) {
       for (Channel c : {Channel::kPhi, Channel::kTheta}) {
         if (refs->has(kChannelNames[static_cast<int>(c)]))
-          issues.add(refs->pointer(kChannelNames[static_cast<int>(c)]),
-                     "phi and theta references need \"mode\": \"attitude\" (in position mode the x and y loops set them)");
+          issues.add(
+              refs->pointer(kChannelNames[static_cast<int>(c)]),
+              "phi and theta references need \"mode\": \"attitude\" (in position mode the x and y loops set them)");
       }
     } else {
       for (Channel c : {Channel::kX, Channel::kY}) {
@@ -151,7 +156,8 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
 
   if (auto noise = r.object("noise")) {
     s.noise.level = noise->non_negative("level", 0.0);
-    if (s.noise.level > 1.0) issues.add(noise->pointer("level"), "must be in [0, 1] (0.05 is 5 %), got " + std::to_string(s.noise.level));
+    if (s.noise.level > 1.0)
+      issues.add(noise->pointer("level"), "must be in [0, 1] (0.05 is 5 %), got " + std::to_string(s.noise.level));
     s.noise.seed = static_cast<std::uint64_t>(noise->integer("seed", 1, 0, (1LL << 53)));
     if (const Json* signals = noise->array("signals")) {
       s.noise.applies.fill(false);
@@ -159,9 +165,12 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
         const Json& v = (*signals)[i];
         const std::string at = noise->pointer("signals") + "/" + std::to_string(i);
         const int idx = v.is_string() ? state_index(v.get<std::string>()) : -1;
-        if (!v.is_string()) issues.add(at, "must be a state name, got " + describe(v));
-        else if (idx < 0) add_unknown_name(issues, at, "signal", v.get<std::string>(), names(plant::kStateNames, plant::kStateSize));
-        else s.noise.applies[idx] = true;
+        if (!v.is_string())
+          issues.add(at, "must be a state name, got " + describe(v));
+        else if (idx < 0)
+          add_unknown_name(issues, at, "signal", v.get<std::string>(), names(plant::kStateNames, plant::kStateSize));
+        else
+          s.noise.applies[idx] = true;
       }
     }
     if (auto scale = noise->object("scale")) {
@@ -183,8 +192,10 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
       const auto it = std::find(kinds.begin(), kinds.end(), kind);
       if (it == kinds.end()) {
         ok = false;
-        if (!d.has("kind")) issues.add(d.pointer("kind"), "is required: one of constant step pulse sine");
-        else add_unknown_name(issues, d.pointer("kind"), "disturbance kind", kind, kinds);
+        if (!d.has("kind"))
+          issues.add(d.pointer("kind"), "is required: one of constant step pulse sine");
+        else
+          add_unknown_name(issues, d.pointer("kind"), "disturbance kind", kind, kinds);
       } else {
         c.kind = static_cast<plant::DisturbanceKind>(it - kinds.begin());
       }
@@ -198,7 +209,8 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
       d.finish();
       if (!ok) continue;
       if (s.disturbances.size() >= plant::Disturbances::kCapacity) {
-        issues.add(d.pointer(), "too many disturbance components (at most " + std::to_string(plant::Disturbances::kCapacity) + ")");
+        issues.add(d.pointer(),
+                   "too many disturbance components (at most " + std::to_string(plant::Disturbances::kCapacity) + ")");
         continue;
       }
       s.disturbances.add(c);
@@ -212,13 +224,15 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
       plant::RotorFault fault;
       fault.rotor = static_cast<int>(f.integer("rotor", 1, 1, 4));
       fault.alpha = f.non_negative("alpha", 1.0);
-      if (fault.alpha > 1.0) issues.add(f.pointer("alpha"), "must be in [0, 1] (0.8 = 20 % loss), got " + std::to_string(fault.alpha));
+      if (fault.alpha > 1.0)
+        issues.add(f.pointer("alpha"), "must be in [0, 1] (0.8 = 20 % loss), got " + std::to_string(fault.alpha));
       fault.start = f.non_negative("start", 0.0);
       if (!f.has("rotor")) issues.add(f.pointer("rotor"), "is required (1..4)");
       if (!f.has("alpha")) issues.add(f.pointer("alpha"), "is required (effectiveness, 0..1)");
       f.finish();
       if (s.faults.size() >= plant::RotorFaultSchedule::kCapacity) {
-        issues.add(f.pointer(), "too many fault events (at most " + std::to_string(plant::RotorFaultSchedule::kCapacity) + ")");
+        issues.add(f.pointer(),
+                   "too many fault events (at most " + std::to_string(plant::RotorFaultSchedule::kCapacity) + ")");
         continue;
       }
       s.faults.add(fault);
@@ -248,8 +262,8 @@ objectives::Scenario parse_scenario(const Json& json, const std::string& pointer
     s.fault_processor.enabled = fp->boolean("enabled", s.fault_processor.enabled);
     s.fault_processor.filter_tau = fp->non_negative("filter_tau", s.fault_processor.filter_tau);
     if (s.fault_processor.filter_tau > 10.0)
-      issues.add(fp->pointer("filter_tau"), "must be a time in [0, 10] s (0: unfiltered), got " +
-                                                std::to_string(s.fault_processor.filter_tau));
+      issues.add(fp->pointer("filter_tau"),
+                 "must be a time in [0, 10] s (0: unfiltered), got " + std::to_string(s.fault_processor.filter_tau));
     fp->finish();
   }
   r.mark_known("plant");  // read by load_scenario, which owns the nominal model
@@ -300,8 +314,6 @@ LoadedScenario load_scenario_json(const Json& json, const std::string& source, c
   return loaded;
 }
 
-LoadedScenario load_scenario(const std::string& path) {
-  return load_scenario_text(read_text_file(path), path);
-}
+LoadedScenario load_scenario(const std::string& path) { return load_scenario_text(read_text_file(path), path); }
 
 }  // namespace ladrc::app

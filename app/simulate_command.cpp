@@ -39,7 +39,7 @@ struct SimulateOptions {
   std::string metrics;
   bool quiet = false;
   std::string fault_processor = "scenario";  // on, off, or the scenario's fault_processor
-  double filter_tau = 0.0;  // used only when --filter-tau is given
+  double filter_tau = 0.0;                   // used only when --filter-tau is given
   bool fault_sweep = false;
   double sweep_step_percent = 5.0;
   double sweep_max_percent = 60.0;
@@ -56,8 +56,10 @@ struct SimulateOptions {
 // The fault processor the flight uses: the scenario's, overridden by the command line.
 objectives::FaultProcessorSpec processor_spec(const SimulateOptions& o, const objectives::Scenario& s) {
   objectives::FaultProcessorSpec spec = s.fault_processor;
-  if (o.fault_processor == "on") spec.enabled = true;
-  else if (o.fault_processor == "off") spec.enabled = false;
+  if (o.fault_processor == "on")
+    spec.enabled = true;
+  else if (o.fault_processor == "off")
+    spec.enabled = false;
   if (o.given("--filter-tau")) spec.filter_tau = o.filter_tau;
   return spec;
 }
@@ -80,11 +82,16 @@ double first_fault_time(const objectives::Scenario& s) {
 
 Json recovery_to_json(const FaultRecovery& f) {
   const auto num = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
-  return Json{{"fault_time", num(f.fault_time)},     {"window", num(f.window)},
-              {"band", num(f.band)},                 {"pre_fault_mean", num(f.pre_fault_mean)},
-              {"peak", num(f.peak)},                 {"peak_after", num(f.peak_after)},
-              {"recovered", f.recovered},            {"recovery_time", num(f.recovery_time)},
-              {"steady_error", num(f.steady_error)}, {"rms_before", num(f.rms_before)},
+  return Json{{"fault_time", num(f.fault_time)},
+              {"window", num(f.window)},
+              {"band", num(f.band)},
+              {"pre_fault_mean", num(f.pre_fault_mean)},
+              {"peak", num(f.peak)},
+              {"peak_after", num(f.peak_after)},
+              {"recovered", f.recovered},
+              {"recovery_time", num(f.recovery_time)},
+              {"steady_error", num(f.steady_error)},
+              {"rms_before", num(f.rms_before)},
               {"rms_after", num(f.rms_after)}};
 }
 
@@ -98,7 +105,8 @@ std::string format_cell(double v, int precision = 4) {
 
 void print_summary(std::ostream& out, const objectives::Scenario& s, const objectives::RolloutMetrics& m,
                    const std::string& controller, const std::string& gains_source, double cost) {
-  out << "scenario " << s.name << " (" << s.duration << " s) with " << controller << " gains from " << gains_source << "\n";
+  out << "scenario " << s.name << " (" << s.duration << " s) with " << controller << " gains from " << gains_source
+      << "\n";
   if (m.diverged) {
     out << "DIVERGED at t = " << m.divergence_time << " s: " << objectives::divergence_reason_name(m.reason) << "\n";
   } else {
@@ -114,7 +122,8 @@ void print_summary(std::ostream& out, const objectives::Scenario& s, const objec
     const bool steps = ch.step_count > 0;
     std::snprintf(line, sizeof line, "%-7s %10s %10s %10s %11s %9s %11s\n", objectives::kChannelNames[c],
                   format_cell(ch.iae).c_str(), format_cell(ch.itae).c_str(), format_cell(ch.max_abs_error).c_str(),
-                  steps ? format_cell(ch.overshoot_percent).c_str() : "-", steps ? format_cell(ch.rise_time).c_str() : "-",
+                  steps ? format_cell(ch.overshoot_percent).c_str() : "-",
+                  steps ? format_cell(ch.rise_time).c_str() : "-",
                   steps ? (ch.settled ? format_cell(ch.settling_time).c_str() : "unsettled") : "-");
     out << line;
   }
@@ -130,28 +139,32 @@ void print_recovery(std::ostream& out, const FaultRecovery& f) {
       << "  back within the band for good "
       << (f.recovered ? format_cell(f.recovery_time) + " s after the fault" : std::string("never (by the end)")) << "\n"
       << "  steady error (mean over the last " << format_cell(f.window) << " s) " << format_cell(f.steady_error)
-      << " m; RMS before / after the fault " << format_cell(f.rms_before) << " / " << format_cell(f.rms_after) << " m\n";
+      << " m; RMS before / after the fault " << format_cell(f.rms_before) << " / " << format_cell(f.rms_after)
+      << " m\n";
 }
 
 std::string percent(double fraction) {
   return fraction < 0.0 ? std::string("none") : format_cell(100.0 * fraction, 4) + " %";
 }
 
-void print_sweep(std::ostream& out, const objectives::Scenario& s, const FaultSweepResult& r, const FaultSweepOptions& o,
-                 const std::string& controller, const std::string& gains_source) {
-  out << "fault sweep of " << s.name << " with " << controller << " gains from " << gains_source << ": one rotor at a time "
+void print_sweep(std::ostream& out, const objectives::Scenario& s, const FaultSweepResult& r,
+                 const FaultSweepOptions& o, const std::string& controller, const std::string& gains_source) {
+  out << "fault sweep of " << s.name << " with " << controller << " gains from " << gains_source
+      << ": one rotor at a time "
       << "loses 0.." << format_cell(100.0 * r.losses.back()) << " % in " << format_cell(100.0 * o.loss_step)
-      << " % steps at t = " << format_cell(o.fault_time) << " s; processor filter_tau " << format_cell(o.processor.filter_tau)
-      << " s\n";
+      << " % steps at t = " << format_cell(o.fault_time) << " s; processor filter_tau "
+      << format_cell(o.processor.filter_tau) << " s\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-6s %-22s %-22s %s\n", "rotor", "largest loss flown", "", "grid (. flew, x diverged)");
+  std::snprintf(line, sizeof line, "%-6s %-22s %-22s %s\n", "rotor", "largest loss flown", "",
+                "grid (. flew, x diverged)");
   out << line;
   std::snprintf(line, sizeof line, "%-6s %-22s %-22s\n", "", "without processor", "with processor");
   out << line;
   for (int rotor = 1; rotor <= 4; ++rotor) {
     std::string grid[2];
     for (int p = 0; p < 2; ++p) {
-      for (std::size_t l = 0; l < r.losses.size(); ++l) grid[p] += r.cell(rotor, int(l), p == 1).metrics.diverged ? 'x' : '.';
+      for (std::size_t l = 0; l < r.losses.size(); ++l)
+        grid[p] += r.cell(rotor, int(l), p == 1).metrics.diverged ? 'x' : '.';
     }
     std::snprintf(line, sizeof line, "%-6d %-22s %-22s without %s  with %s\n", rotor,
                   percent(r.largest_flown[rotor - 1][0]).c_str(), percent(r.largest_flown[rotor - 1][1]).c_str(),
@@ -190,21 +203,28 @@ Json sweep_to_json(const objectives::Scenario& s, const FaultSweepResult& r, con
                      {"loss", c.loss},
                      {"fault_processor", c.processor},
                      {"diverged", c.metrics.diverged},
-                     {"divergence_time", std::isfinite(c.metrics.divergence_time) ? Json(c.metrics.divergence_time) : Json(nullptr)},
+                     {"divergence_time",
+                      std::isfinite(c.metrics.divergence_time) ? Json(c.metrics.divergence_time) : Json(nullptr)},
                      {"divergence_reason", objectives::divergence_reason_name(c.metrics.reason)},
                      {"saturation_fraction", c.metrics.saturation_fraction},
                      {"recovery", recovery_to_json(c.recovery)}});
   }
   Json largest = Json::array();
   for (int rotor = 1; rotor <= 4; ++rotor) {
-    const auto value = [&](int p) { return r.largest_flown[rotor - 1][p] < 0 ? Json(nullptr) : Json(r.largest_flown[rotor - 1][p]); };
+    const auto value = [&](int p) {
+      return r.largest_flown[rotor - 1][p] < 0 ? Json(nullptr) : Json(r.largest_flown[rotor - 1][p]);
+    };
     largest.push_back({{"rotor", rotor}, {"without_processor", value(0)}, {"with_processor", value(1)}});
   }
-  return Json{{"scenario", s.name},        {"controller", controller},
-              {"gains_source", gains_source}, {"fault_time", o.fault_time},
-              {"loss_step", o.loss_step},  {"losses", r.losses},
+  return Json{{"scenario", s.name},
+              {"controller", controller},
+              {"gains_source", gains_source},
+              {"fault_time", o.fault_time},
+              {"loss_step", o.loss_step},
+              {"losses", r.losses},
               {"filter_tau", o.processor.filter_tau},
-              {"largest_loss_flown", largest}, {"cells", cells}};
+              {"largest_loss_flown", largest},
+              {"cells", cells}};
 }
 
 int run_sweep(const SimulateOptions& o, const LoadedScenario& loaded, const GainsFile& gains,
@@ -216,7 +236,8 @@ int run_sweep(const SimulateOptions& o, const LoadedScenario& loaded, const Gain
   so.fault_time = o.fault_time >= 0.0 ? o.fault_time : std::isfinite(scenario_fault) ? scenario_fault : 20.0;
   so.processor = loaded.scenario.fault_processor;
   so.threads = static_cast<int>(o.threads);
-  if (o.threads > 4096) throw InputError("--threads: must be in [0, 4096] (0 = all cores), got " + std::to_string(o.threads));
+  if (o.threads > 4096)
+    throw InputError("--threads: must be in [0, 4096] (0 = all cores), got " + std::to_string(o.threads));
   if (o.fault_time < 0.0 && o.given("--fault-time"))
     throw InputError("--fault-time: must be a time >= 0 s, got " + format_cell(o.fault_time));
   if (const auto problems = validate_fault_sweep(so, loaded.scenario); !problems.empty()) {
@@ -229,17 +250,22 @@ int run_sweep(const SimulateOptions& o, const LoadedScenario& loaded, const Gain
     SweepFlight flight;
     if (o.controller == "ladrc") {
       const auto cascade = objectives::make_ladrc_cascade(loaded.plant, gains.ladrc, discretisation);
-      flight = [cascade](const objectives::PreparedScenario& p, PositionErrorRecorder& r) { return objectives::fly(p, cascade, r); };
+      flight = [cascade](const objectives::PreparedScenario& p, PositionErrorRecorder& r) {
+        return objectives::fly(p, cascade, r);
+      };
     } else {
       const auto cascade = objectives::make_pid_cascade(loaded.plant, gains.pid);
-      flight = [cascade](const objectives::PreparedScenario& p, PositionErrorRecorder& r) { return objectives::fly(p, cascade, r); };
+      flight = [cascade](const objectives::PreparedScenario& p, PositionErrorRecorder& r) {
+        return objectives::fly(p, cascade, r);
+      };
     }
     result = run_fault_sweep(loaded.scenario, loaded.plant, flight, so);
   } catch (const std::invalid_argument& e) {
     throw InputError(o.scenario + ": " + e.what());
   }
   if (!o.sweep_json.empty()) {
-    write_file_atomically(o.sweep_json, sweep_to_json(loaded.scenario, result, so, o.controller, gains.source).dump(2) + "\n");
+    write_file_atomically(o.sweep_json,
+                          sweep_to_json(loaded.scenario, result, so, o.controller, gains.source).dump(2) + "\n");
   }
   if (!o.quiet) print_sweep(std::cout, loaded.scenario, result, so, o.controller, gains.source);
   return kExitSuccess;
@@ -268,7 +294,8 @@ int run_simulate(const SimulateOptions& o) {
 
   LoadedScenario loaded = load_scenario(o.scenario);
   loaded.scenario.fault_processor = processor_spec(o, loaded.scenario);
-  const GainsFile gains = o.gains.empty() ? hand_picked_gains() : overlay(hand_picked_gains(), load_gains_file(o.gains));
+  const GainsFile gains =
+      o.gains.empty() ? hand_picked_gains() : overlay(hand_picked_gains(), load_gains_file(o.gains));
   const auto discretisation =
       o.eso == "euler" ? control::EsoDiscretisation::kEuler : control::EsoDiscretisation::kZeroOrderHold;
   if (o.fault_sweep) return run_sweep(o, loaded, gains, discretisation);
@@ -353,7 +380,8 @@ void add_simulate_command(CLI::App& root, int& exit_code) {
   sub->add_option("--sweep-json", options->sweep_json, "Fault sweep: write every cell's result as JSON here");
   sub->callback([options, sub, &exit_code] {
     options->given_flags.clear();
-    for (const char* flag : {"--filter-tau", "--sweep-step", "--sweep-max", "--fault-time", "--sweep-json", "--threads"}) {
+    for (const char* flag :
+         {"--filter-tau", "--sweep-step", "--sweep-max", "--fault-time", "--sweep-json", "--threads"}) {
       if (sub->count(flag) > 0) options->given_flags.emplace_back(flag);
     }
     exit_code = run_simulate(*options);

@@ -19,8 +19,8 @@ std::unique_ptr<objectives::StageObjective> make_stage_objective(const Job& job,
   for (control::Loop l : spec.loops) {
     for (int f = 0; f < 3; ++f) tuned.push_back({l, static_cast<objectives::GainField>(f)});
   }
-  return std::make_unique<objectives::StageObjective>(job.plant, base, std::move(tuned), std::move(scenarios), spec.cost,
-                                                      spec.ensemble, spec.constraints, job.eso, threads);
+  return std::make_unique<objectives::StageObjective>(job.plant, base, std::move(tuned), std::move(scenarios),
+                                                      spec.cost, spec.ensemble, spec.constraints, job.eso, threads);
 }
 
 optimizer::BoxScaling stage_box(const StageSpec& stage) {

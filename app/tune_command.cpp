@@ -37,7 +37,8 @@ struct TuneOptions {
 void prepare_out_dir(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code error;
-  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) throw InputError("--out " + dir + ": exists and is not a directory");
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error))
+    throw InputError("--out " + dir + ": exists and is not a directory");
   fs::create_directories(dir, error);
   if (error) throw InputError("--out " + dir + ": cannot create (" + error.message() + ")");
   if (::access(dir.c_str(), W_OK) != 0) throw InputError("--out " + dir + ": directory is not writable");
@@ -56,7 +57,8 @@ void report_cluster_stop(const std::string& what, const std::string& out_dir) {
 int run(const TuneOptions& o) {
   if (o.threads < 0) throw InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
   if (!std::isfinite(o.rank_timeout) || o.rank_timeout <= 0.0)
-    throw InputError("--rank-timeout: must be a number of seconds > 0, got " + (std::ostringstream() << o.rank_timeout).str());
+    throw InputError("--rank-timeout: must be a number of seconds > 0, got " +
+                     (std::ostringstream() << o.rank_timeout).str());
   // Every rank parsed the same command line; from here on only rank 0 reads files and
   // writes outputs, the others fly what it hands them.
   const std::unique_ptr<TuneCluster> cluster = join_tune_cluster(o.rank_timeout);
@@ -113,8 +115,10 @@ int run(const TuneOptions& o) {
     }
     // A distributed batch stops mid-way (its ranks may be gone), before the tuner could
     // save: the checkpoint holds the completed batches only, the state it saves anyway.
-    report_cluster_stop(std::string(e.what()) + ": mpirun sends SIGTERM to every rank when one of them ends, so a rank "
-                        "may have died", out_dir);
+    report_cluster_stop(std::string(e.what()) +
+                            ": mpirun sends SIGTERM to every rank when one of them ends, so a rank "
+                            "may have died",
+                        out_dir);
     checkpoint.save(out_dir, false);
     std::cerr << "ladrc-tune: checkpoint written\n";
     cluster->abort(kExitInterrupted);
@@ -141,7 +145,8 @@ int run(const TuneOptions& o) {
 
 void add_tune_command(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<TuneOptions>();
-  CLI::App* sub = root.add_subcommand("tune", "Tune the LADRC gains of a job (default: the paper's job, configs/paper.json)");
+  CLI::App* sub =
+      root.add_subcommand("tune", "Tune the LADRC gains of a job (default: the paper's job, configs/paper.json)");
   sub->add_option("job", options->job, "Job file (docs/jobs.md); omitted: the built-in paper job");
   sub->add_option("--out", options->out, "Output directory (default ./out)");
   sub->add_option("--resume", options->resume, "Continue the interrupted run whose outputs are in DIR");

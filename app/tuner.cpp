@@ -101,18 +101,21 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
     stage.metrics_before = objective.metrics(stage.before);
     // No regression (objectives/regression_guard.hpp): the stage's own flights are scored
     // from the costs the stage objective computes anyway; earlier stages' flights lazily.
-    const auto stage_flights_begin = static_cast<std::ptrdiff_t>(position == 0 || flights_up_to.empty() ? 0 : flights_up_to[position - 1]);
+    const auto stage_flights_begin =
+        static_cast<std::ptrdiff_t>(position == 0 || flights_up_to.empty() ? 0 : flights_up_to[position - 1]);
     const auto stage_flights_end = static_cast<std::ptrdiff_t>(flights_up_to.empty() ? 0 : flights_up_to[position]);
     std::vector<double> own_references;
-    for (auto f = flights.begin() + stage_flights_begin; f != flights.begin() + stage_flights_end; ++f) own_references.push_back(f->reference);
+    for (auto f = flights.begin() + stage_flights_begin; f != flights.begin() + stage_flights_end; ++f)
+      own_references.push_back(f->reference);
     const objectives::RegressionGuard guard(
-        std::vector<objectives::GuardedFlight>(flights.begin(), flights.begin() + stage_flights_begin), job.no_regression_weight,
-        threads);
+        std::vector<objectives::GuardedFlight>(flights.begin(), flights.begin() + stage_flights_begin),
+        job.no_regression_weight, threads);
     // Penalties are in units of the stage's own cost at its start.
     const double guard_scale = stage.cost_before;
     auto own_penalty = [&](std::span<const double> scenario_costs) {
       return own_references.empty() ? 0.0
-                                    : objectives::regression_penalty(scenario_costs, own_references, job.no_regression_weight, guard_scale);
+                                    : objectives::regression_penalty(scenario_costs, own_references,
+                                                                     job.no_regression_weight, guard_scale);
     };
     auto guarded_cost = [&](const objectives::LadrcGainSet& g, double stage_cost) {
       if (objective.constraint_violation(g) > 0.0) return stage_cost;
@@ -127,9 +130,9 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
     std::size_t evaluations = 0, live_batches = 0;
     // Lowest guarded cost so far: candidates whose stage cost misses it need no guard flights.
     double best = guarded_before;
-    if (settings.progress) settings.progress->begin_stage(spec.name, static_cast<int>(position),
-                                                          static_cast<int>(stage_indices.size()),
-                                                          expected_evaluations(spec.optimizer));
+    if (settings.progress)
+      settings.progress->begin_stage(spec.name, static_cast<int>(position), static_cast<int>(stage_indices.size()),
+                                     expected_evaluations(spec.optimizer));
 
     // In this process, or spread over MPI ranks (app/stage_distributor.hpp): the same costs.
     auto evaluate = [&](const Eigen::MatrixXd& points, std::span<double> costs, std::span<double> per_flight) {
@@ -189,7 +192,9 @@ TuneOutcome run_tune(const Job& job, const TuneSettings& settings, Checkpoint& c
     options.seed = stage_seed(job.seed, index);
     if (settings.progress) {
       const std::size_t total = options.stop.max_iterations;
-      options.stop.on_iteration = [&settings, total](std::size_t completed) { settings.progress->iteration(completed, total); };
+      options.stop.on_iteration = [&settings, total](std::size_t completed) {
+        settings.progress->iteration(completed, total);
+      };
     }
     stage.seed = options.seed;
     try {

@@ -61,15 +61,15 @@ struct TuneOutcome {
   // count above it does not depend on the machine, so gains.json can record it and still be
   // byte-identical across machines, thread counts and rank counts.
   int threads_setting = 0;
-  int ranks = 1;    // processes (MPI ranks) that flew the rollouts
-  std::string layout;  // ranks, threads and hosts in words when ranks > 1
+  int ranks = 1;                    // processes (MPI ranks) that flew the rollouts
+  std::string layout;               // ranks, threads and hosts in words when ranks > 1
   std::size_t guarded_flights = 0;  // flights no stage may regress on (0: guard off)
 };
 
 struct TuneSettings {
   std::string out_dir = "out";
-  int threads = 0;          // 0: the job's value (whose 0 means every core)
-  std::string only_stage;   // run this stage alone, from the job's initial gains
+  int threads = 0;         // 0: the job's value (whose 0 means every core)
+  std::string only_stage;  // run this stage alone, from the job's initial gains
   Progress* progress = nullptr;
   StageDistributor* distributor = nullptr;  // spreads batches over processes; null: this one alone
 };

@@ -37,8 +37,7 @@ void BM_PlantStep(benchmark::State& state) {
   x[plant::kPhi] = 0.1;
   x[plant::kDtheta] = 0.2;
   const double w = p.hover_rotor_speed();
-  const plant::HeldInputs held =
-      model.hold(plant::RotorVector(w * 1.001, w, w * 0.999, w), plant::RotorVector::Ones());
+  const plant::HeldInputs held = model.hold(plant::RotorVector(w * 1.001, w, w * 0.999, w), plant::RotorVector::Ones());
   const plant::Disturbances none;
   double t = 0.0;
   for (auto _ : state) {
@@ -102,8 +101,8 @@ objectives::StageObjective batch_stage(int threads) {
   for (control::Loop l : {control::Loop::kX, control::Loop::kVx, control::Loop::kTheta}) {
     for (int f = 0; f < 3; ++f) tuned.push_back({l, static_cast<objectives::GainField>(f)});
   }
-  return objectives::StageObjective(plant::QuadrotorParams{}, app::hand_picked_gains().ladrc, tuned, std::move(scenarios),
-                                    objectives::CostSpec{}, objectives::EnsembleSpec{}, {},
+  return objectives::StageObjective(plant::QuadrotorParams{}, app::hand_picked_gains().ladrc, tuned,
+                                    std::move(scenarios), objectives::CostSpec{}, objectives::EnsembleSpec{}, {},
                                     control::EsoDiscretisation::kZeroOrderHold, threads);
 }
 
@@ -113,7 +112,8 @@ Eigen::MatrixXd candidates(const objectives::StageObjective& stage, int n) {
   for (int j = 0; j < n; ++j) {
     for (std::size_t i = 0; i < centre.size(); ++i) {
       // A deterministic spread of factors in [0.7, 1.4].
-      points(static_cast<Eigen::Index>(i), j) = centre[i] * (0.7 + 0.7 * ((j * 7 + static_cast<int>(i) * 3) % 11) / 10.0);
+      points(static_cast<Eigen::Index>(i), j) =
+          centre[i] * (0.7 + 0.7 * ((j * 7 + static_cast<int>(i) * 3) % 11) / 10.0);
     }
   }
   return points;

@@ -101,12 +101,13 @@ int main(int argc, char** argv) {
   batch.put_u64(3).put_f64s(points);
   const auto start = Clock::now();
   for (int b = 0; b < batches; ++b) {
-    farm.run(static_cast<std::uint64_t>(b), &batch, results, 1, [&](std::size_t first, std::size_t last, std::span<double> out) {
-      for (std::size_t i = first; i < last; ++i) {
-        busy_wait(item_us);
-        out[i - first] = static_cast<double>(i);
-      }
-    });
+    farm.run(static_cast<std::uint64_t>(b), &batch, results, 1,
+             [&](std::size_t first, std::size_t last, std::span<double> out) {
+               for (std::size_t i = first; i < last; ++i) {
+                 busy_wait(item_us);
+                 out[i - first] = static_cast<double>(i);
+               }
+             });
     for (std::size_t i = 0; i < items; ++i) {
       if (results[i] != static_cast<double>(i)) {
         std::fprintf(stderr, "item %zu came back wrong\n", i);
@@ -118,8 +119,8 @@ int main(int argc, char** argv) {
   const double ideal_us = std::ceil(static_cast<double>(items) / runtime.size()) * item_us;
   std::printf("ranks %d, items %zu, item %.1f us, batches %d\n", runtime.size(), items, item_us, batches);
   if (!round_trips.empty()) {
-    std::printf("round trip to every worker: median %.1f us, 90th percentile %.1f us\n", round_trips[round_trips.size() / 2],
-                round_trips[round_trips.size() * 9 / 10]);
+    std::printf("round trip to every worker: median %.1f us, 90th percentile %.1f us\n",
+                round_trips[round_trips.size() / 2], round_trips[round_trips.size() * 9 / 10]);
   }
   std::printf("batch: %.1f us, of which ceil(P/K) * item = %.1f us, the rest %.1f us\n", per_batch_us, ideal_us,
               per_batch_us - ideal_us);
@@ -127,7 +128,8 @@ int main(int argc, char** argv) {
     // Counts include the round trips' zero items and chunks rank 0 took over (computed twice).
     std::vector<dist::Packet> counts = farm.command_all(dist::Packet().put_u64(0), true);
     std::printf("items computed by rank 1..%d:", runtime.size() - 1);
-    for (dist::Packet& c : counts) std::printf(" %.1f%%", 100.0 * static_cast<double>(c.u64()) / (static_cast<double>(items) * batches));
+    for (dist::Packet& c : counts)
+      std::printf(" %.1f%%", 100.0 * static_cast<double>(c.u64()) / (static_cast<double>(items) * batches));
     std::printf(" of %zu\n", items * static_cast<std::size_t>(batches));
     std::printf("chunks rank 0 took over from a worker: %zu, of which the worker's copy was checked: %zu\n",
                 farm.chunks_taken_over(), farm.chunks_confirmed());

@@ -29,14 +29,14 @@ struct Airframe {
   // in the job's namespace, so it is a different type), converted field by field to T.
   template <class Other>
   static constexpr Airframe from(const Other& a) {
-    return {T(a.mass),      T(a.gravity),   T(a.arm_length), T(a.thrust_coeff), T(a.torque_coeff),
+    return {T(a.mass),      T(a.gravity),   T(a.arm_length), T(a.thrust_coeff),   T(a.torque_coeff),
             T(a.inertia_x), T(a.inertia_y), T(a.inertia_z),  T(a.rotor_speed_max)};
   }
 
   // True when every field is finite and > 0.
   bool valid() const {
-    for (const T v : {mass, gravity, arm_length, thrust_coeff, torque_coeff, inertia_x, inertia_y,
-                      inertia_z, rotor_speed_max}) {
+    for (const T v :
+         {mass, gravity, arm_length, thrust_coeff, torque_coeff, inertia_x, inertia_y, inertia_z, rotor_speed_max}) {
       if (!(std::isfinite(v) && v > T(0))) return false;
     }
     return true;
@@ -49,8 +49,7 @@ struct Airframe {
 
   // Envelope defaults of CascadeLimits, actuator limits from this airframe.
   CascadeLimits<T> limits() const {
-    return CascadeLimits<T>::from_airframe(mass, gravity, thrust_coeff, torque_coeff, arm_length,
-                                           rotor_speed_max);
+    return CascadeLimits<T>::from_airframe(mass, gravity, thrust_coeff, torque_coeff, arm_length, rotor_speed_max);
   }
 };
 

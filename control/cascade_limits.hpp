@@ -27,8 +27,7 @@ struct CascadeLimits {
   // U4 = 2 d w_max^2. b = C_T [N s^2], d = C_M [N m s^2], l [m], w_max [rad/s]. Mass m [kg]
   // and gravity g [m/s^2] are accepted so that callers pass the airframe in one go; the
   // envelope limits keep their defaults.
-  static CascadeLimits from_airframe([[maybe_unused]] T m, [[maybe_unused]] T g, T b, T d, T l,
-                                     T w_max) {
+  static CascadeLimits from_airframe([[maybe_unused]] T m, [[maybe_unused]] T g, T b, T d, T l, T w_max) {
     CascadeLimits limits;
     const T w2 = w_max * w_max;
     limits.thrust_max = T(4) * b * w2;
@@ -40,8 +39,8 @@ struct CascadeLimits {
 
   // True when every limit is finite and > 0.
   bool valid() const {
-    for (const T v : {horizontal_speed_max, vertical_speed_max, tilt_max, thrust_max,
-                      roll_torque_max, pitch_torque_max, yaw_torque_max}) {
+    for (const T v : {horizontal_speed_max, vertical_speed_max, tilt_max, thrust_max, roll_torque_max, pitch_torque_max,
+                      yaw_torque_max}) {
       if (!(std::isfinite(v) && v > T(0))) return false;
     }
     return true;

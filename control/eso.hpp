@@ -61,8 +61,7 @@ class Eso {
 
   // Precomputes the discrete observer. b0 > 0 [y^(n) per unit u], w0 > 0 [rad/s], Ts > 0 [s],
   // all finite; otherwise returns false and keeps the previous configuration.
-  bool configure(T b0, T w0, T sample_time,
-                 EsoDiscretisation discretisation = EsoDiscretisation::kZeroOrderHold) {
+  bool configure(T b0, T w0, T sample_time, EsoDiscretisation discretisation = EsoDiscretisation::kZeroOrderHold) {
     if (!positive_finite(b0) || !positive_finite(w0) || !positive_finite(sample_time)) {
       return false;
     }
@@ -112,8 +111,10 @@ class Eso {
   State initial_state(T y0, T dy0, T u_eq) const {
     State s{};
     s.z[0] = y0;
-    if constexpr (Order == 2) s.z[1] = dy0;
-    else (void)dy0;
+    if constexpr (Order == 2)
+      s.z[1] = dy0;
+    else
+      (void)dy0;
     s.z[Order] = -b0_ * u_eq;
     s.u_prev = u_eq;
     s.y_prev = y0;

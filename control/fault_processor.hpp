@@ -99,11 +99,11 @@ struct FaultProcessorConfig {
 // Everything the processor remembers between periods; plain and copyable.
 template <class T>
 struct FaultProcessorState {
-  Measurement<T> y_prev{};             // y(k-1), the last accepted measurement
-  std::array<T, 4> realised_prev{};    // Ubar(k-1): U_A(k-1) as the healthy rotors realise it
-  std::array<T, 4> deficit{};          // g_f: filtered deficit estimate [N, N m, N m, N m]
-  std::array<T, 4> deficit_raw{};      // graw of the last period (for traces and tests)
-  bool primed = false;                 // y_prev and realised_prev describe the last period
+  Measurement<T> y_prev{};           // y(k-1), the last accepted measurement
+  std::array<T, 4> realised_prev{};  // Ubar(k-1): U_A(k-1) as the healthy rotors realise it
+  std::array<T, 4> deficit{};        // g_f: filtered deficit estimate [N, N m, N m, N m]
+  std::array<T, 4> deficit_raw{};    // graw of the last period (for traces and tests)
+  bool primed = false;               // y_prev and realised_prev describe the last period
 };
 
 template <class T>
@@ -117,9 +117,8 @@ class FaultProcessor {
   // not finite and >= 0, a limit is invalid, max_correction_fraction is not in (0, 1] or
   // min_tilt_cosine is not in (0, 1].
   bool configure(const FaultProcessorConfig<T>& c) {
-    for (const T v : {c.sample_time, c.mass, c.gravity, c.inertia_x, c.inertia_y, c.inertia_z,
-                      c.mixer.thrust_coeff, c.mixer.torque_coeff, c.mixer.arm_length,
-                      c.mixer.rotor_speed_max}) {
+    for (const T v : {c.sample_time, c.mass, c.gravity, c.inertia_x, c.inertia_y, c.inertia_z, c.mixer.thrust_coeff,
+                      c.mixer.torque_coeff, c.mixer.arm_length, c.mixer.rotor_speed_max}) {
       if (!(std::isfinite(v) && v > T(0))) return false;
     }
     if (!(std::isfinite(c.filter_tau) && c.filter_tau >= T(0))) return false;
@@ -132,8 +131,7 @@ class FaultProcessor {
     a1_ = (c.inertia_y - c.inertia_z) / c.inertia_x;
     a3_ = (c.inertia_z - c.inertia_x) / c.inertia_y;
     a5_ = (c.inertia_x - c.inertia_y) / c.inertia_z;
-    upper_ = {c.limits.thrust_max, c.limits.roll_torque_max, c.limits.pitch_torque_max,
-              c.limits.yaw_torque_max};
+    upper_ = {c.limits.thrust_max, c.limits.roll_torque_max, c.limits.pitch_torque_max, c.limits.yaw_torque_max};
     lower_ = {T(0), -upper_[1], -upper_[2], -upper_[3]};
     for (int j = 0; j < 4; ++j) max_correction_[j] = c.max_correction_fraction * upper_[j];
     configured_ = true;

@@ -64,32 +64,25 @@ class LadrcCascade {
   bool configure(const CascadeConfig<T>& config) {
     const CascadeLimits<T>& lim = config.limits;
     if (!lim.valid()) return false;
-    if (!(std::isfinite(config.hover_thrust) && config.hover_thrust >= T(0) &&
-          config.hover_thrust <= lim.thrust_max)) {
+    if (!(std::isfinite(config.hover_thrust) && config.hover_thrust >= T(0) && config.hover_thrust <= lim.thrust_max)) {
       return false;
     }
     std::array<FirstOrder, kFirstOrderLoops> first{};
     std::array<SecondOrder, kSecondOrderLoops> second{};
     bool ok = true;
     const auto setup = [&](auto& loop, Loop which, T bound_lo, T bound_hi) {
-      ok = ok && loop.configure(config.gains[loop_index(which)], config.sample_time, bound_lo,
-                                bound_hi, config.discretisation);
+      ok = ok && loop.configure(config.gains[loop_index(which)], config.sample_time, bound_lo, bound_hi,
+                                config.discretisation);
     };
-    setup(first[loop_index(Loop::kX)], Loop::kX, -lim.horizontal_speed_max,
-          lim.horizontal_speed_max);
-    setup(first[loop_index(Loop::kY)], Loop::kY, -lim.horizontal_speed_max,
-          lim.horizontal_speed_max);
-    setup(first[loop_index(Loop::kZ)], Loop::kZ, -lim.vertical_speed_max,
-          lim.vertical_speed_max);
+    setup(first[loop_index(Loop::kX)], Loop::kX, -lim.horizontal_speed_max, lim.horizontal_speed_max);
+    setup(first[loop_index(Loop::kY)], Loop::kY, -lim.horizontal_speed_max, lim.horizontal_speed_max);
+    setup(first[loop_index(Loop::kZ)], Loop::kZ, -lim.vertical_speed_max, lim.vertical_speed_max);
     setup(first[loop_index(Loop::kVx)], Loop::kVx, -lim.tilt_max, lim.tilt_max);
     setup(first[loop_index(Loop::kVy)], Loop::kVy, -lim.tilt_max, lim.tilt_max);
     setup(first[loop_index(Loop::kVz)], Loop::kVz, T(0), lim.thrust_max);
-    setup(second[attitude_slot(Loop::kTheta)], Loop::kTheta, -lim.pitch_torque_max,
-          lim.pitch_torque_max);
-    setup(second[attitude_slot(Loop::kPhi)], Loop::kPhi, -lim.roll_torque_max,
-          lim.roll_torque_max);
-    setup(second[attitude_slot(Loop::kPsi)], Loop::kPsi, -lim.yaw_torque_max,
-          lim.yaw_torque_max);
+    setup(second[attitude_slot(Loop::kTheta)], Loop::kTheta, -lim.pitch_torque_max, lim.pitch_torque_max);
+    setup(second[attitude_slot(Loop::kPhi)], Loop::kPhi, -lim.roll_torque_max, lim.roll_torque_max);
+    setup(second[attitude_slot(Loop::kPsi)], Loop::kPsi, -lim.yaw_torque_max, lim.yaw_torque_max);
     if (!ok) return false;
     first_ = first;
     second_ = second;
@@ -116,8 +109,7 @@ class LadrcCascade {
     tr(Loop::kVy, kDy, T(0));
     tr(Loop::kVz, kDz, config_.hover_thrust);
     const auto att = [&](Loop l, int angle, int rate) {
-      s.attitude[attitude_slot(l)] =
-          second_[attitude_slot(l)].initial_state(y0[angle], y0[rate], T(0));
+      s.attitude[attitude_slot(l)] = second_[attitude_slot(l)].initial_state(y0[angle], y0[rate], T(0));
     };
     att(Loop::kTheta, kTheta, kDtheta);
     att(Loop::kPhi, kPhi, kDphi);
@@ -147,8 +139,7 @@ class LadrcCascade {
     cmd.vz_ref = loop1(Loop::kZ).step(tr[loop_index(Loop::kZ)], y[kZ], r.z);
     cmd.U[0] = loop1(Loop::kVz).step(tr[loop_index(Loop::kVz)], y[kDz], cmd.vz_ref);
     cmd.U[1] = loop2(Loop::kPhi).step(att[attitude_slot(Loop::kPhi)], y[kPhi], cmd.phi_ref);
-    cmd.U[2] =
-        loop2(Loop::kTheta).step(att[attitude_slot(Loop::kTheta)], y[kTheta], cmd.theta_ref);
+    cmd.U[2] = loop2(Loop::kTheta).step(att[attitude_slot(Loop::kTheta)], y[kTheta], cmd.theta_ref);
     cmd.U[3] = loop2(Loop::kPsi).step(att[ipsi], y[kPsi], r.psi);
     return cmd;
   }

@@ -12,32 +12,38 @@ namespace ladrc::control {
 enum class Loop : int { kX, kY, kZ, kVx, kVy, kVz, kTheta, kPhi, kPsi };
 inline constexpr int kLoopCount = 9;
 
-inline constexpr std::array<Loop, kLoopCount> kAllLoops = {
-    Loop::kX, Loop::kY, Loop::kZ, Loop::kVx, Loop::kVy, Loop::kVz,
-    Loop::kTheta, Loop::kPhi, Loop::kPsi};
+inline constexpr std::array<Loop, kLoopCount> kAllLoops = {Loop::kX,  Loop::kY,     Loop::kZ,   Loop::kVx, Loop::kVy,
+                                                           Loop::kVz, Loop::kTheta, Loop::kPhi, Loop::kPsi};
 
 constexpr int loop_index(Loop loop) { return static_cast<int>(loop); }
 
 constexpr const char* loop_name(Loop loop) {
   switch (loop) {
-    case Loop::kX: return "x";
-    case Loop::kY: return "y";
-    case Loop::kZ: return "z";
-    case Loop::kVx: return "vx";
-    case Loop::kVy: return "vy";
-    case Loop::kVz: return "vz";
-    case Loop::kTheta: return "theta";
-    case Loop::kPhi: return "phi";
-    case Loop::kPsi: return "psi";
+    case Loop::kX:
+      return "x";
+    case Loop::kY:
+      return "y";
+    case Loop::kZ:
+      return "z";
+    case Loop::kVx:
+      return "vx";
+    case Loop::kVy:
+      return "vy";
+    case Loop::kVz:
+      return "vz";
+    case Loop::kTheta:
+      return "theta";
+    case Loop::kPhi:
+      return "phi";
+    case Loop::kPsi:
+      return "psi";
   }
   return "";
 }
 
 // Order of the plant each loop controls: position and velocity loops see a first-order
 // plant (x' = vx, vx' ~ g u_x, vz' ~ U1/m - g); the angle loops a second-order one (2.2).
-constexpr int loop_order(Loop loop) {
-  return loop == Loop::kTheta || loop == Loop::kPhi || loop == Loop::kPsi ? 2 : 1;
-}
+constexpr int loop_order(Loop loop) { return loop == Loop::kTheta || loop == Loop::kPhi || loop == Loop::kPsi ? 2 : 1; }
 
 constexpr std::optional<Loop> loop_from_name(std::string_view name) {
   for (const Loop loop : kAllLoops) {

@@ -8,9 +8,7 @@
 namespace ladrc::control {
 
 // Index into Measurement; same order as the plant state X (DESIGN.md section 2).
-enum MeasIndex : int {
-  kPhi = 0, kDphi, kTheta, kDtheta, kPsi, kDpsi, kX, kDx, kY, kDy, kZ, kDz
-};
+enum MeasIndex : int { kPhi = 0, kDphi, kTheta, kDtheta, kPsi, kDpsi, kX, kDx, kY, kDy, kZ, kDz };
 
 // Measured state: angles [rad], rates [rad/s], positions [m] (world, z up), velocities [m/s].
 template <class T>
@@ -29,7 +27,7 @@ struct Setpoint {
 
 template <class T>
 struct CascadeCommand {
-  std::array<T, 4> U{};  // U1 total thrust [N]; U2 roll, U3 pitch, U4 yaw torque [N m]
+  std::array<T, 4> U{};            // U1 total thrust [N]; U2 roll, U3 pitch, U4 yaw torque [N m]
   T vx_ref{}, vy_ref{}, vz_ref{};  // velocity setpoints from the position loops [m/s]
   T ux{}, uy{};                    // world-frame tilt commands from vx, vy [rad]
   T theta_ref{}, phi_ref{};        // attitude setpoints after the yaw rotation [rad]

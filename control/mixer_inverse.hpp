@@ -13,10 +13,10 @@ namespace ladrc::control {
 
 template <class T>
 struct MixerGeometry {
-  T thrust_coeff;        // b = C_T [N s^2/rad^2]
-  T torque_coeff;        // d = C_M [N m s^2/rad^2]
-  T arm_length;          // l [m]
-  T rotor_speed_max;     // w_max [rad/s]
+  T thrust_coeff;     // b = C_T [N s^2/rad^2]
+  T torque_coeff;     // d = C_M [N m s^2/rad^2]
+  T arm_length;       // l [m]
+  T rotor_speed_max;  // w_max [rad/s]
 };
 
 // Unclamped w_i^2 [rad^2/s^2] that produce U exactly; entries may be negative.
@@ -27,8 +27,7 @@ std::array<T, 4> inverse_mix(const MixerGeometry<T>& g, const std::array<T, 4>& 
   const T p = u[2] / (g.thrust_coeff * g.arm_length);
   const T y = u[3] / g.torque_coeff;
   const T quarter = T(0.25);
-  return {quarter * (s + r - p - y), quarter * (s - r - p + y), quarter * (s - r + p - y),
-          quarter * (s + r + p + y)};
+  return {quarter * (s + r - p - y), quarter * (s - r - p + y), quarter * (s - r + p - y), quarter * (s + r + p + y)};
 }
 
 // w_i^2 clamped to [0, w_max^2]: the motors neither reverse nor exceed their limit.

@@ -80,9 +80,7 @@ class PidCascade {
 
     const CascadeLimits<T>& lim = config.limits;
     std::array<Bounds, kLoopCount> bounds{};
-    const auto set = [&](Loop l, T lo, T hi, T offset) {
-      bounds[loop_index(l)] = {lo, hi, offset};
-    };
+    const auto set = [&](Loop l, T lo, T hi, T offset) { bounds[loop_index(l)] = {lo, hi, offset}; };
     set(Loop::kX, -lim.horizontal_speed_max, lim.horizontal_speed_max, T(0));
     set(Loop::kY, -lim.horizontal_speed_max, lim.horizontal_speed_max, T(0));
     set(Loop::kZ, -lim.vertical_speed_max, lim.vertical_speed_max, T(0));
@@ -108,8 +106,7 @@ class PidCascade {
   // vz, 0 elsewhere).
   State initial_state(const Measurement<T>& y0) const {
     // What each loop measures, in Loop order.
-    constexpr std::array<int, kLoopCount> measured = {kX,  kY,     kZ,   kDx, kDy,
-                                                      kDz, kTheta, kPhi, kPsi};
+    constexpr std::array<int, kLoopCount> measured = {kX, kY, kZ, kDx, kDy, kDz, kTheta, kPhi, kPsi};
     State s;
     for (const Loop l : kAllLoops) {
       PidLoopState<T>& ls = s.loops[loop_index(l)];
@@ -132,8 +129,7 @@ class PidCascade {
       cmd.ux = differenced(s, Loop::kVx, y[kDx], cmd.vx_ref);
       cmd.uy = differenced(s, Loop::kVy, y[kDy], cmd.vy_ref);
       // Without a yaw measurement keep rotating by psi's last accepted measurement.
-      const T psi =
-          std::isfinite(y[kPsi]) ? y[kPsi] : s.loops[loop_index(Loop::kPsi)].prev_measurement;
+      const T psi = std::isfinite(y[kPsi]) ? y[kPsi] : s.loops[loop_index(Loop::kPsi)].prev_measurement;
       const AttitudeSetpoint<T> a = tilt_to_attitude(cmd.ux, cmd.uy, psi);
       cmd.theta_ref = a.theta;
       cmd.phi_ref = a.phi;
@@ -178,8 +174,7 @@ class PidCascade {
     const T increment = g.ki * config_.sample_time * error;
     const T trial = fixed + ls.integral + increment;
     // Conditional integration: skip the increment if it deepens a saturation.
-    const bool deepens =
-        (trial > b.hi && increment > T(0)) || (trial < b.lo && increment < T(0));
+    const bool deepens = (trial > b.hi && increment > T(0)) || (trial < b.lo && increment < T(0));
     if (!deepens) ls.integral += increment;
     const T u = std::clamp(fixed + ls.integral, b.lo, b.hi);
     ls.u_prev = u;

@@ -63,9 +63,9 @@ inline SinCos sin_cos_quarter(double r) {
   const double u = r * r;
   const double u2 = u * u;
   const double u4 = u2 * u2;
-  const double sp = ((-0x1.5555555555555p-3 + 0x1.1111111110bb2p-7 * u) +
-                     u2 * (-0x1.a01a019e83aaep-13 + 0x1.71de37968a100p-19 * u)) +
-                    u4 * (-0x1.ae600b02b6262p-26 + 0x1.5e0b19f8b1451p-33 * u);
+  const double sp =
+      ((-0x1.5555555555555p-3 + 0x1.1111111110bb2p-7 * u) + u2 * (-0x1.a01a019e83aaep-13 + 0x1.71de37968a100p-19 * u)) +
+      u4 * (-0x1.ae600b02b6262p-26 + 0x1.5e0b19f8b1451p-33 * u);
   const double cp = ((0x1.5555555555555p-5 + -0x1.6c16c16c16967p-10 * u) +
                      u2 * (0x1.a01a019f4eb01p-16 + -0x1.27e4fa17da09ep-22 * u)) +
                     u4 * (0x1.1eeb68e93b64cp-29 + -0x1.907da367a37cbp-37 * u);

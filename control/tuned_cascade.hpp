@@ -49,8 +49,7 @@ std::optional<CascadeConfig<T>> tuned_cascade_config(const Tuned& tuned, T sampl
   config.limits = airframe.limits();
   config.sample_time = sample_time;
   config.hover_thrust = airframe.hover_thrust();
-  config.discretisation =
-      tuned.euler_observer ? EsoDiscretisation::kEuler : EsoDiscretisation::kZeroOrderHold;
+  config.discretisation = tuned.euler_observer ? EsoDiscretisation::kEuler : EsoDiscretisation::kZeroOrderHold;
   // Validate here too, so that nullopt means "this cascade would refuse it".
   LadrcCascade<T> probe;
   if (!probe.configure(config)) return std::nullopt;

@@ -57,7 +57,8 @@ Link::~Link() {
 void Link::post(int to, int tag, Packet body) {
   PendingSend p{to, MPI_REQUEST_NULL, body.bytes(), Clock::now()};
   if (p.bytes.size() > static_cast<std::size_t>(INT_MAX)) throw std::length_error("message larger than 2 GiB");
-  const int rc = MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &p.request);
+  const int rc =
+      MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &p.request);
   if (rc != MPI_SUCCESS) throw RankLost(to, "sending to rank " + std::to_string(to) + " failed: " + mpi_error_text(rc));
   pending_.push_back(std::move(p));
 }
@@ -74,8 +75,8 @@ void Link::progress() {
       continue;
     }
     if (std::chrono::duration<double>(now - it->posted).count() > timeout_)
-      throw RankLost(it->to, "rank " + std::to_string(it->to) + " did not take a message within " + seconds_text(timeout_) +
-                                 " (the process died, hangs, or its host is unreachable)");
+      throw RankLost(it->to, "rank " + std::to_string(it->to) + " did not take a message within " +
+                                 seconds_text(timeout_) + " (the process died, hangs, or its host is unreachable)");
     ++it;
   }
 }
@@ -100,7 +101,8 @@ std::optional<Envelope> Link::try_receive(int source) {
   std::vector<std::byte> bytes(static_cast<std::size_t>(count));
   rc = MPI_Mrecv(bytes.data(), count, MPI_BYTE, &message, MPI_STATUS_IGNORE);
   if (rc != MPI_SUCCESS)
-    throw RankLost(status.MPI_SOURCE, "receiving from rank " + std::to_string(status.MPI_SOURCE) + " failed: " + mpi_error_text(rc));
+    throw RankLost(status.MPI_SOURCE,
+                   "receiving from rank " + std::to_string(status.MPI_SOURCE) + " failed: " + mpi_error_text(rc));
   return Envelope{status.MPI_SOURCE, status.MPI_TAG, Packet(std::move(bytes))};
 }
 

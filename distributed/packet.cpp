@@ -59,7 +59,8 @@ double Packet::f64() {
 
 std::vector<double> Packet::f64s() {
   const std::uint64_t n = u64();
-  if (n > (bytes_.size() - read_) / sizeof(double)) throw std::runtime_error("message too short for " + std::to_string(n) + " doubles");
+  if (n > (bytes_.size() - read_) / sizeof(double))
+    throw std::runtime_error("message too short for " + std::to_string(n) + " doubles");
   std::vector<double> v(n);
   take(v.data(), n * sizeof(double));
   return v;
@@ -67,7 +68,8 @@ std::vector<double> Packet::f64s() {
 
 std::string Packet::string() {
   const std::uint64_t n = u64();
-  if (n > bytes_.size() - read_) throw std::runtime_error("message too short for a string of " + std::to_string(n) + " bytes");
+  if (n > bytes_.size() - read_)
+    throw std::runtime_error("message too short for a string of " + std::to_string(n) + " bytes");
   std::string s(n, '\0');
   take(s.data(), n);
   return s;

@@ -34,11 +34,14 @@ RemoteFailure read_failure(int rank, Packet& body, std::uint64_t* job, std::size
 Farm::Farm(Link& link, std::vector<FarmWorker> workers)
     : link_(link), workers_(std::move(workers)), stale_(workers_.size(), 0) {
   for (const FarmWorker& w : workers_) {
-    if (w.rank <= 0 || w.rank >= link_.size()) throw std::invalid_argument("farm worker rank " + std::to_string(w.rank) + " is not a worker");
+    if (w.rank <= 0 || w.rank >= link_.size())
+      throw std::invalid_argument("farm worker rank " + std::to_string(w.rank) + " is not a worker");
   }
 }
 
-void Farm::set_threads(std::size_t worker, std::size_t threads) { workers_.at(worker).threads = std::max<std::size_t>(threads, 1); }
+void Farm::set_threads(std::size_t worker, std::size_t threads) {
+  workers_.at(worker).threads = std::max<std::size_t>(threads, 1);
+}
 
 std::size_t Farm::worker_index(int rank) const {
   for (std::size_t i = 0; i < workers_.size(); ++i) {
@@ -67,7 +70,8 @@ std::vector<Packet> Farm::command_all(const Packet& body, bool want_replies, con
         throw read_failure(e->source, e->body, &job, &first);
       }
       if (e->tag != kReply || by_worker[w])
-        throw std::runtime_error("unexpected message (tag " + std::to_string(e->tag) + ") from rank " + std::to_string(e->source));
+        throw std::runtime_error("unexpected message (tag " + std::to_string(e->tag) + ") from rank " +
+                                 std::to_string(e->source));
       by_worker[w] = std::move(e->body);
       ++received;
       backoff.reset();
@@ -171,7 +175,8 @@ void Farm::run(std::uint64_t job, const Packet* setup, std::span<double> results
       last = front.last;
       if (!front.stolen) record_failure(first, std::make_exception_ptr(f));
     } else {
-      throw std::runtime_error("unexpected message (tag " + std::to_string(e.tag) + ") from rank " + std::to_string(e.source));
+      throw std::runtime_error("unexpected message (tag " + std::to_string(e.tag) + ") from rank " +
+                               std::to_string(e.source));
     }
     if (!front.stolen) done += last - first;
     held[w].pop_front();
@@ -285,7 +290,8 @@ void serve(Link& link, FarmHandler& handler, const WaitCallback& while_waiting) 
         std::optional<Packet> reply = handler.command(e.body);
         if (wants_reply) link.post(0, kReply, reply ? std::move(*reply) : Packet());
       } catch (const std::exception& x) {
-        link.post(0, kFailure, Packet().put_u64(kNoJob).put_u64(0).put_u64(handler.failure_kind(x)).put_string(x.what()));
+        link.post(0, kFailure,
+                  Packet().put_u64(kNoJob).put_u64(0).put_u64(handler.failure_kind(x)).put_string(x.what()));
       }
     } else if (e.tag == kChunk) {
       const std::uint64_t job = e.body.u64();
@@ -297,7 +303,8 @@ void serve(Link& link, FarmHandler& handler, const WaitCallback& while_waiting) 
         handler.compute(job, first, last, out);
         link.post(0, kResult, Packet().put_u64(job).put_u64(first).put_u64(last).put_f64s(out));
       } catch (const std::exception& x) {
-        link.post(0, kFailure, Packet().put_u64(job).put_u64(first).put_u64(handler.failure_kind(x)).put_string(x.what()));
+        link.post(0, kFailure,
+                  Packet().put_u64(job).put_u64(first).put_u64(handler.failure_kind(x)).put_string(x.what()));
       }
     } else {
       throw std::runtime_error("unexpected message (tag " + std::to_string(e.tag) + ") from rank 0");

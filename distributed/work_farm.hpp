@@ -44,7 +44,8 @@ enum Tag : int { kCommand = 1, kReply = 2, kChunk = 3, kResult = 4, kFailure = 5
 // (FarmHandler::failure_kind), so that the application can tell bad input from a bug.
 class RemoteFailure : public std::runtime_error {
  public:
-  RemoteFailure(int rank, std::uint64_t kind, const std::string& what) : std::runtime_error(what), rank_(rank), kind_(kind) {}
+  RemoteFailure(int rank, std::uint64_t kind, const std::string& what)
+      : std::runtime_error(what), rank_(rank), kind_(kind) {}
   int rank() const { return rank_; }
   std::uint64_t kind() const { return kind_; }
 
@@ -76,10 +77,9 @@ class Farm {
   // Fills results[i] for every item i in [0, results.size()) of `job`: some chunks are
   // computed here by compute_local on local_threads threads, the others by the workers.
   // `setup` (if not null) is sent as a command without reply to each worker just before
-  // its first chunk of the job, so that only the workers a small job reaches get it. Throws RankLost when a worker holds a chunk
-  // for longer than the link's timeout, and after all items are in, the failure of the
-  // lowest-index chunk that failed (the original exception for a local one), so that the
-  // error reported does not depend on timing either.
+  // its first chunk of the job, so that only the workers a small job reaches get it. Throws RankLost when a worker
+  // holds a chunk for longer than the link's timeout, and after all items are in, the failure of the lowest-index chunk
+  // that failed (the original exception for a local one), so that the error reported does not depend on timing either.
   void run(std::uint64_t job, const Packet* setup, std::span<double> results, std::size_t local_threads,
            const ChunkFunction& compute_local, const WaitCallback& while_waiting = {});
 

@@ -206,7 +206,7 @@ struct CascadeLanes {
 // per scenario: it is built from the nominal model, not from the gains).
 struct ProcessorLanes {
   // The six measured signals the estimate differences, in this order.
-  static constexpr int kUsed[6] = {control::kPhi, control::kDphi, control::kTheta,
+  static constexpr int kUsed[6] = {control::kPhi,    control::kDphi, control::kTheta,
                                    control::kDtheta, control::kDpsi, control::kDz};
   Lanes y_prev[6];
   Lanes realised[4], deficit[4], raw[4];
@@ -338,7 +338,7 @@ struct Workspace {
   plant::HeldLanes<N> held;
   Lanes U[4], ua[4], squares[4];
   double w[4][N];
-  Lanes sat;  // 1 where a rotor command was clamped this period
+  Lanes sat;                       // 1 where a rotor command was clamped this period
   RolloutMetrics lane_metrics[N];  // the closed steps' figures, and the result once finished
   bool live[N];
   bool dead_now[N];

@@ -104,7 +104,8 @@ RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Reco
 
     for (int c = 0; c < kChannelCount; ++c) truth[c] = x[kChannelState[c]];
     metrics.add(t, r, truth, w.data(), saturated);
-    recorder.record(PeriodRecord<decltype(controller_state)>{k, t, x, y, r, command, w, alpha, controller_state, mixer_command});
+    recorder.record(
+        PeriodRecord<decltype(controller_state)>{k, t, x, y, r, command, w, alpha, controller_state, mixer_command});
 
     p.plant.step(x, t, held, s.disturbances);
     const double position_ref[3] = {r[0], r[1], r[2]};

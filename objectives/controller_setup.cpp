@@ -6,8 +6,8 @@
 namespace ladrc::objectives {
 
 control::CascadeLimits<double> cascade_limits(const plant::QuadrotorParams& p) {
-  return control::CascadeLimits<double>::from_airframe(p.mass, p.gravity, p.thrust_coeff, p.torque_coeff,
-                                                       p.arm_length, p.max_rotor_speed());
+  return control::CascadeLimits<double>::from_airframe(p.mass, p.gravity, p.thrust_coeff, p.torque_coeff, p.arm_length,
+                                                       p.max_rotor_speed());
 }
 
 std::array<double, control::kLoopCount> nominal_b0(const plant::QuadrotorParams& p) {

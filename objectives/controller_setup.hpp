@@ -26,9 +26,9 @@ control::CascadeLimits<double> cascade_limits(const plant::QuadrotorParams& nomi
 std::array<double, control::kLoopCount> nominal_b0(const plant::QuadrotorParams& nominal);
 
 // Throws std::invalid_argument naming the loop when a gain is not a positive finite number.
-control::LadrcCascade<double> make_ladrc_cascade(const plant::QuadrotorParams& nominal, const LadrcGainSet& gains,
-                                                 control::EsoDiscretisation discretisation =
-                                                     control::EsoDiscretisation::kZeroOrderHold);
+control::LadrcCascade<double> make_ladrc_cascade(
+    const plant::QuadrotorParams& nominal, const LadrcGainSet& gains,
+    control::EsoDiscretisation discretisation = control::EsoDiscretisation::kZeroOrderHold);
 
 // The paper's PID baseline with the same structure and limits. Throws std::invalid_argument
 // when a gain is negative or not finite.

@@ -8,10 +8,14 @@ namespace ladrc::objectives {
 
 const char* criterion_name(Criterion c) {
   switch (c) {
-    case Criterion::kItae: return "itae";
-    case Criterion::kIae: return "iae";
-    case Criterion::kIse: return "ise";
-    case Criterion::kItse: return "itse";
+    case Criterion::kItae:
+      return "itae";
+    case Criterion::kIae:
+      return "iae";
+    case Criterion::kIse:
+      return "ise";
+    case Criterion::kItse:
+      return "itse";
   }
   return "itae";
 }
@@ -59,10 +63,18 @@ double rollout_cost(const CostSpec& spec, const RolloutMetrics& m) {
     if (!ch.tracked || spec.weights[c] == 0.0) continue;
     double criterion = 0.0;
     switch (spec.criterion) {
-      case Criterion::kItae: criterion = ch.itae; break;
-      case Criterion::kIae: criterion = ch.iae; break;
-      case Criterion::kIse: criterion = ch.ise; break;
-      case Criterion::kItse: criterion = ch.itse; break;
+      case Criterion::kItae:
+        criterion = ch.itae;
+        break;
+      case Criterion::kIae:
+        criterion = ch.iae;
+        break;
+      case Criterion::kIse:
+        criterion = ch.ise;
+        break;
+      case Criterion::kItse:
+        criterion = ch.itse;
+        break;
     }
     cost += spec.weights[c] * criterion;
     cost += spec.overshoot_weight * ch.overshoot_percent;

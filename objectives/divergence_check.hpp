@@ -14,8 +14,7 @@ namespace ladrc::objectives {
 inline DivergenceReason check_divergence(const DivergenceGuard& g, const plant::StateVector& x,
                                          const double* position_ref, bool attitude_mode) {
   if (!x.allFinite()) return DivergenceReason::kNonFinite;
-  if (std::abs(x[plant::kPhi]) > g.max_tilt || std::abs(x[plant::kTheta]) > g.max_tilt)
-    return DivergenceReason::kTilt;
+  if (std::abs(x[plant::kPhi]) > g.max_tilt || std::abs(x[plant::kTheta]) > g.max_tilt) return DivergenceReason::kTilt;
   if (x[plant::kZ] < g.ground_z) return DivergenceReason::kGroundImpact;
   const double ex = attitude_mode ? 0.0 : x[plant::kX] - position_ref[0];
   const double ey = attitude_mode ? 0.0 : x[plant::kY] - position_ref[1];

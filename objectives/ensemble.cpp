@@ -9,9 +9,12 @@ namespace ladrc::objectives {
 
 const char* aggregate_name(Aggregate a) {
   switch (a) {
-    case Aggregate::kMean: return "mean";
-    case Aggregate::kWorst: return "worst";
-    case Aggregate::kCvar: return "cvar";
+    case Aggregate::kMean:
+      return "mean";
+    case Aggregate::kWorst:
+      return "worst";
+    case Aggregate::kCvar:
+      return "cvar";
   }
   return "mean";
 }

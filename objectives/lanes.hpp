@@ -71,22 +71,22 @@ struct Lanes {
   void store(double* p) const { std::memcpy(p, &c, sizeof c); }
 };
 
-#define LADRC_LANES_BINARY(op)                                                   \
-  inline Lanes operator op(const Lanes& a, const Lanes& b) {                     \
-    Lanes r;                                                                     \
-    for (int i = 0; i < kChunks; ++i) r.c[i] = a.c[i] op b.c[i];                 \
-    return r;                                                                    \
-  }                                                                              \
-  inline Lanes operator op(const Lanes& a, double b) {                           \
-    Lanes r;                                                                     \
-    for (int i = 0; i < kChunks; ++i) r.c[i] = a.c[i] op b;                      \
-    return r;                                                                    \
-  }                                                                              \
-  inline Lanes operator op(double a, const Lanes& b) {                           \
-    Lanes r;                                                                     \
-    for (int i = 0; i < kChunks; ++i) r.c[i] = a op b.c[i];                      \
-    return r;                                                                    \
-  }                                                                              \
+#define LADRC_LANES_BINARY(op)                                   \
+  inline Lanes operator op(const Lanes& a, const Lanes& b) {     \
+    Lanes r;                                                     \
+    for (int i = 0; i < kChunks; ++i) r.c[i] = a.c[i] op b.c[i]; \
+    return r;                                                    \
+  }                                                              \
+  inline Lanes operator op(const Lanes& a, double b) {           \
+    Lanes r;                                                     \
+    for (int i = 0; i < kChunks; ++i) r.c[i] = a.c[i] op b;      \
+    return r;                                                    \
+  }                                                              \
+  inline Lanes operator op(double a, const Lanes& b) {           \
+    Lanes r;                                                     \
+    for (int i = 0; i < kChunks; ++i) r.c[i] = a op b.c[i];      \
+    return r;                                                    \
+  }                                                              \
   inline Lanes& operator op##=(Lanes& a, const Lanes& b) { return a = a op b; }
 LADRC_LANES_BINARY(+)
 LADRC_LANES_BINARY(-)
@@ -100,16 +100,16 @@ inline Lanes operator-(const Lanes& a) {
   return r;
 }
 
-#define LADRC_LANES_COMPARE(op)                                                  \
-  inline Mask operator op(const Lanes& a, const Lanes& b) {                      \
-    Mask m;                                                                      \
-    for (int i = 0; i < kChunks; ++i) m.c[i] = a.c[i] op b.c[i];                 \
-    return m;                                                                    \
-  }                                                                              \
-  inline Mask operator op(const Lanes& a, double b) {                            \
-    Mask m;                                                                      \
-    for (int i = 0; i < kChunks; ++i) m.c[i] = a.c[i] op b;                      \
-    return m;                                                                    \
+#define LADRC_LANES_COMPARE(op)                                  \
+  inline Mask operator op(const Lanes& a, const Lanes& b) {      \
+    Mask m;                                                      \
+    for (int i = 0; i < kChunks; ++i) m.c[i] = a.c[i] op b.c[i]; \
+    return m;                                                    \
+  }                                                              \
+  inline Mask operator op(const Lanes& a, double b) {            \
+    Mask m;                                                      \
+    for (int i = 0; i < kChunks; ++i) m.c[i] = a.c[i] op b;      \
+    return m;                                                    \
   }
 LADRC_LANES_COMPARE(<)
 LADRC_LANES_COMPARE(<=)
@@ -119,12 +119,12 @@ LADRC_LANES_COMPARE(==)
 LADRC_LANES_COMPARE(!=)
 #undef LADRC_LANES_COMPARE
 
-#define LADRC_MASK_BINARY(op)                                                    \
-  inline Mask operator op(const Mask& a, const Mask& b) {                        \
-    Mask m;                                                                      \
-    for (int i = 0; i < kChunks; ++i) m.c[i] = a.c[i] op b.c[i];                 \
-    return m;                                                                    \
-  }                                                                              \
+#define LADRC_MASK_BINARY(op)                                    \
+  inline Mask operator op(const Mask& a, const Mask& b) {        \
+    Mask m;                                                      \
+    for (int i = 0; i < kChunks; ++i) m.c[i] = a.c[i] op b.c[i]; \
+    return m;                                                    \
+  }                                                              \
   inline Mask& operator op##=(Mask& a, const Mask& b) { return a = a op b; }
 LADRC_MASK_BINARY(&)
 LADRC_MASK_BINARY(|)

@@ -8,17 +8,24 @@ namespace ladrc::objectives {
 
 const char* divergence_reason_name(DivergenceReason reason) {
   switch (reason) {
-    case DivergenceReason::kNone: return "none";
-    case DivergenceReason::kNonFinite: return "non_finite_state";
-    case DivergenceReason::kTilt: return "tilt_limit";
-    case DivergenceReason::kGroundImpact: return "ground_impact";
-    case DivergenceReason::kRunaway: return "runaway";
-    case DivergenceReason::kSpin: return "spin";
+    case DivergenceReason::kNone:
+      return "none";
+    case DivergenceReason::kNonFinite:
+      return "non_finite_state";
+    case DivergenceReason::kTilt:
+      return "tilt_limit";
+    case DivergenceReason::kGroundImpact:
+      return "ground_impact";
+    case DivergenceReason::kRunaway:
+      return "runaway";
+    case DivergenceReason::kSpin:
+      return "spin";
   }
   return "unknown";
 }
 
-RolloutMetrics initial_metrics(const Scenario& scenario, const std::array<std::vector<StepEvent>, kChannelCount>& events) {
+RolloutMetrics initial_metrics(const Scenario& scenario,
+                               const std::array<std::vector<StepEvent>, kChannelCount>& events) {
   RolloutMetrics m;
   m.duration = scenario.duration;
   for (int c = 0; c < kChannelCount; ++c) {
@@ -50,7 +57,8 @@ void close_step(const std::vector<StepEvent>& events, const StepProgress& p, dou
   }
 }
 
-void finish_channel(const std::vector<StepEvent>& events, const StepProgress& p, double ts, int steps, ChannelMetrics& ch) {
+void finish_channel(const std::vector<StepEvent>& events, const StepProgress& p, double ts, int steps,
+                    ChannelMetrics& ch) {
   close_step(events, p, ts, ch);
   // Steps the flight never reached (it diverged first) count as unsettled.
   if (p.next_event < static_cast<int>(events.size())) {
@@ -99,7 +107,7 @@ void MetricsAccumulator::start_event(int c) {
   a.rise_high = options_.rise_high * size;
   a.band = options_.settling_band * size;
   a.next_time = p.next_event < static_cast<int>(events.size()) ? events[p.next_event].time
-                                                                 : std::numeric_limits<double>::infinity();
+                                                               : std::numeric_limits<double>::infinity();
 }
 
 void MetricsAccumulator::add(double t, const ChannelValues& r, const ChannelValues& y, const double* rotor_speeds,

@@ -14,10 +14,10 @@ using ChannelValues = std::array<double, kChannelCount>;
 
 // How far one channel has come through its current step event.
 struct StepProgress {
-  int next_event = 0;  // index of the next event to start
-  int active = -1;     // event being measured, -1 before the first
-  double peak_beyond = 0.0;   // largest excursion past the new level, in the step's direction
-  double last_outside = -1.0; // last time outside the settling band
+  int next_event = 0;          // index of the next event to start
+  int active = -1;             // event being measured, -1 before the first
+  double peak_beyond = 0.0;    // largest excursion past the new level, in the step's direction
+  double last_outside = -1.0;  // last time outside the settling band
   bool inside_now = false;
   bool risen_low = false, risen_high = false;
   double rise_low_time = 0.0, rise_high_time = 0.0;
@@ -30,10 +30,12 @@ struct StepProgress {
 //     RMS error over `steps` periods.
 //   finish_totals: flown time and saturation fraction.
 void close_step(const std::vector<StepEvent>& events, const StepProgress& p, double ts, ChannelMetrics& ch);
-void finish_channel(const std::vector<StepEvent>& events, const StepProgress& p, double ts, int steps, ChannelMetrics& ch);
+void finish_channel(const std::vector<StepEvent>& events, const StepProgress& p, double ts, int steps,
+                    ChannelMetrics& ch);
 void finish_totals(int saturated_steps, double ts, RolloutMetrics& m);
 // A fresh RolloutMetrics for the scenario: tracked flags, step counts, worst-of starts.
-RolloutMetrics initial_metrics(const Scenario& scenario, const std::array<std::vector<StepEvent>, kChannelCount>& events);
+RolloutMetrics initial_metrics(const Scenario& scenario,
+                               const std::array<std::vector<StepEvent>, kChannelCount>& events);
 
 class MetricsAccumulator {
  public:

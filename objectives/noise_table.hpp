@@ -26,8 +26,8 @@ class NoiseTable {
  public:
   NoiseTable() = default;
   // Builds steps x 12 samples of N(0, sigma_i^2) with sigma_i = level * scale_i.
-  NoiseTable(const NoiseSpec& spec, const std::array<double, plant::kStateSize>& scale,
-             std::uint64_t scenario_key, RolloutPurpose purpose, int steps);
+  NoiseTable(const NoiseSpec& spec, const std::array<double, plant::kStateSize>& scale, std::uint64_t scenario_key,
+             RolloutPurpose purpose, int steps);
 
   bool empty() const { return samples_.empty(); }
   // The noise added to the measurement at control period k (zero past the table's end).

@@ -23,7 +23,8 @@ PreparedScenario prepare_scenario(const Scenario& scenario, const plant::Quadrot
   throw_if_any(nominal.validate(), "plant parameters");
   throw_if_any(scenario.validate(), "scenario '" + scenario.name + "'");
 
-  PreparedScenario p{scenario, nominal, plant::QuadrotorPlant(nominal, scenario.variation), {}, {}, {}, {}, 0.0, 0, {}, {}};
+  PreparedScenario p{scenario, nominal, plant::QuadrotorPlant(nominal, scenario.variation), {}, {}, {}, {}, 0.0, 0,
+                     {},       {}};
   p.steps = static_cast<int>(std::llround(scenario.duration / nominal.sample_time));
   if (p.steps < 1) throw std::invalid_argument("scenario '" + scenario.name + "': duration is shorter than one sample");
   p.hover_rotor_speed = nominal.hover_rotor_speed();

@@ -20,10 +20,10 @@ struct PreparedScenario {
   plant::QuadrotorPlant plant;     // the aircraft as it is (scenario variation applied)
   NoiseTable noise;
   std::array<std::vector<StepEvent>, kChannelCount> events;  // per channel, time order
-  std::array<double, plant::kStateSize> noise_scale{};        // per signal, as used
-  control::MixerGeometry<double> mixer{};                     // nominal allocation geometry
-  double hover_rotor_speed = 0.0;                             // nominal [rad/s]
-  int steps = 0;                                              // control periods to fly
+  std::array<double, plant::kStateSize> noise_scale{};       // per signal, as used
+  control::MixerGeometry<double> mixer{};                    // nominal allocation geometry
+  double hover_rotor_speed = 0.0;                            // nominal [rad/s]
+  int steps = 0;                                             // control periods to fly
   // r(t_k) per channel for every period, evaluated once: a reference is a pure function of
   // time, and evaluating steps, waves and sines in every rollout cost 4 % of its instructions.
   std::vector<std::array<double, kChannelCount>> references;

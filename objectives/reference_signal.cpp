@@ -76,20 +76,24 @@ std::vector<std::string> ReferenceSignal::validate(const std::string& where) con
   if (!std::isfinite(initial)) fail("initial", initial, "must be finite");
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const std::string at = "steps/" + std::to_string(i);
-    if (!std::isfinite(steps[i].time) || steps[i].time < 0.0) fail(at + "/t", steps[i].time, "must be a finite time >= 0");
+    if (!std::isfinite(steps[i].time) || steps[i].time < 0.0)
+      fail(at + "/t", steps[i].time, "must be a finite time >= 0");
     if (!std::isfinite(steps[i].value)) fail(at + "/value", steps[i].value, "must be finite");
     if (i > 0 && steps[i].time < steps[i - 1].time) fail(at + "/t", steps[i].time, "steps must be in time order");
   }
   if (has_wave) {
-    if (!std::isfinite(wave.start) || wave.start < 0.0) fail("rectangular/start", wave.start, "must be a finite time >= 0");
+    if (!std::isfinite(wave.start) || wave.start < 0.0)
+      fail("rectangular/start", wave.start, "must be a finite time >= 0");
     if (!std::isfinite(wave.amplitude)) fail("rectangular/amplitude", wave.amplitude, "must be finite");
-    if (!std::isfinite(wave.period) || wave.period <= 0.0) fail("rectangular/period", wave.period, "must be a positive time");
+    if (!std::isfinite(wave.period) || wave.period <= 0.0)
+      fail("rectangular/period", wave.period, "must be a positive time");
     if (!(wave.duty > 0.0 && wave.duty < 1.0)) fail("rectangular/duty", wave.duty, "must be in (0, 1)");
     if (wave.cycles < 0) fail("rectangular/cycles", wave.cycles, "must be >= 0 (0 repeats to the end)");
   }
   if (has_sine) {
     if (!std::isfinite(sine.amplitude)) fail("sine/amplitude", sine.amplitude, "must be finite");
-    if (!std::isfinite(sine.omega) || sine.omega < 0.0) fail("sine/omega", sine.omega, "must be a finite frequency >= 0");
+    if (!std::isfinite(sine.omega) || sine.omega < 0.0)
+      fail("sine/omega", sine.omega, "must be a finite frequency >= 0");
     if (!std::isfinite(sine.phase)) fail("sine/phase", sine.phase, "must be finite");
   }
   return errors;

@@ -18,7 +18,8 @@ double relative_regression(double cost, double reference) {
   return std::clamp(cost / std::max(reference, kSmallestReference) - 1.0, 0.0, kLargestRegression);
 }
 
-double regression_penalty(std::span<const double> costs, std::span<const double> references, double weight, double scale) {
+double regression_penalty(std::span<const double> costs, std::span<const double> references, double weight,
+                          double scale) {
   if (costs.size() != references.size()) throw std::invalid_argument("regression_penalty: one reference per cost");
   double excess = 0.0;
   for (std::size_t i = 0; i < costs.size(); ++i) excess += relative_regression(costs[i], references[i]);
@@ -27,7 +28,8 @@ double regression_penalty(std::span<const double> costs, std::span<const double>
 
 RegressionGuard::RegressionGuard(std::vector<GuardedFlight> flights, double weight, int threads)
     : flights_(std::move(flights)), weight_(weight), threads_(threads > 0 ? threads : omp_get_max_threads()) {
-  if (!std::isfinite(weight) || weight < 0.0) throw std::invalid_argument("regression guard weight must be finite and >= 0");
+  if (!std::isfinite(weight) || weight < 0.0)
+    throw std::invalid_argument("regression guard weight must be finite and >= 0");
   for (const GuardedFlight& f : flights_) {
     if (f.objective == nullptr || f.scenario >= f.objective->scenarios().size())
       throw std::invalid_argument("regression guard flight " + f.label + " names no scenario");
@@ -58,7 +60,8 @@ double RegressionGuard::parallel_penalty(const LadrcGainSet& gains, double scale
   for (long task = 0; task < tasks; ++task) {
     const GuardedFlight& f = flights_[static_cast<std::size_t>(task)];
     try {
-      excess[static_cast<std::size_t>(task)] = relative_regression(f.objective->scenario_cost(gains, f.scenario), f.reference);
+      excess[static_cast<std::size_t>(task)] =
+          relative_regression(f.objective->scenario_cost(gains, f.scenario), f.reference);
     } catch (...) {
 #pragma omp critical(ladrc_guard_failure)
       if (task < failed_task) {
@@ -74,8 +77,8 @@ double RegressionGuard::parallel_penalty(const LadrcGainSet& gains, double scale
   return weight_ * scale * sum;
 }
 
-void RegressionGuard::apply_to_batch(const StageObjective& stage, const Eigen::MatrixXd& points, std::span<double> costs,
-                                     double best, double scale) const {
+void RegressionGuard::apply_to_batch(const StageObjective& stage, const Eigen::MatrixXd& points,
+                                     std::span<double> costs, double best, double scale) const {
   if (!enabled()) return;
   // Branch and bound: in ascending order of the lower bounds, guard candidates until the next
   // bound exceeds the best guarded cost found. Usually the batch's leader holds no
@@ -85,7 +88,8 @@ void RegressionGuard::apply_to_batch(const StageObjective& stage, const Eigen::M
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return costs[a] < costs[b]; });
   for (std::size_t j : order) {
     if (!(costs[j] <= best)) break;
-    const LadrcGainSet gains = stage.gains_at(std::span<const double>(points.col(static_cast<Eigen::Index>(j)).data(), stage.dim()));
+    const LadrcGainSet gains =
+        stage.gains_at(std::span<const double>(points.col(static_cast<Eigen::Index>(j)).data(), stage.dim()));
     costs[j] += parallel_penalty(gains, scale);
     best = std::min(best, costs[j]);
   }

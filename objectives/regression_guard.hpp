@@ -40,7 +40,8 @@ struct GuardedFlight {
 // that it is finite for any finite cost.
 double relative_regression(double cost, double reference);
 // weight * scale * sum_i relative_regression(costs[i], references[i]), summed in order.
-double regression_penalty(std::span<const double> costs, std::span<const double> references, double weight, double scale);
+double regression_penalty(std::span<const double> costs, std::span<const double> references, double weight,
+                          double scale);
 
 class RegressionGuard {
  public:

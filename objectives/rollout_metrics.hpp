@@ -26,7 +26,7 @@ struct ChannelMetrics {
   double overshoot_percent = 0.0;  // max over steps of the peak beyond the new level / |step|
   double rise_time = std::numeric_limits<double>::quiet_NaN();      // [s], NaN if never risen
   double settling_time = std::numeric_limits<double>::quiet_NaN();  // [s], NaN if never settled
-  bool settled = true;  // every step settled within its window
+  bool settled = true;                                              // every step settled within its window
 };
 
 struct RolloutMetrics {
@@ -38,9 +38,9 @@ struct RolloutMetrics {
   bool diverged = false;
   DivergenceReason reason = DivergenceReason::kNone;
   double divergence_time = std::numeric_limits<double>::quiet_NaN();  // [s]
-  double flown_time = 0.0;  // [s]
-  double duration = 0.0;    // [s], what the scenario asked for
-  int steps = 0;            // control periods flown
+  double flown_time = 0.0;                                            // [s]
+  double duration = 0.0;                                              // [s], what the scenario asked for
+  int steps = 0;                                                      // control periods flown
   // The true plant state when the flight ended: after its last period, or the state that
   // tripped the divergence guard.
   std::array<double, plant::kStateSize> final_state{};

@@ -51,14 +51,16 @@ std::vector<std::string> Scenario::validate() const {
   append(variation.validate(), "plant_variation/");
   if (!(guard.max_tilt > 0.0)) fail("divergence/max_tilt", guard.max_tilt, "must be a positive angle");
   if (!std::isfinite(guard.ground_z)) fail("divergence/ground_z", guard.ground_z, "must be finite");
-  if (!(guard.max_position_error > 0.0)) fail("divergence/max_position_error", guard.max_position_error, "must be positive");
+  if (!(guard.max_position_error > 0.0))
+    fail("divergence/max_position_error", guard.max_position_error, "must be positive");
   if (!(guard.max_speed > 0.0)) fail("divergence/max_speed", guard.max_speed, "must be positive");
   if (!(guard.max_rate > 0.0)) fail("divergence/max_rate", guard.max_rate, "must be positive");
   if (!(metrics.settling_band > 0.0 && metrics.settling_band < 1.0))
     fail("metrics/settling_band", metrics.settling_band, "must be in (0, 1)");
   if (!(metrics.rise_low >= 0.0 && metrics.rise_low < metrics.rise_high && metrics.rise_high <= 1.0))
     fail("metrics/rise_low", metrics.rise_low, "must satisfy 0 <= rise_low < rise_high <= 1");
-  if (!std::isfinite(fault_processor.filter_tau) || fault_processor.filter_tau < 0.0 || fault_processor.filter_tau > 10.0)
+  if (!std::isfinite(fault_processor.filter_tau) || fault_processor.filter_tau < 0.0 ||
+      fault_processor.filter_tau > 10.0)
     fail("fault_processor/filter_tau", fault_processor.filter_tau, "must be a time in [0, 10] s (0: unfiltered)");
   if (initial_state[plant::kZ] < guard.ground_z)
     fail("initial_state/z", initial_state[plant::kZ], "starts below divergence/ground_z");

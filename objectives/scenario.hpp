@@ -34,8 +34,7 @@ struct NoiseSpec {
   // Per-signal scale in state order; values <= 0 mean "use the default".
   std::array<double, plant::kStateSize> scale{};
   // Which measured signals are noisy; all twelve by default.
-  std::array<bool, plant::kStateSize> applies{true, true, true, true, true, true,
-                                              true, true, true, true, true, true};
+  std::array<bool, plant::kStateSize> applies{true, true, true, true, true, true, true, true, true, true, true, true};
 };
 
 // When a rollout is declared diverged and stopped early with a finite penalty.

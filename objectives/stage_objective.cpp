@@ -16,33 +16,41 @@ namespace {
 
 double& field_of(control::LadrcGains<double>& g, GainField f) {
   switch (f) {
-    case GainField::kB0: return g.b0;
-    case GainField::kW0: return g.w0;
-    case GainField::kWc: return g.wc;
+    case GainField::kB0:
+      return g.b0;
+    case GainField::kW0:
+      return g.w0;
+    case GainField::kWc:
+      return g.wc;
   }
   return g.b0;
 }
 
 // (outer, inner) pairs of the cascades of DESIGN.md section 3.
-constexpr std::pair<control::Loop, control::Loop> kCascadePairs[] = {
-    {control::Loop::kX, control::Loop::kVx},     {control::Loop::kVx, control::Loop::kTheta},
-    {control::Loop::kY, control::Loop::kVy},     {control::Loop::kVy, control::Loop::kPhi},
-    {control::Loop::kZ, control::Loop::kVz}};
+constexpr std::pair<control::Loop, control::Loop> kCascadePairs[] = {{control::Loop::kX, control::Loop::kVx},
+                                                                     {control::Loop::kVx, control::Loop::kTheta},
+                                                                     {control::Loop::kY, control::Loop::kVy},
+                                                                     {control::Loop::kVy, control::Loop::kPhi},
+                                                                     {control::Loop::kZ, control::Loop::kVz}};
 
 }  // namespace
 
 const char* gain_field_name(GainField f) {
   switch (f) {
-    case GainField::kB0: return "b0";
-    case GainField::kW0: return "w0";
-    case GainField::kWc: return "wc";
+    case GainField::kB0:
+      return "b0";
+    case GainField::kW0:
+      return "w0";
+    case GainField::kWc:
+      return "wc";
   }
   return "b0";
 }
 
 std::vector<std::string> StageConstraints::validate() const {
   std::vector<std::string> errors;
-  for (auto [name, v] : {std::pair{"w0_over_wc_min", w0_over_wc_min}, std::pair{"inner_over_outer_min", inner_over_outer_min}}) {
+  for (auto [name, v] :
+       {std::pair{"w0_over_wc_min", w0_over_wc_min}, std::pair{"inner_over_outer_min", inner_over_outer_min}}) {
     if (!std::isfinite(v) || v < 0.0) {
       std::ostringstream m;
       m << name << ": must be a finite ratio >= 0 (0 = off), got " << v;
@@ -71,7 +79,8 @@ StageObjective::StageObjective(plant::QuadrotorParams nominal, LadrcGainSet base
 
 LadrcGainSet StageObjective::gains_at(std::span<const double> x) const {
   LadrcGainSet g = base_;
-  for (std::size_t i = 0; i < tuned_.size(); ++i) field_of(g[control::loop_index(tuned_[i].loop)], tuned_[i].field) = x[i];
+  for (std::size_t i = 0; i < tuned_.size(); ++i)
+    field_of(g[control::loop_index(tuned_[i].loop)], tuned_[i].field) = x[i];
   return g;
 }
 
@@ -130,13 +139,16 @@ double StageObjective::cost(const LadrcGainSet& gains) const {
 
 std::vector<RolloutMetrics> StageObjective::metrics(const LadrcGainSet& gains) const {
   std::vector<RolloutMetrics> out;
-  for (const StageScenario& s : scenarios_) out.push_back(fly(s.prepared, make_ladrc_cascade(s.prepared.nominal, gains, eso_)));
+  for (const StageScenario& s : scenarios_)
+    out.push_back(fly(s.prepared, make_ladrc_cascade(s.prepared.nominal, gains, eso_)));
   return out;
 }
 
-void StageObjective::evaluate(const Eigen::MatrixXd& points, std::span<double> costs, std::span<double> scenario_costs_out) const {
+void StageObjective::evaluate(const Eigen::MatrixXd& points, std::span<double> costs,
+                              std::span<double> scenario_costs_out) const {
   const std::size_t pairs = static_cast<std::size_t>(points.cols()) * scenarios_.size();
-  if (!scenario_costs_out.empty() && scenario_costs_out.size() != pairs) throw std::invalid_argument("scenario_costs_out: wrong size");
+  if (!scenario_costs_out.empty() && scenario_costs_out.size() != pairs)
+    throw std::invalid_argument("scenario_costs_out: wrong size");
   std::vector<double> own;
   if (scenario_costs_out.empty()) own.resize(pairs);
   const std::span<double> pair_costs = scenario_costs_out.empty() ? std::span<double>(own) : scenario_costs_out;
@@ -222,7 +234,8 @@ void StageObjective::aggregate(const Eigen::MatrixXd& points, std::span<const do
     throw std::invalid_argument("aggregate: " + std::to_string(pair_costs.size()) + " pair costs for " +
                                 std::to_string(n) + " points of " + std::to_string(scenario_count) + " scenarios");
   for (std::size_t j = 0; j < n; ++j) {
-    const double violation = constraint_violation(gains_at(std::span<const double>(points.col(static_cast<Eigen::Index>(j)).data(), dim())));
+    const double violation =
+        constraint_violation(gains_at(std::span<const double>(points.col(static_cast<Eigen::Index>(j)).data(), dim())));
     if (violation > 0.0) {
       costs[j] = cost_.divergence_penalty * (2.0 + violation);
       continue;

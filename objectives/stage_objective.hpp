@@ -76,7 +76,8 @@ class StageObjective {
   // One cost per column of `points` (dim() x n, user coordinates), in parallel. If
   // `scenario_costs_out` is not empty (n x scenarios().size(), candidate-major) it receives
   // each flight's cost; candidates that break a constraint are not flown and get 0 there.
-  void evaluate(const Eigen::MatrixXd& points, std::span<double> costs, std::span<double> scenario_costs_out = {}) const;
+  void evaluate(const Eigen::MatrixXd& points, std::span<double> costs,
+                std::span<double> scenario_costs_out = {}) const;
 
   // evaluate() in two halves, so that the rollouts of one batch can be flown by several
   // processes (app/mpi_*) and still aggregated exactly as here. Pair p of a batch of n

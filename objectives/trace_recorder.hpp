@@ -33,9 +33,12 @@ class TraceRecorder {
     for (int c = 0; c < kChannelCount; ++c) {
       // phi_ref and theta_ref are the attitude setpoints the angle loops received: the
       // reference in attitude mode, the rotated tilt command in position mode.
-      if (c == static_cast<int>(Channel::kPhi)) push(r.command.phi_ref);
-      else if (c == static_cast<int>(Channel::kTheta)) push(r.command.theta_ref);
-      else push(r.references[c]);
+      if (c == static_cast<int>(Channel::kPhi))
+        push(r.command.phi_ref);
+      else if (c == static_cast<int>(Channel::kTheta))
+        push(r.command.theta_ref);
+      else
+        push(r.references[c]);
     }
     push(r.command.vx_ref);
     push(r.command.vy_ref);
@@ -46,7 +49,8 @@ class TraceRecorder {
     for (int i = 0; i < 4; ++i) push(r.mixer_command[i]);
     if constexpr (std::is_same_v<State, control::LadrcCascade<double>::State>) {
       if (with_estimates_) {
-        for (control::Loop l : control::kAllLoops) push(control::LadrcCascade<double>::disturbance_estimate(r.controller_state, l));
+        for (control::Loop l : control::kAllLoops)
+          push(control::LadrcCascade<double>::disturbance_estimate(r.controller_state, l));
       }
     }
     for (int i = 0; i < 4; ++i) push(r.command.U[i]);

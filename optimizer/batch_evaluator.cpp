@@ -25,19 +25,18 @@ std::span<const double> column(const Eigen::MatrixXd& points, Eigen::Index j) {
 
 }  // namespace
 
-void SerialEvaluator::evaluate(const PointObjective& f, const Eigen::MatrixXd& points,
-                               std::span<double> costs) const {
+void SerialEvaluator::evaluate(const PointObjective& f, const Eigen::MatrixXd& points, std::span<double> costs) const {
   check_sizes(points, costs);
   for (Eigen::Index j = 0; j < points.cols(); ++j) costs[std::size_t(j)] = f(column(points, j));
 }
 
 OpenMpEvaluator::OpenMpEvaluator(int threads) : threads_(threads) {
-  if (threads < 0) throw std::invalid_argument("openmp evaluator: threads must be >= 0, got " + std::to_string(threads));
+  if (threads < 0)
+    throw std::invalid_argument("openmp evaluator: threads must be >= 0, got " + std::to_string(threads));
   if (threads_ == 0) threads_ = omp_get_max_threads();
 }
 
-void OpenMpEvaluator::evaluate(const PointObjective& f, const Eigen::MatrixXd& points,
-                               std::span<double> costs) const {
+void OpenMpEvaluator::evaluate(const PointObjective& f, const Eigen::MatrixXd& points, std::span<double> costs) const {
   check_sizes(points, costs);
   const long n = long(points.cols());
   if (n <= 1) {

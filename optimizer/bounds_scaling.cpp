@@ -14,8 +14,8 @@ BoxScaling::BoxScaling(std::vector<double> lower, std::vector<double> upper, std
   if (lower_.empty()) throw std::invalid_argument("box: dimension must be >= 1");
   if (lower_.size() != upper_.size() || lower_.size() != scaling_.size()) {
     throw std::invalid_argument("box: lower (" + std::to_string(lower_.size()) + "), upper (" +
-                                std::to_string(upper_.size()) + ") and scaling (" +
-                                std::to_string(scaling_.size()) + ") must have the same size");
+                                std::to_string(upper_.size()) + ") and scaling (" + std::to_string(scaling_.size()) +
+                                ") must have the same size");
   }
   for (std::size_t i = 0; i < lower_.size(); ++i) {
     const std::string where = "box dimension " + std::to_string(i) + ": ";
@@ -28,8 +28,7 @@ BoxScaling::BoxScaling(std::vector<double> lower, std::vector<double> upper, std
                                   issue_value(upper_[i]) + "]");
     }
     if (scaling_[i] == Scaling::kLog && !(lower_[i] > 0.0)) {
-      throw std::invalid_argument(where + "log scaling requires lower > 0, got lower = " +
-                                  issue_value(lower_[i]));
+      throw std::invalid_argument(where + "log scaling requires lower > 0, got lower = " + issue_value(lower_[i]));
     }
   }
 }

@@ -19,8 +19,7 @@ constexpr NameTable<StopReason, 6> kStopReason{{{StopReason::kMaxIterations, "ma
                                                 {StopReason::kFailure, "failure"}}};
 constexpr NameTable<InertiaSchedule, 2> kInertia{
     {{InertiaSchedule::kLinear, "linear"}, {InertiaSchedule::kConstriction, "constriction"}}};
-constexpr NameTable<BoundHandling, 2> kBounds{
-    {{BoundHandling::kReflect, "reflect"}, {BoundHandling::kClamp, "clamp"}}};
+constexpr NameTable<BoundHandling, 2> kBounds{{{BoundHandling::kReflect, "reflect"}, {BoundHandling::kClamp, "clamp"}}};
 constexpr NameTable<GradientScheme, 2> kGradient{
     {{GradientScheme::kCentral, "central"}, {GradientScheme::kForward, "forward"}}};
 constexpr NameTable<SwarmTopology, 3> kTopology{{{SwarmTopology::kGlobal, "global"},

@@ -43,8 +43,8 @@ enum class BoundHandling {
 
 // Which best a particle is pulled to (the social term of the velocity update).
 enum class SwarmTopology {
-  kGlobal,  // the best of the whole swarm (gbest): fast, but the whole swarm follows one point
-  kRing,    // the best of the particle and its `neighbours` on each side in index order (lbest)
+  kGlobal,       // the best of the whole swarm (gbest): fast, but the whole swarm follows one point
+  kRing,         // the best of the particle and its `neighbours` on each side in index order (lbest)
   kGrowingRing,  // a ring whose radius grows linearly with the run's progress from
                  // `neighbours` to the whole swarm: lbest's exploration first, gbest's
                  // convergence last

@@ -17,9 +17,7 @@ struct OptionIssue {
 using OptionIssues = std::vector<OptionIssue>;
 
 // "pso.swarm_size = 1: must be >= 2"
-inline std::string to_string(const OptionIssue& issue) {
-  return issue.field + " = " + issue.value + ": " + issue.rule;
-}
+inline std::string to_string(const OptionIssue& issue) { return issue.field + " = " + issue.value + ": " + issue.rule; }
 
 // All issues joined by "; ", for exception messages.
 inline std::string join(const OptionIssues& issues) {

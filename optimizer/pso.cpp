@@ -64,8 +64,8 @@ void apply_bounds(BoundHandling mode, double& x, double& v) {
 
 }  // namespace
 
-Summary run_swarm(const Problem& problem, const PsoOptions& options, const StoppingCriteria& stop,
-                  std::uint64_t seed, const std::string& name, const GlobalBestRefiner& refiner) {
+Summary run_swarm(const Problem& problem, const PsoOptions& options, const StoppingCriteria& stop, std::uint64_t seed,
+                  const std::string& name, const GlobalBestRefiner& refiner) {
   OptionIssues issues;
   append_prefixed(issues, options.validate(), "pso");
   append_prefixed(issues, stop.validate(), "stop");
@@ -91,7 +91,8 @@ Summary run_swarm(const Problem& problem, const PsoOptions& options, const Stopp
   std::vector<double> costs(static_cast<std::size_t>(n));
   std::size_t searches = 0, improvements = 0, local_evaluations = 0;
   bool resume_refinement = false;
-  const double chi = options.inertia == InertiaSchedule::kConstriction ? constriction_factor(options.c1 + options.c2) : 1.0;
+  const double chi =
+      options.inertia == InertiaSchedule::kConstriction ? constriction_factor(options.c1 + options.c2) : 1.0;
 
   // Ring topology: the index of the best personal best around each particle, refreshed
   // before each velocity update from the previous iteration's personal bests (synchronous,
@@ -107,8 +108,8 @@ Summary run_swarm(const Problem& problem, const PsoOptions& options, const Stopp
         Eigen::Index neighbours = Eigen::Index(options.neighbours);
         if (options.topology == SwarmTopology::kGrowingRing) {
           // Radius n/2 covers the whole swarm: the growing ring ends as the global best.
-          const double g = std::clamp((recorder.progress() - options.growth_start) /
-                                          (options.growth_end - options.growth_start), 0.0, 1.0);
+          const double g = std::clamp(
+              (recorder.progress() - options.growth_start) / (options.growth_end - options.growth_start), 0.0, 1.0);
           const double r = double(options.neighbours) + (double(n / 2) - double(options.neighbours)) * g;
           neighbours = std::min(Eigen::Index(n / 2), Eigen::Index(std::lround(r)));
         }

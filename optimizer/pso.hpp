@@ -86,8 +86,8 @@ Summary minimize_pso(const Problem& problem, const PsoOptions& options, const St
 namespace detail {
 
 struct RefineOutcome {
-  bool ran = false;       // a local search was started
-  bool improved = false;  // it replaced the global best
+  bool ran = false;             // a local search was started
+  bool improved = false;        // it replaced the global best
   std::size_t evaluations = 0;  // what it spent
   // The descent was cut short by its iteration limit while still improving: the global
   // best counts as updated again, so the next iteration resumes the descent.
@@ -101,8 +101,8 @@ using GlobalBestRefiner =
     std::function<RefineOutcome(CountedObjective& objective, Eigen::VectorXd& best_unit, double& best_cost)>;
 
 // The swarm loop shared by pso and hpso; `refiner` may be empty.
-Summary run_swarm(const Problem& problem, const PsoOptions& options, const StoppingCriteria& stop,
-                  std::uint64_t seed, const std::string& name, const GlobalBestRefiner& refiner);
+Summary run_swarm(const Problem& problem, const PsoOptions& options, const StoppingCriteria& stop, std::uint64_t seed,
+                  const std::string& name, const GlobalBestRefiner& refiner);
 
 }  // namespace detail
 }  // namespace ladrc::optimizer

@@ -21,8 +21,7 @@ std::uint64_t splitmix64(std::uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-RandomStream::RandomStream(std::uint64_t seed, std::uint64_t iteration, std::uint64_t index,
-                           StreamPurpose purpose) {
+RandomStream::RandomStream(std::uint64_t seed, std::uint64_t iteration, std::uint64_t index, StreamPurpose purpose) {
   std::uint64_t hash = mix_in(0x6c616472632d7475ULL, seed);  // "ladrc-tu"
   hash = mix_in(hash, iteration);
   hash = mix_in(hash, index);

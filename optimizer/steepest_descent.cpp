@@ -13,7 +13,8 @@ namespace ladrc::optimizer {
 OptionIssues SteepestDescentOptions::validate() const {
   OptionIssues issues;
   if (!(initial_step > 0.0 && initial_step <= 2.0)) {
-    issues.push_back({"initial_step", issue_value(initial_step), "must be in (0, 2] (unit-box distance; the box diagonal is sqrt(d))"});
+    issues.push_back({"initial_step", issue_value(initial_step),
+                      "must be in (0, 2] (unit-box distance; the box diagonal is sqrt(d))"});
   }
   if (max_iterations == 0) issues.push_back({"max_iterations", "0", "must be >= 1"});
   if (!(fd_step > 0.0 && fd_step <= 0.1)) {
@@ -30,7 +31,8 @@ OptionIssues SteepestDescentOptions::validate() const {
   if (!(step_tolerance >= 0.0)) issues.push_back({"step_tolerance", issue_value(step_tolerance), "must be >= 0"});
   if (!(cost_tolerance >= 0.0)) issues.push_back({"cost_tolerance", issue_value(cost_tolerance), "must be >= 0"});
   if (max_expansions > 60) {
-    issues.push_back({"max_expansions", issue_value(max_expansions), "must be <= 60 (the step is capped at initial_step anyway)"});
+    issues.push_back(
+        {"max_expansions", issue_value(max_expansions), "must be <= 60 (the step is capped at initial_step anyway)"});
   }
   return issues;
 }
@@ -166,8 +168,7 @@ DescentResult descend(CountedObjective& objective, const Eigen::VectorXd& x0, do
         result.last_step = t;
         t0 = std::min(options.initial_step, t / options.backtrack);
         result.iterations = it + 1;
-        if (options.cost_tolerance > 0.0 &&
-            decrease <= options.cost_tolerance * std::max(1.0, std::abs(previous))) {
+        if (options.cost_tolerance > 0.0 && decrease <= options.cost_tolerance * std::max(1.0, std::abs(previous))) {
           return stop(StopReason::kConverged, "relative decrease below cost tolerance");
         }
         break;

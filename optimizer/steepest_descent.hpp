@@ -71,8 +71,8 @@ struct DescentResult {
   Eigen::VectorXd x;  // final point, unit coordinates
   double cost = 0.0;  // its cost
   std::size_t iterations = 0;
-  std::size_t evaluations = 0;  // gradient and line points spent
-  double last_step = 0.0;       // length of the last accepted step (0: none accepted)
+  std::size_t evaluations = 0;                     // gradient and line points spent
+  double last_step = 0.0;                          // length of the last accepted step (0: none accepted)
   StopReason reason = StopReason::kMaxIterations;  // kConverged covers every tolerance
   std::string message;
 };

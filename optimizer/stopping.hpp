@@ -35,7 +35,8 @@ struct StoppingCriteria {
   OptionIssues validate() const {
     OptionIssues issues;
     if (max_iterations == 0 && max_evaluations == 0) {
-      issues.push_back({"max_iterations", "0", "max_iterations or max_evaluations must be > 0, else the run never ends"});
+      issues.push_back(
+          {"max_iterations", "0", "max_iterations or max_evaluations must be > 0, else the run never ends"});
     }
     if (target_cost != target_cost) issues.push_back({"target_cost", "nan", "must not be NaN"});
     if (!(stall_tolerance >= 0.0) || stall_tolerance == std::numeric_limits<double>::infinity()) {

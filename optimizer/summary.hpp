@@ -22,10 +22,10 @@ struct IterationRecord {
 struct Summary {
   std::string optimizer;  // canonical name, e.g. "hpso" or "nlopt:G_MLSL_LDS+LN_BOBYQA"
   StopReason stop_reason = StopReason::kFailure;
-  std::string message;           // human-readable detail of the stop
-  std::size_t evaluations = 0;   // objective evaluations, all kinds (never > the budget)
-  std::size_t iterations = 0;    // outer iterations completed
-  std::vector<double> best_x;    // best point, user coordinates
+  std::string message;          // human-readable detail of the stop
+  std::size_t evaluations = 0;  // objective evaluations, all kinds (never > the budget)
+  std::size_t iterations = 0;   // outer iterations completed
+  std::vector<double> best_x;   // best point, user coordinates
   double best_cost = std::numeric_limits<double>::infinity();
   std::vector<IterationRecord> history;
   double wall_seconds = 0.0;

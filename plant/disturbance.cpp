@@ -8,8 +8,7 @@ namespace ladrc::plant {
 
 void Disturbances::add(const DisturbanceComponent& component) {
   if (count_ >= kCapacity) {
-    throw std::invalid_argument("disturbances: at most " + std::to_string(kCapacity) +
-                                " components are supported");
+    throw std::invalid_argument("disturbances: at most " + std::to_string(kCapacity) + " components are supported");
   }
   components_[count_++] = component;
 }

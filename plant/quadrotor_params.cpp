@@ -16,9 +16,7 @@ void require_positive(std::vector<std::string>& errors, const char* field, doubl
 
 }  // namespace
 
-double QuadrotorParams::hover_rotor_speed() const {
-  return std::sqrt(mass * gravity / (4.0 * thrust_coeff));
-}
+double QuadrotorParams::hover_rotor_speed() const { return std::sqrt(mass * gravity / (4.0 * thrust_coeff)); }
 
 double QuadrotorParams::max_rotor_speed() const {
   return rotor_speed_max > 0.0 ? rotor_speed_max : std::sqrt(2.0) * hover_rotor_speed();
@@ -42,8 +40,7 @@ std::vector<std::string> QuadrotorParams::validate() const {
   }
   if (!std::isfinite(rotor_speed_max) || rotor_speed_max < 0.0) {
     std::ostringstream message;
-    message << "rotor_speed_max: must be 0 (default: twice hover thrust) or positive, got "
-            << rotor_speed_max;
+    message << "rotor_speed_max: must be 0 (default: twice hover thrust) or positive, got " << rotor_speed_max;
     errors.push_back(message.str());
   } else if (errors.empty() && max_rotor_speed() <= hover_rotor_speed()) {
     std::ostringstream message;

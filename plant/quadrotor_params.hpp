@@ -21,8 +21,8 @@ struct QuadrotorParams {
   // The paper gives no rotor limit. Default: twice the hover thrust per rotor, i.e.
   // w_max = sqrt(2) * w_hover = 886.1 rad/s, a common thrust-to-weight ratio of 2.
   // Zero or negative means "use that default" (see max_rotor_speed()).
-  double rotor_speed_max = 0.0;     // w_max [rad/s]
-  int substeps = 1;                 // RK4 steps per control period
+  double rotor_speed_max = 0.0;  // w_max [rad/s]
+  int substeps = 1;              // RK4 steps per control period
 
   // Rotor speed [rad/s] at which four healthy rotors carry the weight.
   double hover_rotor_speed() const;

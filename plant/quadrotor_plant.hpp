@@ -135,7 +135,8 @@ void QuadrotorPlant::derivative_lanes(const StateLanes<N>& __restrict xs, const 
 }
 
 template <int N>
-void QuadrotorPlant::step_lanes(StateLanes<N>& x, double t, const HeldLanes<N>& u, const Disturbances& disturbances) const {
+void QuadrotorPlant::step_lanes(StateLanes<N>& x, double t, const HeldLanes<N>& u,
+                                const Disturbances& disturbances) const {
   const int steps = true_params_.substeps;
   const double h = true_params_.sample_time / steps;
   const bool disturbed = !disturbances.empty();

@@ -9,8 +9,7 @@ namespace ladrc::plant {
 
 void RotorFaultSchedule::add(const RotorFault& fault) {
   if (count_ >= kCapacity) {
-    throw std::invalid_argument("faults: at most " + std::to_string(kCapacity) +
-                                " rotor fault events are supported");
+    throw std::invalid_argument("faults: at most " + std::to_string(kCapacity) + " rotor fault events are supported");
   }
   faults_[count_++] = fault;
   std::stable_sort(faults_.begin(), faults_.begin() + count_,
@@ -22,7 +21,8 @@ std::vector<std::string> RotorFaultSchedule::validate() const {
   for (int i = 0; i < count_; ++i) {
     const RotorFault& f = faults_[i];
     std::ostringstream m;
-    if (f.rotor < 1 || f.rotor > 4) m << "faults/" << i << "/rotor: must be 1, 2, 3 or 4, got " << f.rotor;
+    if (f.rotor < 1 || f.rotor > 4)
+      m << "faults/" << i << "/rotor: must be 1, 2, 3 or 4, got " << f.rotor;
     else if (!std::isfinite(f.alpha) || f.alpha < 0.0 || f.alpha > 1.0)
       m << "faults/" << i << "/alpha: must be in [0, 1], got " << f.alpha;
     else if (!std::isfinite(f.start) || f.start < 0.0)

@@ -10,6 +10,7 @@ LADRC_PACKAGES=(
   openmpi-bin libopenmpi-dev
   gnuplot-nox
   python3
+  clang-format-14
   # Optional for the build (CMake skips the pagmo: peers without it), installed so that CI
   # builds and tests them (docs/optimizer.md).
   libpagmo-dev

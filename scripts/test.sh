@@ -15,6 +15,7 @@ else
 fi
 BUILD_DIR="${LADRC_BUILD_DIR:-$LADRC_ROOT/build}"
 start=$SECONDS
+bash "$LADRC_ROOT/scripts/format_check.sh"  # every C++ file as .clang-format lays it out
 ladrc_build "$BUILD_DIR"
 (cd "$BUILD_DIR" && ctest --output-on-failure -j"$(nproc)" --timeout 600)
 # The same tool built without MPI still tunes, and refuses to run as one of several ranks.

@@ -120,9 +120,11 @@ void expect_every_mutation_refused(const std::vector<Mutation>& mutations, const
   std::vector<std::string> failures;
   for (const Mutation& m : mutations) {
     const std::string message = refusal([&] { load(m.document.dump(2)); });
-    if (message.empty()) failures.push_back(m.pointer + " " + m.what + ": accepted");
+    if (message.empty())
+      failures.push_back(m.pointer + " " + m.what + ": accepted");
     else if (!names_field(message, file, m.expect))
-      failures.push_back(m.pointer + " " + m.what + ": message does not name " + file + ":" + m.expect + "\n" + message);
+      failures.push_back(m.pointer + " " + m.what + ": message does not name " + file + ":" + m.expect + "\n" +
+                         message);
   }
   EXPECT_TRUE(failures.empty()) << failures.size() << " of " << mutations.size() << " mutations of " << file
                                 << " not refused as they should be; first:\n"
@@ -145,9 +147,8 @@ TEST(BadInput, EveryWrongTypedValueAndUnknownKeyOfTheShippedJobsIsRefusedByField
   for (const char* name : {"configs/quick.json", "configs/paper.json"}) {
     const std::string file = source_path(name);
     const auto mutations = mutations_of(Json::parse(read_text(file)), never_skip);
-    expect_every_mutation_refused(mutations, file, [&](const std::string& text) {
-      (void)app::parse_job(text, file, source_path("configs"));
-    });
+    expect_every_mutation_refused(
+        mutations, file, [&](const std::string& text) { (void)app::parse_job(text, file, source_path("configs")); });
   }
 }
 
@@ -170,9 +171,13 @@ TEST(BadInput, EveryWrongTypedValueAndUnknownKeyOfTheGainsFileIsRefusedByField) 
 TEST(BadInput, InformationalSectionsOfAGainsFileMustHaveTheTypeTuneWritesButTheirContentsAreFree) {
   const std::string file = source_path("configs/gains/paper_tuned.json");
   const Json shipped = Json::parse(read_text(file));
-  const std::vector<std::pair<std::string, Json>> broken = {
-      {"/provenance", 7}, {"/provenance", nullptr}, {"/cost", "itae"}, {"/optimizer", Json::array()},
-      {"/job", nullptr},  {"/description", 3},      {"/controllers/x/cascade", 5}};
+  const std::vector<std::pair<std::string, Json>> broken = {{"/provenance", 7},
+                                                            {"/provenance", nullptr},
+                                                            {"/cost", "itae"},
+                                                            {"/optimizer", Json::array()},
+                                                            {"/job", nullptr},
+                                                            {"/description", 3},
+                                                            {"/controllers/x/cascade", 5}};
   for (const auto& [pointer, value] : broken) {
     Json doc = shipped;
     doc[Json::json_pointer(pointer)] = value;
@@ -207,7 +212,8 @@ class BadInputCli : public ::testing::Test {
                       const std::vector<std::string>& outputs) const {
     const CommandResult r = run_cli(arguments);
     EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.output;
-    for (const std::string& n : names) EXPECT_NE(r.output.find(n), std::string::npos) << arguments << ": no " << n << "\n" << r.output;
+    for (const std::string& n : names)
+      EXPECT_NE(r.output.find(n), std::string::npos) << arguments << ": no " << n << "\n" << r.output;
     EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
     for (const std::string& o : outputs) EXPECT_FALSE(fs::exists(o)) << arguments << " wrote " << o;
   }
@@ -272,7 +278,8 @@ TEST_F(BadInputCli, SampledScenarioMutationsExitTwoInSimulateAndInEveryJobThatNa
 }
 
 TEST_F(BadInputCli, SampledGainsMutationsExitTwoInSimulateNamingFileAndField) {
-  const auto all = mutations_of(Json::parse(read_text(dir.file("configs/gains/hand_picked.json"))), gains_informational);
+  const auto all =
+      mutations_of(Json::parse(read_text(dir.file("configs/gains/hand_picked.json"))), gains_informational);
   every_kth(all, all.size() / 20, [&](const Mutation& m) {
     expect_gains_refused(write("broken_gains.json", m.document.dump(2)),
                          {"broken_gains.json", (m.expect.empty() ? "/" : m.expect) + ":"});
@@ -281,10 +288,15 @@ TEST_F(BadInputCli, SampledGainsMutationsExitTwoInSimulateNamingFileAndField) {
 
 // Whole-file breakage: truncated at several places, empty, blank, not JSON at all, binary.
 std::vector<std::pair<std::string, std::string>> broken_texts(const std::string& good) {
-  std::vector<std::pair<std::string, std::string>> out = {
-      {"empty", ""}, {"blank", "  \n\t\n"}, {"prose", "this is not JSON\n"}, {"binary", std::string("\x00\xff\xfe{", 4)},
-      {"array root", "[1, 2]"}, {"number root", "42"}, {"trailing garbage", good + "}"}};
-  for (int k = 1; k <= 6; ++k) out.push_back({"truncated at " + std::to_string(k) + "/7", good.substr(0, good.size() * k / 7)});
+  std::vector<std::pair<std::string, std::string>> out = {{"empty", ""},
+                                                          {"blank", "  \n\t\n"},
+                                                          {"prose", "this is not JSON\n"},
+                                                          {"binary", std::string("\x00\xff\xfe{", 4)},
+                                                          {"array root", "[1, 2]"},
+                                                          {"number root", "42"},
+                                                          {"trailing garbage", good + "}"}};
+  for (int k = 1; k <= 6; ++k)
+    out.push_back({"truncated at " + std::to_string(k) + "/7", good.substr(0, good.size() * k / 7)});
   return out;
 }
 
@@ -377,10 +389,14 @@ TEST_F(BadInputCli, InvertedBoundsZeroNegativeSizesAndAbsurdBudgetsExitTwoNaming
       {"/ensemble/cvar_alpha", 0, ""},
       {"/stages/0/loops", Json::array(), ""},
       {"/stages/0/scenarios", Json::array(), ""},
-      {"/stages/0/scenarios/0", {{"file", "scenarios/paper_hover_noise.json"}, {"weight", 0}}, "/stages/0/scenarios/0/weight"},
-      {"/stages/0/scenarios/0", {{"file", "scenarios/paper_hover_noise.json"}, {"variants", {{"mass_scale", Json::array()}}}},
+      {"/stages/0/scenarios/0",
+       {{"file", "scenarios/paper_hover_noise.json"}, {"weight", 0}},
+       "/stages/0/scenarios/0/weight"},
+      {"/stages/0/scenarios/0",
+       {{"file", "scenarios/paper_hover_noise.json"}, {"variants", {{"mass_scale", Json::array()}}}},
        "/stages/0/scenarios/0/variants/mass_scale"},
-      {"/stages/0/scenarios/0", {{"file", "scenarios/paper_hover_noise.json"}, {"variants", {{"mass_scale", {0.0}}}}},
+      {"/stages/0/scenarios/0",
+       {{"file", "scenarios/paper_hover_noise.json"}, {"variants", {{"mass_scale", {0.0}}}}},
        "/stages/0/scenarios/0/variants/mass_scale/0"},
   };
   for (const Edit& e : edits) {
@@ -475,8 +491,8 @@ TEST_F(BadInputCli, UnwritableOutputPathsExitTwoBeforeAnythingRuns) {
   expect_refused("simulate " + dir.file("configs/scenarios/paper_mass_plus30.json") + " --quiet --trace " + under_file +
                      "/trace.csv",
                  {"trace.csv"}, {});
-  expect_refused("simulate " + dir.file("configs/scenarios/paper_mass_plus30.json") + " --quiet --metrics " + under_file +
-                     "/metrics.json",
+  expect_refused("simulate " + dir.file("configs/scenarios/paper_mass_plus30.json") + " --quiet --metrics " +
+                     under_file + "/metrics.json",
                  {"metrics.json"}, {});
   EXPECT_EQ(read_text(file), "I am a file\n");
 }
@@ -492,10 +508,11 @@ TEST_F(BadInputCli, BrokenScenarioInTheReportsScenarioDirectoryExitsTwoAndCreate
   };
   // Flown by the report (the first Figure 7 flight, the last experiment, a tiny sample time
   // that would need 1e12 periods), and paper_ellipse.json, in the directory but not flown.
-  const std::vector<Case> cases = {{"paper_hover_noise.json", "/duration", nullptr, "/duration"},
-                                   {"paper_ellipse_fault.json", "/faults/0/alpha", 2.0, "/faults/0/alpha"},
-                                   {"paper_disturbance.json", "/plant", Json::object({{"sample_time", 1e-9}}), "/duration"},
-                                   {"paper_ellipse.json", "/references", "x", "/references"}};
+  const std::vector<Case> cases = {
+      {"paper_hover_noise.json", "/duration", nullptr, "/duration"},
+      {"paper_ellipse_fault.json", "/faults/0/alpha", 2.0, "/faults/0/alpha"},
+      {"paper_disturbance.json", "/plant", Json::object({{"sample_time", 1e-9}}), "/duration"},
+      {"paper_ellipse.json", "/references", "x", "/references"}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.file + ":" + c.pointer);
     const std::string path = dir.file("configs/scenarios/" + c.file);
@@ -526,8 +543,10 @@ TEST_F(BadInputCli, BrokenGainsExitTwoInReportAndAsAJobsInitialGainsWritingNothi
 TEST_F(BadInputCli, ZeroedOrDeletedWeightThatLeavesAStageUnscoredNamesTheStagesWeights) {
   for (const bool erase : {true, false}) {
     Json doc = quick;
-    if (erase) doc["stages"][0]["cost"]["weights"].erase("z");
-    else doc["stages"][0]["cost"]["weights"]["z"] = 0.0;
+    if (erase)
+      doc["stages"][0]["cost"]["weights"].erase("z");
+    else
+      doc["stages"][0]["cost"]["weights"]["z"] = 0.0;
     const CommandResult r = run_cli("validate " + write("configs/broken.json", doc.dump(2)));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.output.find("broken.json:/stages/0/cost/weights:"), std::string::npos) << r.output;

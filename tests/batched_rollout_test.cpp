@@ -85,13 +85,13 @@ void expect_same(const RolloutMetrics& lane, const RolloutMetrics& alone, const 
     EXPECT_EQ(a.tracked, b.tracked) << ch;
     EXPECT_EQ(a.step_count, b.step_count) << ch;
     EXPECT_EQ(a.settled, b.settled) << ch;
-    for (auto [name, x, y] : {std::tuple{"iae", a.iae, b.iae}, std::tuple{"ise", a.ise, b.ise},
-                              std::tuple{"itae", a.itae, b.itae}, std::tuple{"itse", a.itse, b.itse},
-                              std::tuple{"max_abs_error", a.max_abs_error, b.max_abs_error},
-                              std::tuple{"rms_error", a.rms_error, b.rms_error},
-                              std::tuple{"overshoot", a.overshoot_percent, b.overshoot_percent},
-                              std::tuple{"rise_time", a.rise_time, b.rise_time},
-                              std::tuple{"settling_time", a.settling_time, b.settling_time}}) {
+    for (auto [name, x, y] :
+         {std::tuple{"iae", a.iae, b.iae}, std::tuple{"ise", a.ise, b.ise}, std::tuple{"itae", a.itae, b.itae},
+          std::tuple{"itse", a.itse, b.itse}, std::tuple{"max_abs_error", a.max_abs_error, b.max_abs_error},
+          std::tuple{"rms_error", a.rms_error, b.rms_error},
+          std::tuple{"overshoot", a.overshoot_percent, b.overshoot_percent},
+          std::tuple{"rise_time", a.rise_time, b.rise_time},
+          std::tuple{"settling_time", a.settling_time, b.settling_time}}) {
       EXPECT_TRUE(same_bits(x, y)) << ch << " " << name << ": " << x << " vs " << y;
     }
   }
@@ -181,7 +181,8 @@ TEST(BatchedRollout, EulerObserverIsLeftToTheScalarPath) {
   const LadrcGainSet* group[4] = {&g, &g, &g, &g};
   double costs[4];
   lane_group_costs(p, group, control::EsoDiscretisation::kEuler, CostSpec{}, costs);
-  const double alone = rollout_cost(CostSpec{}, fly(p, make_ladrc_cascade(p.nominal, g, control::EsoDiscretisation::kEuler)));
+  const double alone =
+      rollout_cost(CostSpec{}, fly(p, make_ladrc_cascade(p.nominal, g, control::EsoDiscretisation::kEuler)));
   for (double c : costs) EXPECT_TRUE(same_bits(c, alone));
 }
 
@@ -212,7 +213,7 @@ TEST(BatchedRollout, StageBatchCostsEqualSingleCostsWhateverTheGrouping) {
       points(static_cast<Eigen::Index>(i), j) = centre[i] * (0.4 + 0.15 * ((j * 5 + static_cast<int>(i) * 3) % 13));
     }
   }
-  points(1, 4) = 0.1 * points(2, 4);   // vx: w0 < wc
+  points(1, 4) = 0.1 * points(2, 4);    // vx: w0 < wc
   points(4, 11) = 0.1 * points(5, 11);  // theta: w0 < wc
   std::vector<double> a(n), b(n);
   one.evaluate(points, a);

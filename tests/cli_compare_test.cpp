@@ -3,12 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
-#include <sstream>
-#include <cmath>
-#include <nlohmann/json.hpp>
 
 #include "app/convergence_axis.hpp"
 #include "test_support.hpp"
@@ -48,7 +48,8 @@ TEST(CliCompare, PlotScriptGivesEveryLineItsOwnStyle) {
   const auto r = run_cli("compare " + source_path("configs/quick.json") +
                          " --stage yaw --optimizers hpso,pso,sd,nlopt:GN_CRS2_LM,nlopt:GN_ISRES,nlopt:LN_BOBYQA,"
                          "nlopt:GN_DIRECT_L,nlopt:LN_SBPLX,nlopt:LN_NELDERMEAD --seeds 1 --budget 60 --quiet"
-                         " --threads 1 --out " + dir.file("out"));
+                         " --threads 1 --out " +
+                         dir.file("out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string gp = read_text(dir.file("out/convergence.gp"));
   EXPECT_NE(gp.find("lc 1 dt 1 title 'hpso'"), std::string::npos) << gp;
@@ -57,7 +58,8 @@ TEST(CliCompare, PlotScriptGivesEveryLineItsOwnStyle) {
 
 TEST(ConvergenceAxis, CloseFinalCostsAfterAWideStartGetALinearAxisOverTheFinalSpan) {
   // A tuning stage: the first candidates cost 100x the final ones, which end within 3 %.
-  const std::vector<std::vector<double>> curves = {{NAN, 400.0, 5.0, 4.40}, {NAN, 90.0, 4.8, 4.32}, {500.0, 6.0, 4.5, 4.45}};
+  const std::vector<std::vector<double>> curves = {
+      {NAN, 400.0, 5.0, 4.40}, {NAN, 90.0, 4.8, 4.32}, {500.0, 6.0, 4.5, 4.45}};
   const std::string axis = ladrc::app::convergence_y_axis(curves);
   EXPECT_EQ(axis.find("logscale"), std::string::npos) << axis;
   // From just below the lowest cost (4.32) to 4.32 + 8 x (4.40 - 4.32) = 4.96.
@@ -77,20 +79,22 @@ TEST(ConvergenceAxis, NarrowCurvesGetALinearAxisOverTheirSpan) {
 
 TEST(CliCompare, SameSeedsGiveTheSameStatisticsOnOneAndTwoThreads) {
   TempDir dir;
-  const std::string base = "compare " + source_path("configs/quick.json") +
-                           " --stage yaw --optimizers pso --seeds 2 --budget 60 --quiet";
+  const std::string base =
+      "compare " + source_path("configs/quick.json") + " --stage yaw --optimizers pso --seeds 2 --budget 60 --quiet";
   ASSERT_EQ(run_cli(base + " --threads 1 --out " + dir.file("one")).exit_code, 0);
   ASSERT_EQ(run_cli(base + " --threads 2 --out " + dir.file("two")).exit_code, 0);
   const auto one = nlohmann::json::parse(read_text(dir.file("one/compare.json")));
   const auto two = nlohmann::json::parse(read_text(dir.file("two/compare.json")));
-  for (std::size_t i = 0; i < one["runs"].size(); ++i) EXPECT_EQ(one["runs"][i]["best_cost"], two["runs"][i]["best_cost"]);
+  for (std::size_t i = 0; i < one["runs"].size(); ++i)
+    EXPECT_EQ(one["runs"][i]["best_cost"], two["runs"][i]["best_cost"]);
 }
 
 TEST(CliCompare, BadArgumentsExitTwoNamingThemAndWriteNothing) {
   TempDir dir;
   const std::string job = source_path("configs/quick.json");
-  for (const std::string& args : {std::string(" --optimizers hpso,nlopt:NOPE"), std::string(" --optimizers hpso,,pso"),
-                                  std::string(" --seeds 0"), std::string(" --budget -4"), std::string(" --stage nope")}) {
+  for (const std::string& args :
+       {std::string(" --optimizers hpso,nlopt:NOPE"), std::string(" --optimizers hpso,,pso"), std::string(" --seeds 0"),
+        std::string(" --budget -4"), std::string(" --stage nope")}) {
     const auto r = run_cli("compare " + job + args + " --quiet --out " + dir.file("out"));
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir.file("out"))) << args;

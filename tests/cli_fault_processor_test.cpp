@@ -49,8 +49,9 @@ TEST(CliFaultProcessor, TraceHasTheMixerCommandsAsUAndTheCascadeOnesAsUc) {
 TEST(CliFaultProcessor, SweepPrintsTheLargestLossPerRotor) {
   TempDir dir;
   const std::string scenario = dir.write("fp.json", kHover);
-  const auto r = run_cli("simulate " + scenario + " --fault-sweep --sweep-step 30 --threads 2 --fault-time 1 --sweep-json " +
-                         dir.file("sweep.json"));
+  const auto r =
+      run_cli("simulate " + scenario + " --fault-sweep --sweep-step 30 --threads 2 --fault-time 1 --sweep-json " +
+              dir.file("sweep.json"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("largest loss flown"), std::string::npos) << r.output;
   const auto j = nlohmann::json::parse(read_text(dir.file("sweep.json")));

@@ -33,7 +33,8 @@ CliRun run_cli(const std::string& args) {
 }
 
 TEST(CliOptimize, PrintsSummaryJsonWhenAskedForJson) {
-  const CliRun r = run_cli("optimize --problem rastrigin --dim 4 --optimizer hpso --budget 3000 --seed 1 --threads 2 --json");
+  const CliRun r =
+      run_cli("optimize --problem rastrigin --dim 4 --optimizer hpso --budget 3000 --seed 1 --threads 2 --json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   for (const char* key : {"best_cost", "best_x", "evaluations", "stop_reason", "iterations", "history", "optimizer"}) {
@@ -47,7 +48,9 @@ TEST(CliOptimize, PrintsSummaryJsonWhenAskedForJson) {
 
 TEST(CliOptimize, GivesTheSameBestXWhenRunOnOneAndTwoThreads) {
   for (const char* optimizer : {"hpso", "nlopt:GN_CRS2_LM"}) {
-    const std::string args = std::string("optimize --problem ackley --dim 5 --shift 4 --budget 2500 --seed 9 --json --optimizer ") + optimizer;
+    const std::string args =
+        std::string("optimize --problem ackley --dim 5 --shift 4 --budget 2500 --seed 9 --json --optimizer ") +
+        optimizer;
     const CliRun one = run_cli(args + " --threads 1");
     const CliRun two = run_cli(args + " --threads 2");
     ASSERT_EQ(one.exit_code, 0) << one.out;
@@ -80,19 +83,19 @@ TEST(CliOptimize, ExitsWithTwoAndNamesTheArgumentWhenArgumentsAreBad) {
 }
 
 TEST(CliOptimize, PrintsAHumanSummaryWhenJsonIsNotAsked) {
-  const CliRun r = run_cli("optimize --problem sphere --dim 3 --optimizer pso --iterations 5 --swarm-size 10 --seed 2 --threads 1");
+  const CliRun r =
+      run_cli("optimize --problem sphere --dim 3 --optimizer pso --iterations 5 --swarm-size 10 --seed 2 --threads 1");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("pso: max_iterations"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("after 50 evaluations in 5 iterations"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("best x:"), std::string::npos) << r.out;
 }
 
-
 TEST(CliOptimize, ExitsWithTwoWhenAnIntegerOverflowsOrIsNotAnInteger) {
   // CLI11 saturated 99999999999999999999999 to 2^63 - 1 silently: the run then had no limit.
-  for (const char* args : {"--budget 99999999999999999999999", "--budget 1e12", "--iterations 99999999999999999999999",
-                           "--dim 1.5", "--dim 99999999999999999999", "--threads 1x", "--stall -2",
-                           "--swarm-size 5.5", "--shift \"\""}) {
+  for (const char* args :
+       {"--budget 99999999999999999999999", "--budget 1e12", "--iterations 99999999999999999999999", "--dim 1.5",
+        "--dim 99999999999999999999", "--threads 1x", "--stall -2", "--swarm-size 5.5", "--shift \"\""}) {
     const std::string flag = std::string(args).substr(0, std::string(args).find(' '));
     const CliRun r = run_cli(std::string("optimize --problem sphere ") + args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
@@ -130,8 +133,8 @@ TEST(CliOptimize, ExitsWithTwoAndNamesTheOptimizerWhenNloptRefusesTheProblem) {
 
 TEST(CliOptimize, PrintsAFiniteBestCostForEveryOptimiserWhenTheBudgetIsTiny) {
   for (const char* optimizer : {"pso", "hpso", "sd", "nlopt:GN_CRS2_LM", "nlopt:LD_LBFGS", "nlopt:G_MLSL_LDS"}) {
-    const CliRun r = run_cli(std::string("optimize --problem sphere --dim 10 --budget 3 --threads 1 --json --optimizer ") +
-                             optimizer);
+    const CliRun r = run_cli(
+        std::string("optimize --problem sphere --dim 10 --budget 3 --threads 1 --json --optimizer ") + optimizer);
     ASSERT_EQ(r.exit_code, 0) << optimizer << ": " << r.out;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_TRUE(j["best_cost"].is_number()) << optimizer << ": " << j["best_cost"].dump();

@@ -16,8 +16,9 @@ using ladrc::testing::source_path;
 using ladrc::testing::TempDir;
 namespace fs = std::filesystem;
 
-const char* kFigures[] = {"fig06_yaw_optimisation", "fig07_attitude_steps", "fig08_hover_noise", "fig09_disturbance",
-                          "fig10_parameter_robustness", "fig11_rotor_fault", "fig12_ellipse_fault", "fig13_control_inputs"};
+const char* kFigures[] = {"fig06_yaw_optimisation", "fig07_attitude_steps",       "fig08_hover_noise",
+                          "fig09_disturbance",      "fig10_parameter_robustness", "fig11_rotor_fault",
+                          "fig12_ellipse_fault",    "fig13_control_inputs"};
 
 bool have_gnuplot() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
 
@@ -65,7 +66,8 @@ TEST(CliReport, WithGnuplotDrawsOnePngPerFigureLinkedFromTheMarkdown) {
 TEST(CliReport, BadInputExitsTwoNamingTheArgumentAndWritesNothing) {
   TempDir dir;
   const std::string out = dir.file("rep");
-  const std::string bad = dir.write("bad.json", R"({"format": "ladrc-gains", "version": 1, "controllers": {"psi": {"b0": -1}}})");
+  const std::string bad =
+      dir.write("bad.json", R"({"format": "ladrc-gains", "version": 1, "controllers": {"psi": {"b0": -1}}})");
   auto r = run_cli("report --gains " + bad + " --out " + out);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--gains"), std::string::npos) << r.output;

@@ -62,8 +62,8 @@ TEST(CliSimulate, WrongTypeIsReportedWithItsJsonPointer) {
 
 TEST(CliSimulate, EveryProblemOfAFileIsReportedAtOnce) {
   TempDir dir;
-  const std::string bad = dir.write(
-      "bad.json", R"({"duration": -1, "faults": [{"rotor": 7, "alpha": 0.5}], "noise": {"level": "high"}})");
+  const std::string bad =
+      dir.write("bad.json", R"({"duration": -1, "faults": [{"rotor": 7, "alpha": 0.5}], "noise": {"level": "high"}})");
   const auto r = run_cli("simulate " + bad);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("/duration"), std::string::npos) << r.output;
@@ -106,7 +106,8 @@ TEST(CliSimulate, BadArgumentsExitTwo) {
 TEST(CliSimulate, BadGainsFileExitsTwoNamingTheLoop) {
   TempDir dir;
   const std::string gains = dir.write(
-      "g.json", R"({"format": "ladrc-gains", "version": 1, "controllers": {"tehta": {"order": 2, "b0": 1, "w0": 1, "wc": 1}}})");
+      "g.json",
+      R"({"format": "ladrc-gains", "version": 1, "controllers": {"tehta": {"order": 2, "b0": 1, "w0": 1, "wc": 1}}})");
   const auto r = run_cli("simulate " + source_path("configs/scenarios/paper_hover_noise.json") + " --gains " + gains);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("/controllers/tehta"), std::string::npos) << r.output;
@@ -117,13 +118,18 @@ TEST(CliSimulate, GainsFileOverridesOnlyTheLoopsItLists) {
   TempDir dir;
   const std::string scenario = source_path("configs/scenarios/paper_mass_plus30.json");
   const auto hand = nlohmann::json::parse(ladrc::testing::read_text(source_path("configs/gains/hand_picked.json")));
-  nlohmann::json only_psi = {{"format", "ladrc-gains"}, {"version", 1}, {"controllers", {{"psi", hand["controllers"]["psi"]}}}};
+  nlohmann::json only_psi = {
+      {"format", "ladrc-gains"}, {"version", 1}, {"controllers", {{"psi", hand["controllers"]["psi"]}}}};
   const std::string same_yaw = dir.write("same.json", only_psi.dump());
   only_psi["controllers"]["psi"]["wc"] = hand["controllers"]["psi"]["wc"].get<double>() / 4.0;
   const std::string slow_yaw = dir.write("slow.json", only_psi.dump());
   ASSERT_EQ(run_cli("simulate " + scenario + " --quiet --metrics " + dir.file("a.json")).exit_code, 0);
-  ASSERT_EQ(run_cli("simulate " + scenario + " --quiet --gains " + same_yaw + " --metrics " + dir.file("b.json")).exit_code, 0);
-  ASSERT_EQ(run_cli("simulate " + scenario + " --quiet --gains " + slow_yaw + " --metrics " + dir.file("c.json")).exit_code, 0);
+  ASSERT_EQ(
+      run_cli("simulate " + scenario + " --quiet --gains " + same_yaw + " --metrics " + dir.file("b.json")).exit_code,
+      0);
+  ASSERT_EQ(
+      run_cli("simulate " + scenario + " --quiet --gains " + slow_yaw + " --metrics " + dir.file("c.json")).exit_code,
+      0);
   const auto a = nlohmann::json::parse(ladrc::testing::read_text(dir.file("a.json")));
   const auto b = nlohmann::json::parse(ladrc::testing::read_text(dir.file("b.json")));
   const auto c = nlohmann::json::parse(ladrc::testing::read_text(dir.file("c.json")));

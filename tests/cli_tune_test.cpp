@@ -69,7 +69,8 @@ TEST(CliTune, QuickJobWritesEveryOutput) {
     ASSERT_TRUE(gains["controllers"].contains(loop)) << loop;
     EXPECT_GT(gains["controllers"][loop]["wc"].get<double>(), 0.0);
   }
-  for (const char* key : {"tool_version", "seed", "threads", "evaluations"}) EXPECT_TRUE(gains["provenance"].contains(key)) << key;
+  for (const char* key : {"tool_version", "seed", "threads", "evaluations"})
+    EXPECT_TRUE(gains["provenance"].contains(key)) << key;
   const std::string table = read_text(dir.file("out/table.csv"));
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 10);  // header + nine controllers
   const std::string history = read_text(dir.file("out/history.csv"));
@@ -146,9 +147,11 @@ TEST(CliTune, StageOptionRunsOneStageAlone) {
 TEST(CliTune, GeneratedHeaderCompilesAndHoldsTheTunedGains) {
   TempDir dir;
   ASSERT_EQ(run_cli("tune " + quick_job() + " --stage yaw --quiet --out " + dir.file("out")).exit_code, 0);
-  dir.write("main.cpp", "#include \"gains.hpp\"\n#include <cstdio>\nint main() { static_assert(tuned_gains::psi.order == 2);\n"
-                        "std::printf(\"%.17g\\n\", tuned_gains::kAllLoops[8].wc); }\n");
-  const std::string compile = "c++ -std=c++17 -I" + dir.file("out") + " " + dir.file("main.cpp") + " -o " + dir.file("app");
+  dir.write("main.cpp",
+            "#include \"gains.hpp\"\n#include <cstdio>\nint main() { static_assert(tuned_gains::psi.order == 2);\n"
+            "std::printf(\"%.17g\\n\", tuned_gains::kAllLoops[8].wc); }\n");
+  const std::string compile =
+      "c++ -std=c++17 -I" + dir.file("out") + " " + dir.file("main.cpp") + " -o " + dir.file("app");
   ASSERT_EQ(std::system(compile.c_str()), 0);
   FILE* pipe = popen(dir.file("app").c_str(), "r");
   char buffer[64] = {};
@@ -255,10 +258,10 @@ TEST(CliValidate, ReportsEveryProblemWithItsJsonPointer) {
   const std::string path = write_job(dir, job);
   const auto r = run_cli("validate " + path);
   EXPECT_EQ(r.exit_code, 2);
-  for (const char* expected : {"/stages/0/optimizer/swarm_size: must be an integer in [2, 100000], got -3",
-                               "/stages/1/loops/0", "did you mean \"theta\"", "/stages/2/scenarios/0",
-                               "paper_hover_noise.json", "/stages/3/bounds/psi/wc", "inverted", "/optimizer/name",
-                               "did you mean \"hpso\"", "/cots", "did you mean \"cost\""}) {
+  for (const char* expected :
+       {"/stages/0/optimizer/swarm_size: must be an integer in [2, 100000], got -3", "/stages/1/loops/0",
+        "did you mean \"theta\"", "/stages/2/scenarios/0", "paper_hover_noise.json", "/stages/3/bounds/psi/wc",
+        "inverted", "/optimizer/name", "did you mean \"hpso\"", "/cots", "did you mean \"cost\""}) {
     EXPECT_NE(r.output.find(expected), std::string::npos) << "missing: " << expected << "\n" << r.output;
   }
 }
@@ -311,7 +314,8 @@ TEST(CliTune, VariantsExpandIntoAnEnsembleAndLogJsonlRecordsProgress) {
   const auto v = run_cli("validate " + path);
   ASSERT_EQ(v.exit_code, 0) << v.output;
   EXPECT_NE(v.output.find("4 stage scenario(s)"), std::string::npos) << v.output;
-  const auto r = run_cli("tune " + path + " --quiet --out " + dir.file("out") + " --log-jsonl " + dir.file("log.jsonl"));
+  const auto r =
+      run_cli("tune " + path + " --quiet --out " + dir.file("out") + " --log-jsonl " + dir.file("log.jsonl"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Json metrics = Json::parse(read_text(dir.file("out/metrics.json")));
   EXPECT_EQ(metrics["stages"][0]["scenarios"].size(), 4u);

@@ -118,7 +118,8 @@ TEST(ClosedLoop, EulerObserverDivergesWhereZohFlies) {
     gains[control::loop_index(l)].wc = 15.0;
   }
   const PreparedScenario p = prepare_scenario(loaded.scenario, loaded.plant);
-  const RolloutMetrics zoh = fly(p, make_ladrc_cascade(loaded.plant, gains, control::EsoDiscretisation::kZeroOrderHold));
+  const RolloutMetrics zoh =
+      fly(p, make_ladrc_cascade(loaded.plant, gains, control::EsoDiscretisation::kZeroOrderHold));
   const RolloutMetrics euler = fly(p, make_ladrc_cascade(loaded.plant, gains, control::EsoDiscretisation::kEuler));
   EXPECT_FALSE(zoh.diverged);
   EXPECT_TRUE(euler.diverged);

@@ -60,8 +60,8 @@ struct Case {
   double ts;
 };
 // w0 Ts = 0.05, 0.5, 1, 1.5, 3 at a few sample times.
-const Case kCases[] = {{5.0, 0.01},   {50.0, 0.01},  {100.0, 0.01}, {150.0, 0.01},
-                       {300.0, 0.01}, {1500.0, 0.001}, {30.0, 0.05}, {3.0, 0.5}};
+const Case kCases[] = {{5.0, 0.01},   {50.0, 0.01},    {100.0, 0.01}, {150.0, 0.01},
+                       {300.0, 0.01}, {1500.0, 0.001}, {30.0, 0.05},  {3.0, 0.5}};
 
 template <int Order>
 void expect_poles_at(EsoDiscretisation d, double (*pole)(double w0, double ts)) {
@@ -73,8 +73,7 @@ void expect_poles_at(EsoDiscretisation d, double (*pole)(double w0, double ts)) 
     const std::vector<double> got = char_poly<Order + 1>(m);
     const std::vector<double> want = binomial_poly(Order + 1, root);
     for (int k = 0; k <= Order + 1; ++k) {
-      EXPECT_NEAR(got[k], want[k], 1e-12) << "n=" << Order << " w0 Ts=" << c.w0 * c.ts
-                                           << " coefficient " << k;
+      EXPECT_NEAR(got[k], want[k], 1e-12) << "n=" << Order << " w0 Ts=" << c.w0 * c.ts << " coefficient " << k;
     }
     // A root of multiplicity N moves by ~||M|| eps^(1/N) under rounding. The raw matrix mixes
     // entries of order 1 and 1/Ts^n, so solve the similar matrix D M D^-1 with
@@ -83,8 +82,7 @@ void expect_poles_at(EsoDiscretisation d, double (*pole)(double w0, double ts)) 
     for (int i = 0; i <= Order; ++i) scale(i, i) = std::pow(c.ts, i);
     const auto eig = (scale * m * scale.inverse()).eigenvalues();
     for (int k = 0; k <= Order; ++k) {
-      EXPECT_NEAR(std::abs(eig[k] - root), 0.0, 1e-4) << "n=" << Order << " w0 Ts="
-                                                       << c.w0 * c.ts;
+      EXPECT_NEAR(std::abs(eig[k] - root), 0.0, 1e-4) << "n=" << Order << " w0 Ts=" << c.w0 * c.ts;
       EXPECT_NEAR(std::abs(eig[k]), std::abs(root), 1e-4);
     }
   }
@@ -291,8 +289,7 @@ TEST(Eso, EulerClosedLoopLosesStabilityNearW0TsPoint86WhereZohStaysStable) {
   // 0.692 at a 0.001 grid.
   const double euler15 = first_unstable_w0ts(EsoDiscretisation::kEuler, 15.0);
   const double euler30 = first_unstable_w0ts(EsoDiscretisation::kEuler, 30.0);
-  std::printf("Euler closed loop unstable from w0 Ts = %.3f (wc 15), %.3f (wc 30)\n", euler15,
-              euler30);
+  std::printf("Euler closed loop unstable from w0 Ts = %.3f (wc 15), %.3f (wc 30)\n", euler15, euler30);
   EXPECT_GT(euler15, 0.80);
   EXPECT_LT(euler15, 0.92);
   EXPECT_GT(euler30, 0.62);
@@ -302,11 +299,9 @@ TEST(Eso, EulerClosedLoopLosesStabilityNearW0TsPoint86WhereZohStaysStable) {
   EXPECT_LT(closed_loop_radius(EsoDiscretisation::kEuler, euler15 - 0.01, 15.0, 0.01), 1.0);
   double zoh_worst = 0.0;
   for (double w0ts = 0.01; w0ts <= 3.0 + 1e-9; w0ts += 0.01) {
-    zoh_worst = std::max(zoh_worst,
-                         closed_loop_radius(EsoDiscretisation::kZeroOrderHold, w0ts, 15.0, 0.01));
+    zoh_worst = std::max(zoh_worst, closed_loop_radius(EsoDiscretisation::kZeroOrderHold, w0ts, 15.0, 0.01));
   }
-  std::printf("ZOH closed loop: largest spectral radius over w0 Ts in (0, 3] = %.6f\n",
-              zoh_worst);
+  std::printf("ZOH closed loop: largest spectral radius over w0 Ts in (0, 3] = %.6f\n", zoh_worst);
   EXPECT_LT(zoh_worst, 1.0);
 }
 

@@ -272,7 +272,8 @@ TEST(FaultProcessor, NoiseEffectIsBoundedByTheFilteredDifferentiator) {
     sq += d * d;
     ++n;
     for (const char* j : {"2", "3", "4"}) {
-      worst_torque = std::max(worst_torque, std::abs(row[col((std::string("U") + j).c_str())] - row[col((std::string("Uc") + j).c_str())]));
+      worst_torque = std::max(
+          worst_torque, std::abs(row[col((std::string("U") + j).c_str())] - row[col((std::string("Uc") + j).c_str())]));
     }
   }
   const double mean = sum / n, sd = std::sqrt(sq / n - mean * mean);

@@ -27,7 +27,7 @@ TEST(FaultRecovery, BandPeakRecoveryAndSteadyErrorOfAHandMadeRecord) {
   PositionErrorRecorder rec(200, false);
   for (int k = 0; k < 200; ++k) {
     const double t = k * ts;
-    double e = 0.01 * (k % 2);                      // pre-fault band 0.01
+    double e = 0.01 * (k % 2);                         // pre-fault band 0.01
     if (t >= fault) e = 0.5 * std::exp(-(t - fault));  // decays below 0.01 after ln 50 = 3.91 s
     if (t >= 15.0) e = 0.002;
     add(rec, k, ts, e);

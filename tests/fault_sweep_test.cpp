@@ -26,7 +26,9 @@ objectives::Scenario short_hover() {
 
 SweepFlight ladrc_flight() {
   const auto cascade = objectives::make_ladrc_cascade(kNominal, hand_picked_gains().ladrc);
-  return [cascade](const objectives::PreparedScenario& p, PositionErrorRecorder& r) { return objectives::fly(p, cascade, r); };
+  return [cascade](const objectives::PreparedScenario& p, PositionErrorRecorder& r) {
+    return objectives::fly(p, cascade, r);
+  };
 }
 
 TEST(FaultSweep, GridEndsExactlyAtTheLargestLoss) {
@@ -72,7 +74,8 @@ TEST(FaultSweep, ResultDoesNotDependOnTheThreadCount) {
     EXPECT_EQ(a.metrics.diverged, b.metrics.diverged) << i;
     EXPECT_EQ(a.metrics.effort, b.metrics.effort) << i;
     EXPECT_EQ(a.metrics.steps, b.metrics.steps) << i;
-    for (int c = 0; c < objectives::kChannelCount; ++c) EXPECT_EQ(a.metrics.channels[c].itae, b.metrics.channels[c].itae) << i;
+    for (int c = 0; c < objectives::kChannelCount; ++c)
+      EXPECT_EQ(a.metrics.channels[c].itae, b.metrics.channels[c].itae) << i;
     EXPECT_EQ(a.recovery.peak, b.recovery.peak) << i;
   }
   EXPECT_EQ(one.largest_flown, two.largest_flown);

@@ -34,10 +34,14 @@ TEST(FuzzRegression, EveryRecordedCrashInputLoadsOrIsRefusedWithInputError) {
     SCOPED_TRACE(file.filename().string());
     const std::string name = file.filename().string();
     const std::string text = testing::read_text(file.string());
-    if (name.rfind("job-", 0) == 0) EXPECT_NO_THROW((void)fuzz::job_text(text));
-    else if (name.rfind("scenario-", 0) == 0) EXPECT_NO_THROW((void)fuzz::scenario_text(text));
-    else if (name.rfind("gains-", 0) == 0) EXPECT_NO_THROW((void)fuzz::gains_text(text));
-    else ADD_FAILURE() << name << ": name it job-*, scenario-* or gains-* so it replays through its parser";
+    if (name.rfind("job-", 0) == 0)
+      EXPECT_NO_THROW((void)fuzz::job_text(text));
+    else if (name.rfind("scenario-", 0) == 0)
+      EXPECT_NO_THROW((void)fuzz::scenario_text(text));
+    else if (name.rfind("gains-", 0) == 0)
+      EXPECT_NO_THROW((void)fuzz::gains_text(text));
+    else
+      ADD_FAILURE() << name << ": name it job-*, scenario-* or gains-* so it replays through its parser";
   }
 }
 

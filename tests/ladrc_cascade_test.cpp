@@ -18,9 +18,7 @@ using namespace ladrc::testing::table1;
 
 CascadeConfig<double> paper_like_config() {
   CascadeConfig<double> c;
-  const auto set = [&](Loop l, double b0, double w0, double wc) {
-    c.gains[loop_index(l)] = {b0, w0, wc};
-  };
+  const auto set = [&](Loop l, double b0, double w0, double wc) { c.gains[loop_index(l)] = {b0, w0, wc}; };
   // Outer observers stay below the inner loops' bandwidth: a vx observer at w0 = 20 against
   // an attitude loop at wc = 15 chases the attitude lag as a disturbance and limit-cycles.
   set(Loop::kX, 1.0, 3.0, 0.6);
@@ -263,8 +261,7 @@ TEST(LadrcCascade, FloatInstantiationHoversLikeTheDoubleOne) {
     c.gains[i] = {static_cast<float>(d.gains[i].b0), static_cast<float>(d.gains[i].w0),
                   static_cast<float>(d.gains[i].wc)};
   }
-  c.limits = CascadeLimits<float>::from_airframe(1.731f, 9.7913f, 1.0792e-5f, 1.8992e-7f,
-                                                 0.225f, 1000.0f);
+  c.limits = CascadeLimits<float>::from_airframe(1.731f, 9.7913f, 1.0792e-5f, 1.8992e-7f, 0.225f, 1000.0f);
   c.sample_time = 0.01f;
   c.hover_thrust = 1.731f * 9.7913f;
   LadrcCascade<float> cascade;

@@ -34,8 +34,8 @@ struct Integrator {
 // Largest deviation over [0, duration] of the sampled closed-loop step response from the
 // continuous design response `ideal(t)`, for a unit step at t = 0.
 template <int Order, class Ideal>
-double worst_deviation(double wc, double w0, double ts, double duration, double f,
-                       Ideal ideal, double* final_value = nullptr) {
+double worst_deviation(double wc, double w0, double ts, double duration, double f, Ideal ideal,
+                       double* final_value = nullptr) {
   const double b = 25.0;
   Ladrc<double, Order> ctrl;
   EXPECT_TRUE(ctrl.configure({b, w0, wc}, ts, -1e9, 1e9));
@@ -105,8 +105,7 @@ TEST(Ladrc, FirstOrderDisturbanceResponseMatchesContinuousDesign) {
   const double wc = 5.0, w0 = 50.0, f = 2.5, ts = 0.001;
   const double a = 2 * w0 / ((w0 - wc) * (w0 - wc)), c = (w0 + wc) / (wc - w0);
   const auto design = [&](double t) {
-    return 1.0 - std::exp(-wc * t) +
-           f * (a * (std::exp(-wc * t) - std::exp(-w0 * t)) + c * t * std::exp(-w0 * t));
+    return 1.0 - std::exp(-wc * t) + f * (a * (std::exp(-wc * t) - std::exp(-w0 * t)) + c * t * std::exp(-w0 * t));
   };
   double final_value = 0.0;
   // The disturbance alone moves y by up to 0.077; sampling at w0 Ts = 0.05 shifts that by a
@@ -131,13 +130,12 @@ TEST(Ladrc, SecondOrderDisturbanceResponseMatchesContinuousDesign) {
     if (k % 10 == 0) {  // compare at the 10 ms marks of the reference
       const double t = k * ts, want = ref[k / 10];
       worst = std::max(worst, std::abs(plant.y - want));
-      peak_disturbance = std::max(
-          peak_disturbance, std::abs(want - (1.0 - std::exp(-wc * t) * (1.0 + wc * t))));
+      peak_disturbance = std::max(peak_disturbance, std::abs(want - (1.0 - std::exp(-wc * t) * (1.0 + wc * t))));
     }
     plant.step(ctrl.step(s, plant.y, 1.0), f);
   }
-  std::printf("n=2 disturbance: worst deviation from continuous %.5f, disturbance peak %.4f\n",
-              worst, peak_disturbance);
+  std::printf("n=2 disturbance: worst deviation from continuous %.5f, disturbance peak %.4f\n", worst,
+              peak_disturbance);
   EXPECT_LT(worst, 0.005);
   EXPECT_GT(peak_disturbance, 0.01);  // the disturbance visibly moves y: the check has teeth
   for (int k = 0; k < 2000; ++k) plant.step(ctrl.step(s, plant.y, 1.0), f);
@@ -196,9 +194,8 @@ TEST(Ladrc, ConfigureRejectsInvalidGainsAndKeepsPreviousConfiguration) {
   auto s = s0;
   const double u_good = ctrl.step(s, 0.0, 1.0);
   for (const LadrcGains<double> bad :
-       {LadrcGains<double>{0.0, 10.0, 1.0}, LadrcGains<double>{1.0, -10.0, 1.0},
-        LadrcGains<double>{1.0, 10.0, 0.0}, LadrcGains<double>{NAN, 10.0, 1.0},
-        LadrcGains<double>{1.0, INFINITY, 1.0}}) {
+       {LadrcGains<double>{0.0, 10.0, 1.0}, LadrcGains<double>{1.0, -10.0, 1.0}, LadrcGains<double>{1.0, 10.0, 0.0},
+        LadrcGains<double>{NAN, 10.0, 1.0}, LadrcGains<double>{1.0, INFINITY, 1.0}}) {
     EXPECT_FALSE(ctrl.configure(bad, ts, -1.0, 1.0));
   }
   EXPECT_FALSE(ctrl.configure({1.0, 10.0, 1.0}, 0.0, -1.0, 1.0));

@@ -29,8 +29,10 @@ TEST(LauncherEnv, OpenMpiVariablesGiveRankAndSize) {
 }
 
 TEST(LauncherEnv, OpenMpiWinsOverTheSlurmAllocationAroundIt) {
-  const auto r = launched_rank(env({{"SLURM_PROCID", "0"}, {"SLURM_STEP_NUM_TASKS", "1"},
-                                    {"OMPI_COMM_WORLD_RANK", "1"}, {"OMPI_COMM_WORLD_SIZE", "4"}}));
+  const auto r = launched_rank(env({{"SLURM_PROCID", "0"},
+                                    {"SLURM_STEP_NUM_TASKS", "1"},
+                                    {"OMPI_COMM_WORLD_RANK", "1"},
+                                    {"OMPI_COMM_WORLD_SIZE", "4"}}));
   ASSERT_TRUE(r);
   EXPECT_EQ(r->rank, 1);
   EXPECT_EQ(r->size, 4);

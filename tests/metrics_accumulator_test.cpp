@@ -50,7 +50,8 @@ TEST(MetricsAccumulator, UnderdampedStepHasTheTextbookOvershoot) {
   const double zeta = 0.3, wn = 4.0, wd = wn * std::sqrt(1 - zeta * zeta);
   const RolloutMetrics m = run(
       [&](double t) {
-        return 1.0 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
+        return 1.0 -
+               std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
       },
       10.0);
   const double expected = 100.0 * std::exp(-zeta * std::numbers::pi / std::sqrt(1 - zeta * zeta));

@@ -22,10 +22,7 @@ const MixerGeometry<double> kGeometry{1.0792e-5, 1.8992e-7, 0.225, 1000.0};
 Eigen::Matrix4d forward_matrix(const MixerGeometry<double>& g) {
   const double b = g.thrust_coeff, bl = b * g.arm_length, d = g.torque_coeff;
   Eigen::Matrix4d m;
-  m << b, b, b, b,
-       bl, -bl, -bl, bl,
-      -bl, -bl, bl, bl,
-      -d, d, -d, d;
+  m << b, b, b, b, bl, -bl, -bl, bl, -bl, -bl, bl, bl, -d, d, -d, d;
   return m;
 }
 
@@ -60,16 +57,15 @@ TEST(MixerInverse, InverseMixIsTheMatrixInverseOfForwardMixer) {
 
 TEST(MixerInverse, ClampLimitsSquaresToZeroAndWMaxSquared) {
   const double top = kGeometry.rotor_speed_max * kGeometry.rotor_speed_max;
-  const std::array<double, 4> clamped =
-      clamp_rotor_squares(kGeometry, {-5.0, 0.5 * top, 3.0 * top, top});
+  const std::array<double, 4> clamped = clamp_rotor_squares(kGeometry, {-5.0, 0.5 * top, 3.0 * top, top});
   EXPECT_EQ(clamped[0], 0.0);
   EXPECT_EQ(clamped[1], 0.5 * top);
   EXPECT_EQ(clamped[2], top);
   EXPECT_EQ(clamped[3], top);
   // A yaw command beyond what two rotors can give saturates rather than reversing a motor.
   const std::array<double, 4> big_yaw = clamp_rotor_squares(
-      kGeometry, inverse_mix(kGeometry, {4 * kGeometry.thrust_coeff * 0.5 * top, 0.0, 0.0,
-                                         10.0 * kGeometry.torque_coeff * top}));
+      kGeometry,
+      inverse_mix(kGeometry, {4 * kGeometry.thrust_coeff * 0.5 * top, 0.0, 0.0, 10.0 * kGeometry.torque_coeff * top}));
   for (const double s : big_yaw) {
     EXPECT_GE(s, 0.0);
     EXPECT_LE(s, top);

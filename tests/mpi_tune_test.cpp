@@ -205,7 +205,8 @@ TEST(DistributedPacket, ValuesComeBackInOrderAndBitForBit) {
   EXPECT_EQ(q.u64(), 42u);
   const std::vector<double> back = q.f64s();
   ASSERT_EQ(back.size(), 3u);
-  for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(std::bit_cast<std::uint64_t>(back[i]), std::bit_cast<std::uint64_t>(v[i]));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(back[i]), std::bit_cast<std::uint64_t>(v[i]));
   EXPECT_EQ(q.string(), "stage x");
   EXPECT_EQ(q.f64(), 3.5);
   EXPECT_TRUE(q.fully_read());

@@ -33,8 +33,12 @@ const plant::QuadrotorParams kNominal{};
 app::Job quick_job() { return app::load_job(testing::source_path("configs/quick.json")); }
 
 TEST(NumericSafety, CascadeRefusesZeroNegativeAndNonFiniteGainsOfEveryLoop) {
-  const double bad[] = {0.0, -1.0, -0.0, std::numeric_limits<double>::quiet_NaN(),
-                        std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  const double bad[] = {0.0,
+                        -1.0,
+                        -0.0,
+                        std::numeric_limits<double>::quiet_NaN(),
+                        std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
   for (Loop loop : control::kAllLoops) {
     for (int field = 0; field < 3; ++field) {
       for (double v : bad) {
@@ -49,7 +53,8 @@ TEST(NumericSafety, CascadeRefusesZeroNegativeAndNonFiniteGainsOfEveryLoop) {
 }
 
 TEST(NumericSafety, ExtremeBandwidthsAndTinyB0FlyToAFiniteCost) {
-  const app::LoadedScenario loaded = app::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
+  const app::LoadedScenario loaded =
+      app::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
   const objectives::PreparedScenario prepared = objectives::prepare_scenario(loaded.scenario, loaded.plant);
   const objectives::CostSpec spec;
   // Every loop at once at each extreme, and each loop alone, for both observers.
@@ -86,10 +91,10 @@ TEST(NumericSafety, FlyingIntoTheGroundEndsEarlyWithAFinitePenalty) {
   loaded.scenario.references[static_cast<int>(objectives::Channel::kZ)].initial = -20.0;
   const auto prepared = objectives::prepare_scenario(loaded.scenario, loaded.plant);
   for (const LadrcGainSet& gains : {app::hand_picked_gains().ladrc, [] {
-         LadrcGainSet g = app::hand_picked_gains().ladrc;
-         for (auto& l : g) l.wc *= 50.0;  // aggressive: hits harder
-         return g;
-       }()}) {
+                                      LadrcGainSet g = app::hand_picked_gains().ladrc;
+                                      for (auto& l : g) l.wc *= 50.0;  // aggressive: hits harder
+                                      return g;
+                                    }()}) {
     const objectives::RolloutMetrics m = objectives::fly(prepared, objectives::make_ladrc_cascade(loaded.plant, gains));
     ASSERT_TRUE(m.diverged);
     EXPECT_LT(m.flown_time, loaded.scenario.duration);
@@ -111,7 +116,8 @@ TEST(NumericSafety, StageObjectiveGivesFiniteCostsAtEveryCornerOfTheBoxAndFarOut
     const std::size_t corners = std::size_t{1} << d;
     Eigen::MatrixXd points(static_cast<Eigen::Index>(d), static_cast<Eigen::Index>(corners + 2 * d));
     for (std::size_t c = 0; c < corners; ++c) {
-      for (std::size_t i = 0; i < d; ++i) points(Eigen::Index(i), Eigen::Index(c)) = (c >> i) & 1 ? box.upper()[i] : box.lower()[i];
+      for (std::size_t i = 0; i < d; ++i)
+        points(Eigen::Index(i), Eigen::Index(c)) = (c >> i) & 1 ? box.upper()[i] : box.lower()[i];
     }
     // One dimension at a time pushed to 1e-6 and to 1e6, the others mid-box.
     for (std::size_t i = 0; i < d; ++i) {
@@ -124,7 +130,8 @@ TEST(NumericSafety, StageObjectiveGivesFiniteCostsAtEveryCornerOfTheBoxAndFarOut
     std::vector<double> costs(static_cast<std::size_t>(points.cols()), std::nan(""));
     objective->evaluate(points, costs);
     for (std::size_t j = 0; j < costs.size(); ++j) {
-      EXPECT_TRUE(std::isfinite(costs[j])) << stage.name << " point " << j << ": " << points.col(Eigen::Index(j)).transpose();
+      EXPECT_TRUE(std::isfinite(costs[j]))
+          << stage.name << " point " << j << ": " << points.col(Eigen::Index(j)).transpose();
       EXPECT_GE(costs[j], 0.0);
     }
   }

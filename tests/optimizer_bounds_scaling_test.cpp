@@ -53,7 +53,7 @@ TEST(BoxScaling, StaysInsideBoxWhenUnitCoordinatesAreAtOrBeyondWalls) {
 }
 
 TEST(BoxScaling, ThrowsWithDimensionWhenBoundsAreInvalid) {
-  EXPECT_THROW(BoxScaling({0.0, 1.0}, {1.0, 1.0}), std::invalid_argument);      // lower == upper
+  EXPECT_THROW(BoxScaling({0.0, 1.0}, {1.0, 1.0}), std::invalid_argument);         // lower == upper
   EXPECT_THROW(BoxScaling({0.0}, {1.0}, {Scaling::kLog}), std::invalid_argument);  // log with lower 0
   EXPECT_THROW(BoxScaling({0.0}, {INFINITY}), std::invalid_argument);
   EXPECT_THROW(BoxScaling({}, {}), std::invalid_argument);

@@ -82,8 +82,8 @@ TEST(Hpso, BeatsPsoOnRosenbrockWhenBudgetsAreEqual) {
     hpso.push_back(h);
     hpso_wins += h < p ? 1 : 0;
   }
-  std::printf("rosenbrock-5 @20000: median pso %.3g, median hpso %.3g, hpso wins %d/5\n", median(pso),
-              median(hpso), hpso_wins);
+  std::printf("rosenbrock-5 @20000: median pso %.3g, median hpso %.3g, hpso wins %d/5\n", median(pso), median(hpso),
+              hpso_wins);
   EXPECT_LT(median(hpso), 0.7 * median(pso));
   EXPECT_GE(hpso_wins, 4);
 }
@@ -125,10 +125,9 @@ struct WallHugger {
   std::shared_ptr<std::atomic<long>> calls = std::make_shared<std::atomic<long>>(0);
 
   Problem problem(std::shared_ptr<const BatchEvaluator> evaluator) const {
-    auto box = std::make_shared<BoxScaling>(std::vector<double>{-1.0, 0.01, 1e-3, 5.0},
-                                            std::vector<double>{1.0, 100.0, 1e3, 6.0},
-                                            std::vector<Scaling>{Scaling::kLinear, Scaling::kLog, Scaling::kLog,
-                                                                 Scaling::kLinear});
+    auto box = std::make_shared<BoxScaling>(
+        std::vector<double>{-1.0, 0.01, 1e-3, 5.0}, std::vector<double>{1.0, 100.0, 1e3, 6.0},
+        std::vector<Scaling>{Scaling::kLinear, Scaling::kLog, Scaling::kLog, Scaling::kLinear});
     auto outside_count = outside;
     auto call_count = calls;
     PointObjective f = [box, outside_count, call_count](std::span<const double> x) {

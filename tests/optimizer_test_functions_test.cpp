@@ -29,8 +29,8 @@ TEST(TestProblem, IsZeroAtItsMinimizerWhenShiftedOrNot) {
 TEST(TestProblem, MatchesClosedFormValuesWhenUnshifted) {
   const std::vector<double> ones(4, 1.0), zeros(4, 0.0);
   EXPECT_DOUBLE_EQ(TestProblem(TestFunction::kSphere, 4)(ones), 4.0);
-  EXPECT_DOUBLE_EQ(TestProblem(TestFunction::kRosenbrock, 4)(zeros), 3.0);   // (d-1) (1-0)^2
-  EXPECT_NEAR(TestProblem(TestFunction::kRastrigin, 4)(ones), 4.0, 1e-12);     // cos(2 pi) = 1
+  EXPECT_DOUBLE_EQ(TestProblem(TestFunction::kRosenbrock, 4)(zeros), 3.0);  // (d-1) (1-0)^2
+  EXPECT_NEAR(TestProblem(TestFunction::kRastrigin, 4)(ones), 4.0, 1e-12);  // cos(2 pi) = 1
   // Ackley at z = 1: sqrt(mean z^2) = 1 and mean cos(2 pi z) = 1, so 20 - 20 e^-0.2.
   EXPECT_NEAR(TestProblem(TestFunction::kAckley, 4)(ones), 20.0 - 20.0 * std::exp(-0.2), 1e-12);
   EXPECT_NEAR(TestProblem(TestFunction::kGriewank, 1)(std::vector<double>{std::numbers::pi}),

@@ -41,8 +41,9 @@ TEST(OutputSafety, HostileJobNameCannotBreakTheGeneratedHeaderOrTable) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string header = read_text(dir.file("out/gains.hpp"));
   EXPECT_EQ(header.find("\n#error"), std::string::npos) << header;  // the newline was replaced
-  EXPECT_EQ(header.find("\\\n"), std::string::npos) << header;  // no line continuation
-  const std::string check = "echo '#include \"gains.hpp\"' | c++ -std=c++17 -fsyntax-only -I" + dir.file("out") + " -x c++ -";
+  EXPECT_EQ(header.find("\\\n"), std::string::npos) << header;      // no line continuation
+  const std::string check =
+      "echo '#include \"gains.hpp\"' | c++ -std=c++17 -fsyntax-only -I" + dir.file("out") + " -x c++ -";
   EXPECT_EQ(std::system(check.c_str()), 0) << header;
   // In the table the name stays on its title line.
   const std::string table = read_text(dir.file("out/table.md"));

@@ -18,9 +18,7 @@ using namespace ladrc::testing::table1;
 
 PidCascadeConfig<double> config() {
   PidCascadeConfig<double> c;
-  const auto set = [&](Loop l, double kp, double ki, double kd) {
-    c.gains[loop_index(l)] = {kp, ki, kd};
-  };
+  const auto set = [&](Loop l, double kp, double ki, double kd) { c.gains[loop_index(l)] = {kp, ki, kd}; };
   // Roughly pole-placed on the nominal model: angle loops J (wn^2, 2 wn) at wn = 15, etc.
   set(Loop::kX, 0.6, 0.05, 0.0);
   set(Loop::kY, 0.6, 0.05, 0.0);
@@ -165,8 +163,7 @@ TEST(PidCascade, EveryLoopRespectsItsClampUnderHugeErrors) {
   for (int k = 0; k < 400; ++k) {
     const double sign = (k / 50) % 2 == 0 ? 1.0 : -1.0;
     for (int i = 0; i < 12; ++i) y[i] = sign * 1e3 * (1 + i);
-    const CascadeCommand<double> cmd = pid.step(s, y, {-sign * 1e6, sign * 1e6, -sign * 1e6,
-                                                       sign * 1e3});
+    const CascadeCommand<double> cmd = pid.step(s, y, {-sign * 1e6, sign * 1e6, -sign * 1e6, sign * 1e3});
     EXPECT_LE(std::abs(cmd.vx_ref), lim.horizontal_speed_max);
     EXPECT_LE(std::abs(cmd.vy_ref), lim.horizontal_speed_max);
     EXPECT_LE(std::abs(cmd.vz_ref), lim.vertical_speed_max);
@@ -213,8 +210,7 @@ TEST(PidCascade, FloatInstantiationHovers) {
     c.gains[i] = {static_cast<float>(d.gains[i].kp), static_cast<float>(d.gains[i].ki),
                   static_cast<float>(d.gains[i].kd)};
   }
-  c.limits = CascadeLimits<float>::from_airframe(1.731f, 9.7913f, 1.0792e-5f, 1.8992e-7f,
-                                                 0.225f, 1000.0f);
+  c.limits = CascadeLimits<float>::from_airframe(1.731f, 9.7913f, 1.0792e-5f, 1.8992e-7f, 0.225f, 1000.0f);
   c.sample_time = 0.01f;
   c.hover_thrust = 1.731f * 9.7913f;
   PidCascade<float> pid;

@@ -47,7 +47,9 @@ TEST(QuadrotorPlant, RotorPairsProduceTheSignsOfTheMixer) {
   const QuadrotorPlant plant(p);
   const double w = p.hover_rotor_speed();
   const double up = w * 1.01, down = w * 0.99;
-  auto accel = [&](RotorVector speeds) { return plant.derivative(StateVector::Zero(), plant.hold(speeds, kHealthy), ForceVector::Zero()); };
+  auto accel = [&](RotorVector speeds) {
+    return plant.derivative(StateVector::Zero(), plant.hold(speeds, kHealthy), ForceVector::Zero());
+  };
   // Rotors 1 and 4 faster: U2 = b l (s1 - s2 - s3 + s4) > 0, a positive roll.
   EXPECT_GT(accel(RotorVector(up, down, down, up))[kDphi], 0.0);
   // Rotors 3 and 4 faster: U3 = b l (-s1 - s2 + s3 + s4) > 0, a positive pitch.
@@ -167,11 +169,13 @@ TEST(QuadrotorPlant, MassScaleChangesTheTruePlantOnly) {
   EXPECT_NEAR(heavy.params().inertia_z, 0.7 * p.inertia_z, 1e-15);
   EXPECT_EQ(heavy.params().rotor_inertia, p.rotor_inertia);
   // Nominal hover thrust no longer holds a 30 % heavier aircraft: ddz = g (1/1.3 - 1).
-  const StateVector dx = heavy.derivative(StateVector::Zero(), heavy.hold(hover_speeds(p), kHealthy), ForceVector::Zero());
+  const StateVector dx =
+      heavy.derivative(StateVector::Zero(), heavy.hold(hover_speeds(p), kHealthy), ForceVector::Zero());
   EXPECT_NEAR(dx[kDz], p.gravity * (1.0 / 1.3 - 1.0), 1e-12);
   HeldInputs torque;
   torque.commands << 0.0, 0.01, 0.0, 0.0;
-  EXPECT_NEAR(heavy.derivative(StateVector::Zero(), torque, ForceVector::Zero())[kDphi], 0.01 / (0.7 * p.inertia_x), 1e-12);
+  EXPECT_NEAR(heavy.derivative(StateVector::Zero(), torque, ForceVector::Zero())[kDphi], 0.01 / (0.7 * p.inertia_x),
+              1e-12);
 }
 
 TEST(QuadrotorPlant, DisturbanceAddsToTheSecondOrderRows) {

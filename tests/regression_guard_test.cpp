@@ -26,14 +26,16 @@ StageObjective make_yaw_stage(int threads) {
   }
   std::vector<TunedGain> tuned;
   for (int f = 0; f < 3; ++f) tuned.push_back({Loop::kPsi, static_cast<GainField>(f)});
-  return StageObjective(plant::QuadrotorParams{}, app::hand_picked_gains().ladrc, tuned, std::move(scenarios), CostSpec{},
-                        EnsembleSpec{}, StageConstraints{}, control::EsoDiscretisation::kZeroOrderHold, threads);
+  return StageObjective(plant::QuadrotorParams{}, app::hand_picked_gains().ladrc, tuned, std::move(scenarios),
+                        CostSpec{}, EnsembleSpec{}, StageConstraints{}, control::EsoDiscretisation::kZeroOrderHold,
+                        threads);
 }
 
 RegressionGuard make_guard(const StageObjective& stage, double weight, int threads) {
   std::vector<GuardedFlight> flights;
   const std::vector<double> references = stage.scenario_costs(app::hand_picked_gains().ladrc);
-  for (std::size_t s = 0; s < references.size(); ++s) flights.push_back({&stage, s, references[s], stage.scenarios()[s].name});
+  for (std::size_t s = 0; s < references.size(); ++s)
+    flights.push_back({&stage, s, references[s], stage.scenarios()[s].name});
   return RegressionGuard(std::move(flights), weight, threads);
 }
 
@@ -59,7 +61,8 @@ TEST(RegressionGuard, PenaltyIsZeroAtTheReferenceGainsAndGrowsWithARegression) {
   const LadrcGainSet sluggish = stage.gains_at(std::vector<double>{60.3, 4.0, 1.0});
   const std::vector<double> costs = guard.flight_costs(sluggish);
   double expected = 0.0;
-  for (std::size_t i = 0; i < costs.size(); ++i) expected += relative_regression(costs[i], guard.flights()[i].reference);
+  for (std::size_t i = 0; i < costs.size(); ++i)
+    expected += relative_regression(costs[i], guard.flights()[i].reference);
   ASSERT_GT(expected, 0.0);
   EXPECT_DOUBLE_EQ(guard.penalty(sluggish, 2.0), 10.0 * 2.0 * expected);
 }

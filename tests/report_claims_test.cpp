@@ -47,9 +47,9 @@ TEST(ReportClaims, RecoveryIsZeroWhenNeverAboveAndNeverWhenEndingAbove) {
 TEST(ReportClaims, QuietErrorCountsOnlyAfterTheReferenceHeldStill) {
   const std::vector<double> t = times(60, 0.1);  // 6 s
   std::vector<double> ref(60, 0.0), y(60, 0.0);
-  for (int i = 20; i < 60; ++i) ref[i] = 1.0;  // own step at 2 s
-  y[25] = 0.7;                                 // 2.5 s: own transient, 0.5 s after the step
-  y[50] = 0.9;                                 // 5.0 s: error 0.1, 3 s after the step
+  for (int i = 20; i < 60; ++i) ref[i] = 1.0;            // own step at 2 s
+  y[25] = 0.7;                                           // 2.5 s: own transient, 0.5 s after the step
+  y[50] = 0.9;                                           // 5.0 s: error 0.1, 3 s after the step
   EXPECT_NEAR(quiet_error(t, ref, y, 2.0), 1.0, 1e-12);  // y = 0 at [4, 6) except 5.0 s: error 1
   std::vector<double> tracking(60, 0.0);
   for (int i = 20; i < 60; ++i) tracking[i] = 1.0;

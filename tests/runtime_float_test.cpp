@@ -66,9 +66,9 @@ control::LadrcCascade<float> float_cascade(const plant::QuadrotorParams& nominal
   control::CascadeConfig<float> f;
   for (int i = 0; i < control::kLoopCount; ++i)
     f.gains[i] = {float(d.gains[i].b0), float(d.gains[i].w0), float(d.gains[i].wc)};
-  f.limits = control::CascadeLimits<float>::from_airframe(
-      float(nominal.mass), float(nominal.gravity), float(nominal.thrust_coeff), float(nominal.torque_coeff),
-      float(nominal.arm_length), float(nominal.max_rotor_speed()));
+  f.limits = control::CascadeLimits<float>::from_airframe(float(nominal.mass), float(nominal.gravity),
+                                                          float(nominal.thrust_coeff), float(nominal.torque_coeff),
+                                                          float(nominal.arm_length), float(nominal.max_rotor_speed()));
   f.sample_time = float(d.sample_time);
   f.hover_thrust = float(d.hover_thrust);
   control::LadrcCascade<float> cascade;
@@ -147,8 +147,9 @@ TEST(RuntimeFloat, FloatCascadeFliesTheHoverLikeTheDoubleOneWithHandPickedGains)
 }
 
 TEST(RuntimeFloat, FloatCascadeScoresLikeTheDoubleOneWithFastTunedGains) {
-  for (const char* scenario : {"configs/scenarios/paper_hover_noise.json", "configs/scenarios/paper_attitude_steps.json",
-                               "configs/scenarios/paper_disturbance.json"}) {
+  for (const char* scenario :
+       {"configs/scenarios/paper_hover_noise.json", "configs/scenarios/paper_attitude_steps.json",
+        "configs/scenarios/paper_disturbance.json"}) {
     const Comparison c = fly_both(scenario, readme_tuned_gains());
     ASSERT_FALSE(c.as_double.diverged) << scenario;
     ASSERT_FALSE(c.as_float.diverged) << scenario;

@@ -36,8 +36,8 @@ struct HeaderTuned {
 HeaderTuned header_for(const plant::QuadrotorParams& p, const objectives::LadrcGainSet& gains, bool euler = false) {
   HeaderTuned t{p.sample_time,
                 euler,
-                {p.mass, p.gravity, p.arm_length, p.thrust_coeff, p.torque_coeff, p.inertia_x, p.inertia_y,
-                 p.inertia_z, p.max_rotor_speed()},
+                {p.mass, p.gravity, p.arm_length, p.thrust_coeff, p.torque_coeff, p.inertia_x, p.inertia_y, p.inertia_z,
+                 p.max_rotor_speed()},
                 {}};
   for (const Loop l : kAllLoops) {
     const LadrcGains<double>& g = gains[loop_index(l)];
@@ -107,9 +107,14 @@ TEST(RuntimeTunedCascade, FaultProcessorAndMixerFromHeaderEqualTheSimulators) {
   const auto c = tuned_fault_processor_config<double>(tuned);
   ASSERT_TRUE(c.has_value());
   const FaultProcessorConfig<double>& s = prepared.fault_processor.config();
-  for (const auto& [mine, theirs] : {std::pair{c->sample_time, s.sample_time}, {c->mass, s.mass}, {c->gravity, s.gravity},
-                                     {c->inertia_x, s.inertia_x}, {c->inertia_y, s.inertia_y}, {c->inertia_z, s.inertia_z},
-                                     {c->filter_tau, s.filter_tau}, {c->limits.thrust_max, s.limits.thrust_max},
+  for (const auto& [mine, theirs] : {std::pair{c->sample_time, s.sample_time},
+                                     {c->mass, s.mass},
+                                     {c->gravity, s.gravity},
+                                     {c->inertia_x, s.inertia_x},
+                                     {c->inertia_y, s.inertia_y},
+                                     {c->inertia_z, s.inertia_z},
+                                     {c->filter_tau, s.filter_tau},
+                                     {c->limits.thrust_max, s.limits.thrust_max},
                                      {c->limits.yaw_torque_max, s.limits.yaw_torque_max}}) {
     EXPECT_EQ(mine, theirs);
   }

@@ -26,8 +26,8 @@ StageObjective make_stage(int threads, StageConstraints constraints = {}) {
   std::vector<TunedGain> tuned;
   for (int f = 0; f < 3; ++f) tuned.push_back({Loop::kPsi, static_cast<GainField>(f)});
   tuned.push_back({Loop::kTheta, GainField::kWc});
-  return StageObjective(plant::QuadrotorParams{}, app::hand_picked_gains().ladrc, tuned, std::move(scenarios), CostSpec{},
-                        EnsembleSpec{}, constraints, control::EsoDiscretisation::kZeroOrderHold, threads);
+  return StageObjective(plant::QuadrotorParams{}, app::hand_picked_gains().ladrc, tuned, std::move(scenarios),
+                        CostSpec{}, EnsembleSpec{}, constraints, control::EsoDiscretisation::kZeroOrderHold, threads);
 }
 
 TEST(StageObjective, PointMapsOntoTheTunedGainsOnly) {
@@ -38,7 +38,8 @@ TEST(StageObjective, PointMapsOntoTheTunedGainsOnly) {
   EXPECT_EQ(g[control::loop_index(Loop::kPsi)].w0, 20.0);
   EXPECT_EQ(g[control::loop_index(Loop::kPsi)].wc, 5.0);
   EXPECT_EQ(g[control::loop_index(Loop::kTheta)].wc, 12.0);
-  EXPECT_EQ(g[control::loop_index(Loop::kTheta)].w0, app::hand_picked_gains().ladrc[control::loop_index(Loop::kTheta)].w0);
+  EXPECT_EQ(g[control::loop_index(Loop::kTheta)].w0,
+            app::hand_picked_gains().ladrc[control::loop_index(Loop::kTheta)].w0);
   EXPECT_EQ(stage.point_of(g), x);
 }
 
@@ -74,7 +75,8 @@ TEST(StageObjective, PairsFlownInAnySplitAggregateToTheBatchCostsBitForBit) {
   EXPECT_EQ(pairs[5], 0.0);
   std::vector<double> pieces(3);
   stage.aggregate(points, pairs, pieces);
-  for (int j = 0; j < 3; ++j) EXPECT_EQ(std::bit_cast<std::uint64_t>(pieces[j]), std::bit_cast<std::uint64_t>(whole[j])) << j;
+  for (int j = 0; j < 3; ++j)
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(pieces[j]), std::bit_cast<std::uint64_t>(whole[j])) << j;
   EXPECT_GT(whole[2], CostSpec{}.divergence_penalty);
 }
 

@@ -1,13 +1,13 @@
 #pragma once
 // Helpers shared by the tests: paths into the source tree, running the CLI, temp folders.
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace ladrc::testing {
 

@@ -89,8 +89,8 @@ Csv parse_csv(const std::string& text) {
 void expect_trace_replays(const std::string& scenario, const std::string& controller) {
   ladrc::testing::TempDir dir;
   const std::string trace = dir.file("trace.csv");
-  const auto result = ladrc::testing::run_cli("simulate " + ladrc::testing::source_path(scenario) +
-                                              " --controller " + controller + " --quiet --trace " + trace);
+  const auto result = ladrc::testing::run_cli("simulate " + ladrc::testing::source_path(scenario) + " --controller " +
+                                              controller + " --quiet --trace " + trace);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const Csv csv = parse_csv(ladrc::testing::read_text(trace));
   ASSERT_GT(csv.rows.size(), 100u);
@@ -134,8 +134,11 @@ TEST(TraceReplay, PidTraceFollowsAnIndependentRk4) {
 TEST(TraceReplay, RotorFaultTraceRecordsTheEffectivenessInForce) {
   ladrc::testing::TempDir dir;
   const std::string trace = dir.file("trace.csv");
-  ASSERT_EQ(ladrc::testing::run_cli("simulate " + ladrc::testing::source_path("configs/scenarios/paper_rotor_fault.json") +
-                                    " --quiet --trace " + trace).exit_code, 0);
+  ASSERT_EQ(
+      ladrc::testing::run_cli("simulate " + ladrc::testing::source_path("configs/scenarios/paper_rotor_fault.json") +
+                              " --quiet --trace " + trace)
+          .exit_code,
+      0);
   const Csv csv = parse_csv(ladrc::testing::read_text(trace));
   const int t = csv.column.at("t"), a1 = csv.column.at("alpha1"), a2 = csv.column.at("alpha2");
   for (const auto& row : csv.rows) {

@@ -35,7 +35,8 @@ TEST(TuneClusterCli, GainsJsonRecordsTheThreadsSettingAndNoWallTime) {
 TEST(TuneClusterCli, RankTimeoutMustBeAPositiveNumberOfSeconds) {
   TempDir dir;
   for (const char* bad : {"0", "-1", "inf", "nan"}) {
-    const auto r = run_cli("tune " + source_path("configs/quick.json") + " --rank-timeout " + bad + " --out " + dir.file("out"));
+    const auto r =
+        run_cli("tune " + source_path("configs/quick.json") + " --rank-timeout " + bad + " --out " + dir.file("out"));
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
     EXPECT_NE(r.output.find("--rank-timeout"), std::string::npos) << r.output;
   }

@@ -54,7 +54,9 @@ struct StopRun {
 // pointer to this and the run owns it.
 struct RunState {
   RunState(const Problem& problem, const StoppingCriteria& stop_in, std::size_t per_iteration_in)
-      : objective(problem, stop_in.max_evaluations), recorder(stop_in, objective), stop(stop_in),
+      : objective(problem, stop_in.max_evaluations),
+        recorder(stop_in, objective),
+        stop(stop_in),
         per_iteration(per_iteration_in) {}
 
   CountedObjective objective;
@@ -144,11 +146,13 @@ pagmo::algorithm make_algorithm(const std::string& name, unsigned generations, u
     return pagmo::algorithm(a);
   }
   if (name == "cmaes") {
-    return pagmo::algorithm(pagmo::cmaes(generations, -1, -1, -1, -1, 0.5, 1e-6, 1e-6, false, /*force_bounds=*/true, seed));
+    return pagmo::algorithm(
+        pagmo::cmaes(generations, -1, -1, -1, -1, 0.5, 1e-6, 1e-6, false, /*force_bounds=*/true, seed));
   }
   if (name == "sade") return pagmo::algorithm(pagmo::sade(generations, 2u, 1u, 1e-6, 1e-6, false, seed));
   if (name == "de1220") {
-    return pagmo::algorithm(pagmo::de1220(generations, pagmo::de1220_statics<void>::allowed_variants, 1u, 1e-6, 1e-6, false, seed));
+    return pagmo::algorithm(
+        pagmo::de1220(generations, pagmo::de1220_statics<void>::allowed_variants, 1u, 1e-6, 1e-6, false, seed));
   }
   throw std::logic_error("pagmo adapter: unknown algorithm " + name);  // validated before
 }

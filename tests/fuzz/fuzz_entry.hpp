@@ -61,8 +61,9 @@ inline Outcome scenario_text(std::string_view text) {
 // `simulate --gains` does (which maps the builders' std::invalid_argument to exit 2).
 inline Outcome gains_text(std::string_view text) {
   try {
-    const app::GainsFile g = app::overlay(
-        app::hand_picked_gains(), app::parse_gains(app::parse_json_text(std::string(text), "fuzz-gains.json"), "fuzz-gains.json"));
+    const app::GainsFile g =
+        app::overlay(app::hand_picked_gains(),
+                     app::parse_gains(app::parse_json_text(std::string(text), "fuzz-gains.json"), "fuzz-gains.json"));
     try {
       const plant::QuadrotorParams nominal;
       (void)objectives::make_ladrc_cascade(nominal, g.ladrc, control::EsoDiscretisation::kZeroOrderHold);
