@@ -64,17 +64,29 @@ endif()
 
 include(cmake/LadrcWarnings.cmake)
 
+# One target per folder, dependencies pointing one way (README "Layout"): the runtime, the
+# plant and the generic optimisers at the bottom; the simulator, the objectives; the input
+# (config) and output layers; the tuner, its MPI cluster, the report and the optimiser
+# comparison; the command line on top.
 add_subdirectory(control)
 add_subdirectory(plant)
-add_subdirectory(objectives)
 add_subdirectory(optimizer)
-if(LADRC_HAVE_MPI)
-  add_subdirectory(distributed)
-endif()
 if(pagmo_FOUND)
   add_subdirectory(optimizer/pagmo)
 endif()
+if(LADRC_HAVE_MPI)
+  add_subdirectory(distributed)
+endif()
+add_subdirectory(simulation)
+add_subdirectory(objectives)
+add_subdirectory(config)
+add_subdirectory(output)
+add_subdirectory(tuning)
+add_subdirectory(cluster)
+add_subdirectory(report)
+add_subdirectory(compare)
 add_subdirectory(app)
+include(cmake/LadrcLayering.cmake)
 
 if(LADRC_BUILD_TESTS)
   enable_testing()

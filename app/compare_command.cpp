@@ -14,19 +14,19 @@
 #include <optional>
 #include <sstream>
 
-#include "app/atomic_file.hpp"
-#include "app/bench_optimizers.hpp"
 #include "app/commands.hpp"
-#include "app/convergence_axis.hpp"
-#include "app/input_error.hpp"
-#include "app/job_loader.hpp"
-#include "app/number_format.hpp"
-#include "app/optimizer_comparison.hpp"
-#include "app/stage_setup.hpp"
+#include "compare/bench_optimizers.hpp"
+#include "compare/convergence_axis.hpp"
+#include "compare/optimizer_comparison.hpp"
+#include "config/input_error.hpp"
+#include "config/job_loader.hpp"
 #include "optimizer/batch_evaluator.hpp"
 #include "optimizer/enums.hpp"
 #include "optimizer/optimizer_registry.hpp"
 #include "optimizer/test_functions.hpp"
+#include "output/atomic_file.hpp"
+#include "output/number_format.hpp"
+#include "tuning/stage_setup.hpp"
 
 namespace ladrc::app {
 namespace {
@@ -51,12 +51,12 @@ std::vector<std::string> split_names(const std::string& list) {
   std::stringstream in(list);
   std::string name;
   while (std::getline(in, name, ',')) {
-    if (name.empty()) throw InputError("--optimizers: empty name in \"" + list + "\"");
+    if (name.empty()) throw config::InputError("--optimizers: empty name in \"" + list + "\"");
     if (std::find(names.begin(), names.end(), name) != names.end())
-      throw InputError("--optimizers: \"" + name + "\" listed twice");
+      throw config::InputError("--optimizers: \"" + name + "\" listed twice");
     names.push_back(name);
   }
-  if (names.empty()) throw InputError("--optimizers: give at least one optimiser");
+  if (names.empty()) throw config::InputError("--optimizers: give at least one optimiser");
   return names;
 }
 
@@ -72,20 +72,21 @@ std::string cell(double v, const char* format = "%.6g") {
 bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 int run(const CompareOptions& o) {
-  if (o.seeds < 1 || o.seeds > 1000) throw InputError("--seeds: must be in [1, 1000], got " + std::to_string(o.seeds));
+  if (o.seeds < 1 || o.seeds > 1000)
+    throw config::InputError("--seeds: must be in [1, 1000], got " + std::to_string(o.seeds));
   if (o.budget < 1 || o.budget > 100000000)
-    throw InputError("--budget: must be in [1, 1e8], got " + std::to_string(o.budget));
-  if (o.threads < 0) throw InputError("--threads: must be >= 0, got " + std::to_string(o.threads));
-  if (!std::isnan(o.target) && !std::isfinite(o.target)) throw InputError("--target: must be finite");
+    throw config::InputError("--budget: must be in [1, 1e8], got " + std::to_string(o.budget));
+  if (o.threads < 0) throw config::InputError("--threads: must be >= 0, got " + std::to_string(o.threads));
+  if (!std::isnan(o.target) && !std::isfinite(o.target)) throw config::InputError("--target: must be finite");
   // --out is spliced into the gnuplot script ('...' strings) and the shell command that runs
   // it: a quote would end the string and the rest would run as gnuplot or shell commands.
   if (std::any_of(o.out.begin(), o.out.end(),
                   [](char c) { return c == '\'' || c == '\\' || static_cast<unsigned char>(c) < 0x20; }))
-    throw InputError("--out " + o.out +
-                     ": must not contain a quote, a backslash or a control character (it is passed to gnuplot)");
+    throw config::InputError(
+        "--out " + o.out + ": must not contain a quote, a backslash or a control character (it is passed to gnuplot)");
   const std::vector<std::string> names = split_names(o.optimizers);
   // The problem: one stage of a job, or a standard test function (--problem).
-  std::optional<Job> job;
+  std::optional<config::Job> job;
   std::optional<optimizer::TestProblem> test_problem;
   std::unique_ptr<objectives::StageObjective> objective;
   std::optional<optimizer::Problem> problem;
@@ -94,34 +95,36 @@ int run(const CompareOptions& o) {
   std::size_t index = 0;
   int threads = o.threads;
   if (!o.problem.empty()) {
-    if (!o.job.empty()) throw InputError("--problem: give either a job file or --problem, not both");
-    if (!o.stage.empty()) throw InputError("--stage: only with a job file, not with --problem");
+    if (!o.job.empty()) throw config::InputError("--problem: give either a job file or --problem, not both");
+    if (!o.stage.empty()) throw config::InputError("--stage: only with a job file, not with --problem");
     const auto function = optimizer::parse_test_function(o.problem);
     if (!function) {
       std::string known;
       for (const std::string& n : optimizer::test_function_names()) known += " " + n;
-      throw InputError("--problem " + o.problem + ": unknown test function (known:" + known + ")");
+      throw config::InputError("--problem " + o.problem + ": unknown test function (known:" + known + ")");
     }
-    if (o.dim < 1 || o.dim > 1000) throw InputError("--dim: must be in [1, 1000], got " + std::to_string(o.dim));
-    if (o.shift < 0) throw InputError("--shift: must be >= 0, got " + std::to_string(o.shift));
+    if (o.dim < 1 || o.dim > 1000)
+      throw config::InputError("--dim: must be in [1, 1000], got " + std::to_string(o.dim));
+    if (o.shift < 0) throw config::InputError("--shift: must be >= 0, got " + std::to_string(o.shift));
     try {
       test_problem.emplace(
           *function, static_cast<std::size_t>(o.dim),
           o.shift > 0 ? std::optional<std::uint64_t>(static_cast<std::uint64_t>(o.shift)) : std::nullopt);
     } catch (const std::invalid_argument& e) {
-      throw InputError(std::string("--dim: ") + e.what());
+      throw config::InputError(std::string("--dim: ") + e.what());
     }
     title = "problem `" + test_problem->name() + "`";
     label = test_problem->name();
   } else {
-    job = o.job.empty() ? builtin_job() : load_job(o.job);
+    job = o.job.empty() ? config::builtin_job() : config::load_job(o.job);
     if (!o.stage.empty()) {
-      const auto it =
-          std::find_if(job->stages.begin(), job->stages.end(), [&](const StageSpec& s) { return s.name == o.stage; });
+      const auto it = std::find_if(job->stages.begin(), job->stages.end(),
+                                   [&](const config::StageSpec& s) { return s.name == o.stage; });
       if (it == job->stages.end()) {
         std::string stage_names;
-        for (const StageSpec& s : job->stages) stage_names += " " + s.name;
-        throw InputError("--stage " + o.stage + ": no such stage in " + job->source + "; stages are" + stage_names);
+        for (const config::StageSpec& s : job->stages) stage_names += " " + s.name;
+        throw config::InputError("--stage " + o.stage + ": no such stage in " + job->source + "; stages are" +
+                                 stage_names);
       }
       index = static_cast<std::size_t>(it - job->stages.begin());
     }
@@ -138,40 +141,41 @@ int run(const CompareOptions& o) {
     opt.stop.max_evaluations = static_cast<std::size_t>(o.budget);
     opt.stop.max_iterations = 0;  // the budget is what every method gets
     opt.stop.target_cost = -std::numeric_limits<double>::infinity();
-    const optimizer::OptionIssues issues = validate_bench_optimizer(opt);
+    const optimizer::OptionIssues issues = compare::validate_bench_optimizer(opt);
     if (!issues.empty()) {
       std::string known;
-      for (const std::string& n : bench_optimizer_names()) known += " " + n;
-      throw InputError("--optimizers " + name + ": " + optimizer::join(issues) + " (known:" + known + ")");
+      for (const std::string& n : compare::bench_optimizer_names()) known += " " + n;
+      throw config::InputError("--optimizers " + name + ": " + optimizer::join(issues) + " (known:" + known + ")");
     }
     options.push_back(opt);
   }
   std::error_code error;
   std::filesystem::create_directories(o.out, error);
-  if (error) throw InputError("--out " + o.out + ": cannot create (" + error.message() + ")");
+  if (error) throw config::InputError("--out " + o.out + ": cannot create (" + error.message() + ")");
 
   if (test_problem) {
     problem.emplace(test_problem->make_problem(std::make_shared<optimizer::OpenMpEvaluator>(threads)));
   } else {
-    const StageSpec& stage = job->stages[index];
-    objective = make_stage_objective(*job, stage, job->initial_gains, threads);
+    const config::StageSpec& stage = job->stages[index];
+    objective = tuning::make_stage_objective(*job, stage, job->initial_gains, threads);
     const objectives::StageObjective* stage_objective = objective.get();
     problem.emplace(
-        stage_box(stage),
+        tuning::stage_box(stage),
         [stage_objective](const Eigen::MatrixXd& points, std::span<double> costs) {
           stage_objective->evaluate(points, costs);
         },
         job->name + "/" + stage.name);
   }
-  std::vector<ComparisonRun> runs;
+  std::vector<compare::ComparisonRun> runs;
   for (std::size_t i = 0; i < names.size(); ++i) {
     for (int k = 0; k < o.seeds; ++k) {
       optimizer::OptimizerOptions opt = options[i];
       // A job's runs draw their seeds as its stages do (job seed + k); a test problem's
       // runs use seeds 1..K, as `optimize --seed`.
-      opt.seed = job ? stage_seed(job->seed + static_cast<std::uint64_t>(k), index) : static_cast<std::uint64_t>(k + 1);
-      const optimizer::Summary summary = minimize_bench_optimizer(*problem, opt);
-      runs.push_back(make_run(names[i], opt.seed, summary));
+      opt.seed = job ? tuning::stage_seed(job->seed + static_cast<std::uint64_t>(k), index)
+                     : static_cast<std::uint64_t>(k + 1);
+      const optimizer::Summary summary = compare::minimize_bench_optimizer(*problem, opt);
+      runs.push_back(compare::make_run(names[i], opt.seed, summary));
       if (!o.quiet) {
         std::fprintf(stderr, "%-28s seed %d: best %.6g after %zu evaluations (%.1f s)\n", names[i].c_str(), k,
                      summary.best_cost, summary.evaluations, summary.wall_seconds);
@@ -182,15 +186,15 @@ int run(const CompareOptions& o) {
   // Default target: the median of every run's final cost, so that the evaluations-to-target
   // column separates the methods that get there from those that do not.
   std::vector<double> finals;
-  for (const ComparisonRun& r : runs) finals.push_back(r.best_cost);
-  const double target = std::isnan(o.target) ? median(finals) : o.target;
-  const std::vector<OptimizerStats> stats = summarise(runs, names, target);
+  for (const compare::ComparisonRun& r : runs) finals.push_back(r.best_cost);
+  const double target = std::isnan(o.target) ? compare::median(finals) : o.target;
+  const std::vector<compare::OptimizerStats> stats = compare::summarise(runs, names, target);
   std::vector<double> grid;
-  const auto curves = median_convergence(runs, names, static_cast<std::size_t>(o.budget), 50, grid);
+  const auto curves = compare::median_convergence(runs, names, static_cast<std::size_t>(o.budget), 50, grid);
 
-  Json runs_json = Json::array();
-  for (const ComparisonRun& r : runs) {
-    Json conv = Json::array();
+  config::Json runs_json = config::Json::array();
+  for (const compare::ComparisonRun& r : runs) {
+    config::Json conv = config::Json::array();
     for (const auto& [e, c] : r.convergence) conv.push_back({e, c});
     runs_json.push_back({{"optimizer", r.optimizer},
                          {"seed", r.seed},
@@ -203,20 +207,21 @@ int run(const CompareOptions& o) {
                          {"local_evaluations", r.local_evaluations},
                          {"convergence", conv}});
   }
-  Json stats_json = Json::array();
-  for (const OptimizerStats& s : stats) {
-    stats_json.push_back({{"optimizer", s.optimizer},
-                          {"median", s.median},
-                          {"best", s.best},
-                          {"worst", s.worst},
-                          {"median_wall_seconds", s.median_wall_seconds},
-                          {"reached_target", s.reached},
-                          {"runs", s.runs},
-                          {"median_evaluations_to_target",
-                           s.median_evaluations_to_target < 0 ? Json(nullptr) : Json(s.median_evaluations_to_target)}});
+  config::Json stats_json = config::Json::array();
+  for (const compare::OptimizerStats& s : stats) {
+    stats_json.push_back(
+        {{"optimizer", s.optimizer},
+         {"median", s.median},
+         {"best", s.best},
+         {"worst", s.worst},
+         {"median_wall_seconds", s.median_wall_seconds},
+         {"reached_target", s.reached},
+         {"runs", s.runs},
+         {"median_evaluations_to_target",
+          s.median_evaluations_to_target < 0 ? config::Json(nullptr) : config::Json(s.median_evaluations_to_target)}});
   }
-  Json report = {{"budget", o.budget}, {"seeds", o.seeds},         {"threads", threads},
-                 {"target", target},   {"statistics", stats_json}, {"runs", runs_json}};
+  config::Json report = {{"budget", o.budget}, {"seeds", o.seeds},         {"threads", threads},
+                         {"target", target},   {"statistics", stats_json}, {"runs", runs_json}};
   if (job) {
     report["job"] = job->source;
     report["stage"] = job->stages[index].name;
@@ -224,17 +229,17 @@ int run(const CompareOptions& o) {
     report["problem"] = test_problem->name();
     report["function"] = optimizer::to_string(test_problem->function());
     report["dim"] = o.dim;
-    report["shift"] = o.shift > 0 ? Json(o.shift) : Json(nullptr);
+    report["shift"] = o.shift > 0 ? config::Json(o.shift) : config::Json(nullptr);
   }
 
   std::string csv = "evaluations";
   for (const std::string& n : names) csv += "," + n;
   csv += "\n";
   for (std::size_t g = 0; g < grid.size(); ++g) {
-    append_number(csv, grid[g]);
+    output::append_number(csv, grid[g]);
     for (const auto& curve : curves) {
       csv += ",";
-      if (std::isfinite(curve[g])) append_number(csv, curve[g]);
+      if (std::isfinite(curve[g])) output::append_number(csv, curve[g]);
     }
     csv += "\n";
   }
@@ -245,37 +250,38 @@ int run(const CompareOptions& o) {
      << (std::isnan(o.target) ? " (median of all final costs)" : "") << ".\n\n"
      << "| optimiser | median | best | worst | reached target | median evaluations to target | median wall [s] |\n"
      << "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
-  for (const OptimizerStats& s : stats) {
+  for (const compare::OptimizerStats& s : stats) {
     md << "| " << s.optimizer << " | " << cell(s.median) << " | " << cell(s.best) << " | " << cell(s.worst) << " | "
        << s.reached << "/" << s.runs << " | "
        << (s.median_evaluations_to_target < 0 ? std::string("-") : cell(s.median_evaluations_to_target, "%.0f"))
        << " | " << cell(s.median_wall_seconds, "%.2f") << " |\n";
   }
 
-  write_file_atomically(o.out + "/compare.json", report.dump(2) + "\n");
-  write_file_atomically(o.out + "/convergence.csv", csv);
+  output::write_file_atomically(o.out + "/compare.json", report.dump(2) + "\n");
+  output::write_file_atomically(o.out + "/convergence.csv", csv);
   bool plotted = false;
   if (have_gnuplot()) {
     std::ostringstream gp;
     gp << "set terminal pngcairo size 1000,560 noenhanced\nset output '" << o.out << "/convergence.png.tmp'\n"
        << "set datafile separator ','\nset grid\nset key outside right top\n"
-       << convergence_y_axis(curves) << "set title 'Median best cost over " << o.seeds << " seeds, " << label << "'\n"
+       << compare::convergence_y_axis(curves) << "set title 'Median best cost over " << o.seeds << " seeds, " << label
+       << "'\n"
        << "set xlabel 'evaluations'\nset ylabel 'best cost'\nplot ";
     for (std::size_t i = 0; i < names.size(); ++i) {
       gp << (i ? ", " : "") << "'" << o.out << "/convergence.csv' using 1:" << i + 2 << " with lines lw 2 lc "
          << i % 8 + 1 << " dt " << i / 8 + 1 << " title '" << names[i] << "'";
     }
     gp << "\n";
-    write_file_atomically(o.out + "/convergence.gp", gp.str());
+    output::write_file_atomically(o.out + "/convergence.gp", gp.str());
     plotted = std::system(("gnuplot '" + o.out + "/convergence.gp' 2>/dev/null").c_str()) == 0 &&
               std::rename((o.out + "/convergence.png.tmp").c_str(), (o.out + "/convergence.png").c_str()) == 0;
   }
   md << "\n"
      << (plotted ? "![convergence](convergence.png)\n"
                  : "gnuplot was not found: no convergence plot; the curves are in convergence.csv.\n");
-  write_file_atomically(o.out + "/compare.md", md.str());
+  output::write_file_atomically(o.out + "/compare.md", md.str());
   if (!o.quiet) std::cout << md.str();
-  return kExitSuccess;
+  return config::kExitSuccess;
 }
 
 }  // namespace
@@ -286,7 +292,7 @@ void add_compare_command(CLI::App& root, int& exit_code) {
   sub->add_option("job", options->job, "Job file; omitted: the built-in paper job");
   sub->add_option("--optimizers", options->optimizers,
                   std::string("Comma-separated: hpso, pso, sd, nlopt:NAME[+LOCAL]") +
-                      (have_pagmo() ? ", pagmo:pso|pso_gen|cmaes|sade|de1220" : ""));
+                      (compare::have_pagmo() ? ", pagmo:pso|pso_gen|cmaes|sade|de1220" : ""));
   sub->add_option("--seeds", options->seeds, "Runs per optimiser (default 5)");
   sub->add_option("--budget", options->budget, "Evaluations per run (default 10000)");
   sub->add_option("--stage", options->stage, "Stage to compare on (default: the first)");

@@ -8,31 +8,32 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
-#include "app/input_error.hpp"
-#include "app/launcher_env.hpp"
-#include "app/version.hpp"
+#include "cluster/launcher_env.hpp"
+#include "config/input_error.hpp"
+#include "output/version.hpp"
 
 namespace {
 
 // Only `tune` spreads its work over MPI ranks (docs/distributed.md); any other command
 // started as one of several ranks would run once per rank and write the same files.
 void refuse_ranks_outside_tune(int argc, char** argv) {
-  const std::optional<ladrc::app::LaunchedRank> launched = ladrc::app::launched_rank();
+  const std::optional<ladrc::cluster::LaunchedRank> launched = ladrc::cluster::launched_rank();
   if (!launched || (launched->rank == 0 && launched->size <= 1)) return;
   const std::string command = argc > 1 ? argv[1] : "";
   if (command == "tune") return;
-  throw ladrc::app::InputError("started as rank " + std::to_string(launched->rank) + " by an MPI launcher (" +
-                               launched->launcher + "), but only `tune` runs on several ranks; run `" +
-                               (command.empty() ? std::string("ladrc-tune") : "ladrc-tune " + command) +
-                               "` as one process");
+  throw ladrc::config::InputError("started as rank " + std::to_string(launched->rank) + " by an MPI launcher (" +
+                                  launched->launcher + "), but only `tune` runs on several ranks; run `" +
+                                  (command.empty() ? std::string("ladrc-tune") : "ladrc-tune " + command) +
+                                  "` as one process");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace ladrc::app;
+  using namespace ladrc::config;  // InputError and the exit codes
   CLI::App root{"ladrc-tune: tune, fly and compare cascaded LADRC quadrotor controllers"};
-  root.set_version_flag("--version", std::string("ladrc-tune ") + kToolVersion);
+  root.set_version_flag("--version", std::string("ladrc-tune ") + ladrc::output::kToolVersion);
   root.require_subcommand(1);
   root.fallthrough(false);
 
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
   add_compare_command(root, exit_code);
   add_report_command(root, exit_code);
   for (CLI::App* sub : root.get_subcommands({})) {
-    sub->set_version_flag("--version", std::string("ladrc-tune ") + kToolVersion);
+    sub->set_version_flag("--version", std::string("ladrc-tune ") + ladrc::output::kToolVersion);
   }
 
   try {

@@ -18,9 +18,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/bench_optimizers.hpp"
 #include "app/commands.hpp"
-#include "app/input_error.hpp"
+#include "compare/bench_optimizers.hpp"
+#include "config/input_error.hpp"
 #include "optimizer/batch_evaluator.hpp"
 #include "optimizer/enums.hpp"
 #include "optimizer/optimizer_registry.hpp"
@@ -90,8 +90,8 @@ std::uint64_t parse_integer(const std::string& text, const char* flag, std::uint
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
   if (text.empty() || ec != std::errc() || ptr != end || value < lo || value > hi) {
-    throw InputError(std::string(flag) + ": must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                     "]" + note + ", got \"" + text + "\"");
+    throw config::InputError(std::string(flag) + ": must be an integer in [" + std::to_string(lo) + ", " +
+                             std::to_string(hi) + "]" + note + ", got \"" + text + "\"");
   }
   return value;
 }
@@ -108,8 +108,8 @@ void parse_integers(OptimizeArgs& a) {
   if (a.swarm_size_text) {
     a.swarm_size = parse_integer(*a.swarm_size_text, "--swarm-size", 0, kMaxSwarmTimesDim);
     if (*a.swarm_size * a.dim > kMaxSwarmTimesDim) {
-      throw InputError("--swarm-size: swarm size x dim must be <= " + std::to_string(kMaxSwarmTimesDim) +
-                       " (memory), got " + std::to_string(*a.swarm_size) + " x " + std::to_string(a.dim));
+      throw config::InputError("--swarm-size: swarm size x dim must be <= " + std::to_string(kMaxSwarmTimesDim) +
+                               " (memory), got " + std::to_string(*a.swarm_size) + " x " + std::to_string(a.dim));
     }
   }
   if (a.iterations_text) a.iterations = parse_integer(*a.iterations_text, "--iterations", 0, kU64Max, " (0 = none)");
@@ -132,13 +132,13 @@ opt::OptimizerOptions build_options(const OptimizeArgs& a) {
   if (a.target) o.stop.target_cost = *a.target;
   if (a.stall) o.stop.stall_iterations = *a.stall;
 
-  const opt::OptionIssues issues = validate_bench_optimizer(o);
+  const opt::OptionIssues issues = compare::validate_bench_optimizer(o);
   if (!issues.empty()) {
     std::string message;
     for (const auto& issue : issues) {
       message += (message.empty() ? "" : "; ") + flag_for(issue.field) + ": " + opt::to_string(issue);
     }
-    throw InputError(message);
+    throw config::InputError(message);
   }
   return o;
 }
@@ -180,8 +180,8 @@ nlohmann::json summary_json(const opt::Summary& s, const OptimizeArgs& a, const 
 int run_optimize(OptimizeArgs a) {
   const auto function = opt::parse_test_function(a.problem);
   if (!function) {
-    throw InputError("--problem: unknown problem \"" + a.problem + "\" (expected one of " +
-                     joined(opt::test_function_names()) + ")");
+    throw config::InputError("--problem: unknown problem \"" + a.problem + "\" (expected one of " +
+                             joined(opt::test_function_names()) + ")");
   }
   parse_integers(a);
   const opt::OptimizerOptions options = build_options(a);
@@ -190,7 +190,7 @@ int run_optimize(OptimizeArgs a) {
   try {
     problem.emplace(*function, std::size_t(a.dim), a.shift);
   } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--dim: ") + e.what());
+    throw config::InputError(std::string("--dim: ") + e.what());
   }
   auto evaluator = std::make_shared<opt::OpenMpEvaluator>(int(a.threads));
   const opt::Problem p = problem->make_problem(evaluator);
@@ -198,9 +198,9 @@ int run_optimize(OptimizeArgs a) {
   // this problem (NLopt's INVALID_ARGS, e.g. LN_NEWUOA in one dimension): bad input.
   std::optional<opt::Summary> result;
   try {
-    result = minimize_bench_optimizer(p, options);
+    result = compare::minimize_bench_optimizer(p, options);
   } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--optimizer: ") + e.what());
+    throw config::InputError(std::string("--optimizer: ") + e.what());
   }
   const opt::Summary& summary = *result;
 
@@ -216,7 +216,7 @@ int run_optimize(OptimizeArgs a) {
     }
     std::cout << "\n";
   }
-  return kExitSuccess;
+  return config::kExitSuccess;
 }
 
 }  // namespace
@@ -230,7 +230,7 @@ void add_optimize_command(CLI::App& root, int& exit_code) {
       ->type_name("INT");
   sub->add_option("--optimizer", a->optimizer,
                   std::string("pso, hpso (default), sd or nlopt:<NAME>[+<LOCAL>], e.g. nlopt:GN_CRS2_LM") +
-                      (have_pagmo() ? ", or pagmo:pso|pso_gen|cmaes|sade|de1220" : ""));
+                      (compare::have_pagmo() ? ", or pagmo:pso|pso_gen|cmaes|sade|de1220" : ""));
   sub->add_option("--budget", a->budget_text, "Evaluation budget, never exceeded (default 0 = none)")->type_name("INT");
   sub->add_option("--seed", a->seed_text, "Random seed (default 1); same seed => same best_x on any thread count")
       ->type_name("UINT64");

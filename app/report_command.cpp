@@ -1,6 +1,6 @@
 // `ladrc-tune report [--gains G] [--out DIR] [--retune] [--history H] [--markdown FILE]
 // [--gnuplot PATH] [--scenarios DIR] [--traces] [--threads N] [--quiet]`: re-runs the
-// paper's section-4 experiments (Figures 6-13, app/report_experiments.hpp) on a gain set,
+// paper's section-4 experiments (Figures 6-13, report/report_experiments.hpp) on a gain set,
 // LADRC (+ fault processor) against the PID baseline, and writes report.md with one PNG per
 // figure (gnuplot) and the claims table. Everything computed is written before gnuplot runs,
 // so a missing or failing gnuplot costs the pictures only, and the report says so.
@@ -12,18 +12,18 @@
 #include <iostream>
 #include <sstream>
 
-#include "app/atomic_file.hpp"
-#include "app/checkpoint.hpp"
 #include "app/commands.hpp"
-#include "app/gains_file.hpp"
-#include "app/input_error.hpp"
-#include "app/job_loader.hpp"
-#include "app/report_experiments.hpp"
-#include "app/report_history.hpp"
-#include "app/report_plot.hpp"
-#include "app/tune_outputs.hpp"
-#include "app/tuner.hpp"
-#include "app/version.hpp"
+#include "config/gains_file.hpp"
+#include "config/input_error.hpp"
+#include "config/job_loader.hpp"
+#include "output/atomic_file.hpp"
+#include "output/version.hpp"
+#include "report/report_experiments.hpp"
+#include "report/report_history.hpp"
+#include "report/report_plot.hpp"
+#include "tuning/checkpoint.hpp"
+#include "tuning/tune_outputs.hpp"
+#include "tuning/tuner.hpp"
 
 namespace ladrc::app {
 namespace {
@@ -52,9 +52,9 @@ std::string default_gains_path() {
   if (fs::exists(kShippedGains, error)) return kShippedGains;
   const fs::path built = fs::path(LADRC_SOURCE_DIR) / kShippedGains;
   if (fs::exists(built, error)) return built.string();
-  throw InputError(std::string("--gains: the default ") + kShippedGains +
-                   " is neither in the working directory nor in " + LADRC_SOURCE_DIR +
-                   "; give --gains FILE or --retune");
+  throw config::InputError(std::string("--gains: the default ") + kShippedGains +
+                           " is neither in the working directory nor in " + LADRC_SOURCE_DIR +
+                           "; give --gains FILE or --retune");
 }
 
 // history.csv beside a gains file: `<stem>.history.csv` (the shipped one), else the
@@ -72,13 +72,13 @@ std::string default_history_for(const std::string& gains) {
 void prepare_dir(const std::string& dir, const std::string& flag) {
   std::error_code error;
   if (fs::exists(dir, error) && !fs::is_directory(dir, error))
-    throw InputError(flag + " " + dir + ": exists and is not a directory");
+    throw config::InputError(flag + " " + dir + ": exists and is not a directory");
   fs::create_directories(dir, error);
-  if (error) throw InputError(flag + " " + dir + ": cannot create (" + error.message() + ")");
-  if (::access(dir.c_str(), W_OK) != 0) throw InputError(flag + " " + dir + ": directory is not writable");
+  if (error) throw config::InputError(flag + " " + dir + ": cannot create (" + error.message() + ")");
+  if (::access(dir.c_str(), W_OK) != 0) throw config::InputError(flag + " " + dir + ": directory is not writable");
 }
 
-std::string provenance_line(const GainsFile& g) {
+std::string provenance_line(const config::GainsFile& g) {
   if (!g.provenance.is_object()) return "no provenance recorded";
   std::ostringstream s;
   const char* keys[] = {"tool_version", "seed", "threads", "evaluations", "wall_seconds", "job"};
@@ -111,25 +111,25 @@ std::string command_line(const ReportOptions& o, bool gains_given, bool history_
 std::string retune(const ReportOptions& o) {
   const std::string dir = (fs::path(o.out) / "tune").string();
   prepare_dir(dir, "--out");
-  const Job job = builtin_job();
-  Checkpoint checkpoint;
+  const config::Job job = config::builtin_job();
+  tuning::Checkpoint checkpoint;
   checkpoint.job_text = job.text;
   checkpoint.job_source = job.source;
-  TuneSettings settings;
+  tuning::TuneSettings settings;
   settings.out_dir = dir;
   settings.threads = o.threads;
   if (!o.quiet) std::cerr << "ladrc-tune report: --retune: running the paper job into " << dir << " (minutes)\n";
-  install_stop_handlers();
-  TuneOutcome outcome;
+  tuning::install_stop_handlers();
+  tuning::TuneOutcome outcome;
   try {
-    outcome = run_tune(job, settings, checkpoint);
-  } catch (const Interrupted& e) {
+    outcome = tuning::run_tune(job, settings, checkpoint);
+  } catch (const tuning::Interrupted& e) {
     // Same contract as `tune`: the checkpoint is written, resume finishes the job.
     std::cerr << "ladrc-tune: " << e.what() << "; resume with: ladrc-tune tune --resume " << dir
               << ", then ladrc-tune report --gains " << dir << "/gains.json\n";
     return "";
   }
-  write_tune_outputs(dir, job, outcome);
+  tuning::write_tune_outputs(dir, job, outcome);
   return (fs::path(dir) / "gains.json").string();
 }
 
@@ -142,74 +142,75 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
                bool scenarios_given) {
   const auto started = std::chrono::steady_clock::now();
   if (o.retune && gains_given)
-    throw InputError("--retune: reports on the gains it tunes; do not also give --gains " + o.gains);
-  if (o.threads < 0) throw InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
-  if (o.out.empty()) throw InputError("--out: must name a directory");
+    throw config::InputError("--retune: reports on the gains it tunes; do not also give --gains " + o.gains);
+  if (o.threads < 0)
+    throw config::InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
+  if (o.out.empty()) throw config::InputError("--out: must name a directory");
   if (scenarios_given && !fs::is_directory(o.scenarios))
-    throw InputError("--scenarios " + o.scenarios + ": not a directory");
-  if (o.gnuplot.empty()) throw InputError("--gnuplot: must name a program");
+    throw config::InputError("--scenarios " + o.scenarios + ": not a directory");
+  if (o.gnuplot.empty()) throw config::InputError("--gnuplot: must name a program");
   if (!markdown_given) o.markdown = (fs::path(o.out) / "report.md").string();
   if (markdown_given) {
     const fs::path parent = fs::path(o.markdown).parent_path();
     if (!parent.empty() && !fs::is_directory(parent))
-      throw InputError("--markdown " + o.markdown + ": directory " + parent.string() + " does not exist");
+      throw config::InputError("--markdown " + o.markdown + ": directory " + parent.string() + " does not exist");
   }
 
   // Every input is read and checked before anything is written.
   std::string gains_path = o.gains;
   if (!o.retune && !gains_given) gains_path = default_gains_path();
-  GainsFile tuned;
-  std::vector<HistoryRow> history;
+  config::GainsFile tuned;
+  std::vector<report::HistoryRow> history;
   std::string history_path = o.history;
   if (!o.retune) {
     try {
-      tuned = overlay(hand_picked_gains(), load_gains_file(gains_path));
-    } catch (const InputError& e) {
-      throw InputError(std::string("--gains: ") + e.what());
+      tuned = config::overlay(config::hand_picked_gains(), config::load_gains_file(gains_path));
+    } catch (const config::InputError& e) {
+      throw config::InputError(std::string("--gains: ") + e.what());
     }
     if (!history_given) history_path = default_history_for(gains_path);
-    if (!history_path.empty()) history = load_history_csv(history_path);
+    if (!history_path.empty()) history = report::load_history_csv(history_path);
   } else if (history_given) {
-    history = load_history_csv(history_path);  // checked now, although --retune makes its own
+    history = report::load_history_csv(history_path);  // checked now, although --retune makes its own
   }
-  const ScenarioSource scenarios(scenarios_given ? o.scenarios : "");
+  const report::ScenarioSource scenarios(scenarios_given ? o.scenarios : "");
   scenarios.check_all();
   prepare_dir(o.out, "--out");
   if (o.retune) {
     gains_path = retune(o);
-    if (gains_path.empty()) return kExitInterrupted;
-    tuned = overlay(hand_picked_gains(), load_gains_file(gains_path));
+    if (gains_path.empty()) return config::kExitInterrupted;
+    tuned = config::overlay(config::hand_picked_gains(), config::load_gains_file(gains_path));
     if (!history_given) {
       history_path = (fs::path(gains_path).parent_path() / "history.csv").string();
-      history = load_history_csv(history_path);
+      history = report::load_history_csv(history_path);
     }
   }
   tuned.source = gains_path;
 
-  ReportInputs inputs;
+  report::ReportInputs inputs;
   inputs.tuned = &tuned;
-  inputs.initial = &hand_picked_gains();
+  inputs.initial = &config::hand_picked_gains();
   inputs.gains_argument = gains_path;
   inputs.history = history;
   inputs.history_source = history_path;
   inputs.scenarios = scenarios;
-  const ReportContent content = build_report(inputs);
+  const report::ReportContent content = report::build_report(inputs);
 
   // The computed results first: tables, figure data and scripts, traces.
   const fs::path out(o.out);
   prepare_dir((out / "data").string(), "--out");
   prepare_dir((out / "plots").string(), "--out");
-  write_file_atomically((out / "claims.csv").string(), claims_csv(content.claims));
-  write_file_atomically((out / "claims.md").string(), claims_markdown(content.claims));
-  for (const FigureSection& s : content.figures) {
-    write_file_atomically((out / "data" / (s.figure.stem + ".dat")).string(), figure_data(s.figure));
-    write_file_atomically(
+  output::write_file_atomically((out / "claims.csv").string(), report::claims_csv(content.claims));
+  output::write_file_atomically((out / "claims.md").string(), report::claims_markdown(content.claims));
+  for (const report::FigureSection& s : content.figures) {
+    output::write_file_atomically((out / "data" / (s.figure.stem + ".dat")).string(), report::figure_data(s.figure));
+    output::write_file_atomically(
         (out / "plots" / (s.figure.stem + ".gp")).string(),
-        figure_script(s.figure, "../data/" + s.figure.stem + ".dat", "../" + s.figure.stem + ".png.tmp"));
+        report::figure_script(s.figure, "../data/" + s.figure.stem + ".dat", "../" + s.figure.stem + ".png.tmp"));
   }
   if (o.traces) {
     prepare_dir((out / "traces").string(), "--out");
-    for (const Flight& f : content.flights) {
+    for (const report::Flight& f : content.flights) {
       std::string name = f.spec.id;
       for (char& c : name) c = c == '/' ? '_' : c;
       std::ostringstream csv;
@@ -223,25 +224,25 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
         }
         csv << "\n";
       }
-      write_file_atomically((out / "traces" / (name + ".csv")).string(), csv.str());
+      output::write_file_atomically((out / "traces" / (name + ".csv")).string(), csv.str());
     }
   }
 
   // Then the pictures.
   std::string gnuplot_version;
-  const bool have_gnuplot = gnuplot_available(o.gnuplot, &gnuplot_version);
-  std::vector<PlotRun> runs(content.figures.size());
+  const bool have_gnuplot = report::gnuplot_available(o.gnuplot, &gnuplot_version);
+  std::vector<report::PlotRun> runs(content.figures.size());
   for (std::size_t i = 0; i < content.figures.size() && have_gnuplot; ++i) {
     const std::string& stem = content.figures[i].figure.stem;
-    runs[i] = run_gnuplot(o.gnuplot, (out / "plots").string(), stem + ".gp", "../" + stem + ".png.tmp",
-                          "../" + stem + ".png", stem + ".log");
+    runs[i] = report::run_gnuplot(o.gnuplot, (out / "plots").string(), stem + ".gp", "../" + stem + ".png.tmp",
+                                  "../" + stem + ".png", stem + ".log");
   }
   int drawn = 0;
-  for (const PlotRun& r : runs) drawn += r.drawn;
+  for (const report::PlotRun& r : runs) drawn += r.drawn;
 
   std::ostringstream md;
   md << "# Reproduction of the paper's section 4 (Figures 6-13)\n\n"
-     << "Generated by `ladrc-tune " << kToolVersion << "` with\n\n    "
+     << "Generated by `ladrc-tune " << output::kToolVersion << "` with\n\n    "
      << command_line(o, gains_given, history_given, markdown_given, gnuplot_given, scenarios_given)
      << "\n\nfrom the repository root. Do not edit by hand: re-run the command.\n\n"
      << "- Gains under test: `" << gains_path << "` (" << provenance_line(tuned)
@@ -266,10 +267,10 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   }
   if (!content.warnings_markdown.empty()) md << "\n## Read this first\n\n" << content.warnings_markdown;
   md << "\n## Claims, paper against ours\n\n"
-     << claims_markdown(content.claims) << "\n## How the numbers are measured\n\n"
+     << report::claims_markdown(content.claims) << "\n## How the numbers are measured\n\n"
      << content.definitions_markdown << "\n";
   for (std::size_t i = 0; i < content.figures.size(); ++i) {
-    const FigureSection& s = content.figures[i];
+    const report::FigureSection& s = content.figures[i];
     md << "## " << s.heading << "\n\n";
     if (runs[i].drawn) {
       md << "![" << s.heading << "](" << image_link(o.markdown, (out / (s.figure.stem + ".png")).string()) << ")\n\n";
@@ -280,15 +281,15 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
     md << s.markdown << "\n";
   }
   md << "## Every flight\n\n" << content.flights_markdown;
-  write_file_atomically(o.markdown, md.str());
+  output::write_file_atomically(o.markdown, md.str());
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!o.quiet) {
     int reproduced = 0, partly = 0, not_reproduced = 0;
-    for (const ClaimRow& c : content.claims) {
-      reproduced += c.verdict == Verdict::kReproduced;
-      partly += c.verdict == Verdict::kPartly;
-      not_reproduced += c.verdict == Verdict::kNotReproduced;
+    for (const report::ClaimRow& c : content.claims) {
+      reproduced += c.verdict == report::Verdict::kReproduced;
+      partly += c.verdict == report::Verdict::kPartly;
+      not_reproduced += c.verdict == report::Verdict::kNotReproduced;
     }
     std::cout << "report: " << content.claims.size() << " claims: " << reproduced << " reproduced, " << partly
               << " partly, " << not_reproduced << " not reproduced; " << content.flights.size() << " flights; ";
@@ -304,7 +305,7 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
         std::cout << "  " << content.figures[i].figure.stem << ": " << runs[i].message << "\n";
     }
   }
-  return kExitSuccess;
+  return config::kExitSuccess;
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // `ladrc-tune simulate SCENARIO.json`: fly one scenario with a gain set and report how it
 // went; optionally write the per-period trace and the metrics. `--fault-processor` switches
 // the time-delay-control fault processor (control/fault_processor.hpp) on or off over the
-// scenario's own setting; `--fault-sweep` flies the rotor-loss grid of app/fault_sweep.hpp
+// scenario's own setting; `--fault-sweep` flies the rotor-loss grid of simulation/fault_sweep.hpp
 // instead of the single flight.
 
 #include <algorithm>
@@ -13,19 +13,19 @@
 #include <string>
 #include <vector>
 
-#include "app/atomic_file.hpp"
 #include "app/commands.hpp"
-#include "app/fault_recovery.hpp"
-#include "app/fault_sweep.hpp"
-#include "app/gains_file.hpp"
-#include "app/input_error.hpp"
-#include "app/metrics_json.hpp"
-#include "app/scenario_loader.hpp"
-#include "app/trace_csv.hpp"
-#include "objectives/closed_loop.hpp"
+#include "config/gains_file.hpp"
+#include "config/input_error.hpp"
+#include "config/scenario_loader.hpp"
 #include "objectives/controller_setup.hpp"
 #include "objectives/cost.hpp"
-#include "objectives/trace_recorder.hpp"
+#include "output/atomic_file.hpp"
+#include "output/metrics_json.hpp"
+#include "output/trace_csv.hpp"
+#include "simulation/closed_loop.hpp"
+#include "simulation/fault_recovery.hpp"
+#include "simulation/fault_sweep.hpp"
+#include "simulation/trace_recorder.hpp"
 
 namespace ladrc::app {
 namespace {
@@ -54,8 +54,8 @@ struct SimulateOptions {
 };
 
 // The fault processor the flight uses: the scenario's, overridden by the command line.
-objectives::FaultProcessorSpec processor_spec(const SimulateOptions& o, const objectives::Scenario& s) {
-  objectives::FaultProcessorSpec spec = s.fault_processor;
+simulation::FaultProcessorSpec processor_spec(const SimulateOptions& o, const simulation::Scenario& s) {
+  simulation::FaultProcessorSpec spec = s.fault_processor;
   if (o.fault_processor == "on")
     spec.enabled = true;
   else if (o.fault_processor == "off")
@@ -64,7 +64,7 @@ objectives::FaultProcessorSpec processor_spec(const SimulateOptions& o, const ob
   return spec;
 }
 
-std::string processor_label(const objectives::FaultProcessorSpec& spec) {
+std::string processor_label(const simulation::FaultProcessorSpec& spec) {
   if (!spec.enabled) return "off";
   std::ostringstream s;
   s << "on (filter_tau " << spec.filter_tau << " s)";
@@ -72,7 +72,7 @@ std::string processor_label(const objectives::FaultProcessorSpec& spec) {
 }
 
 // The first fault's start, where the recovery is measured from; NaN without faults.
-double first_fault_time(const objectives::Scenario& s) {
+double first_fault_time(const simulation::Scenario& s) {
   double t = std::nan("");
   for (int i = 0; i < s.faults.size(); ++i) {
     if (s.faults[i].alpha != 1.0 && !(s.faults[i].start >= t)) t = s.faults[i].start;
@@ -80,19 +80,19 @@ double first_fault_time(const objectives::Scenario& s) {
   return t;
 }
 
-Json recovery_to_json(const FaultRecovery& f) {
-  const auto num = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
-  return Json{{"fault_time", num(f.fault_time)},
-              {"window", num(f.window)},
-              {"band", num(f.band)},
-              {"pre_fault_mean", num(f.pre_fault_mean)},
-              {"peak", num(f.peak)},
-              {"peak_after", num(f.peak_after)},
-              {"recovered", f.recovered},
-              {"recovery_time", num(f.recovery_time)},
-              {"steady_error", num(f.steady_error)},
-              {"rms_before", num(f.rms_before)},
-              {"rms_after", num(f.rms_after)}};
+config::Json recovery_to_json(const simulation::FaultRecovery& f) {
+  const auto num = [](double v) { return std::isfinite(v) ? config::Json(v) : config::Json(nullptr); };
+  return config::Json{{"fault_time", num(f.fault_time)},
+                      {"window", num(f.window)},
+                      {"band", num(f.band)},
+                      {"pre_fault_mean", num(f.pre_fault_mean)},
+                      {"peak", num(f.peak)},
+                      {"peak_after", num(f.peak_after)},
+                      {"recovered", f.recovered},
+                      {"recovery_time", num(f.recovery_time)},
+                      {"steady_error", num(f.steady_error)},
+                      {"rms_before", num(f.rms_before)},
+                      {"rms_after", num(f.rms_after)}};
 }
 
 std::string format_cell(double v, int precision = 4) {
@@ -103,12 +103,12 @@ std::string format_cell(double v, int precision = 4) {
   return s.str();
 }
 
-void print_summary(std::ostream& out, const objectives::Scenario& s, const objectives::RolloutMetrics& m,
+void print_summary(std::ostream& out, const simulation::Scenario& s, const simulation::RolloutMetrics& m,
                    const std::string& controller, const std::string& gains_source, double cost) {
   out << "scenario " << s.name << " (" << s.duration << " s) with " << controller << " gains from " << gains_source
       << "\n";
   if (m.diverged) {
-    out << "DIVERGED at t = " << m.divergence_time << " s: " << objectives::divergence_reason_name(m.reason) << "\n";
+    out << "DIVERGED at t = " << m.divergence_time << " s: " << simulation::divergence_reason_name(m.reason) << "\n";
   } else {
     out << "flew the whole scenario without diverging\n";
   }
@@ -116,11 +116,11 @@ void print_summary(std::ostream& out, const objectives::Scenario& s, const objec
   std::snprintf(line, sizeof line, "%-7s %10s %10s %10s %11s %9s %11s\n", "channel", "IAE", "ITAE", "max|e|",
                 "overshoot%", "rise[s]", "settle[s]");
   out << line;
-  for (int c = 0; c < objectives::kChannelCount; ++c) {
-    const objectives::ChannelMetrics& ch = m.channels[c];
+  for (int c = 0; c < simulation::kChannelCount; ++c) {
+    const simulation::ChannelMetrics& ch = m.channels[c];
     if (!ch.tracked) continue;
     const bool steps = ch.step_count > 0;
-    std::snprintf(line, sizeof line, "%-7s %10s %10s %10s %11s %9s %11s\n", objectives::kChannelNames[c],
+    std::snprintf(line, sizeof line, "%-7s %10s %10s %10s %11s %9s %11s\n", simulation::kChannelNames[c],
                   format_cell(ch.iae).c_str(), format_cell(ch.itae).c_str(), format_cell(ch.max_abs_error).c_str(),
                   steps ? format_cell(ch.overshoot_percent).c_str() : "-",
                   steps ? format_cell(ch.rise_time).c_str() : "-",
@@ -131,7 +131,7 @@ void print_summary(std::ostream& out, const objectives::Scenario& s, const objec
       << " % of periods, cost (ITAE, default weights) " << format_cell(cost, 6) << "\n";
 }
 
-void print_recovery(std::ostream& out, const FaultRecovery& f) {
+void print_recovery(std::ostream& out, const simulation::FaultRecovery& f) {
   out << "fault at " << format_cell(f.fault_time) << " s, position error |r - x| of the true state:\n"
       << "  pre-fault band (max over the " << format_cell(f.window) << " s before) " << format_cell(f.band)
       << " m, mean " << format_cell(f.pre_fault_mean) << " m\n"
@@ -147,8 +147,9 @@ std::string percent(double fraction) {
   return fraction < 0.0 ? std::string("none") : format_cell(100.0 * fraction, 4) + " %";
 }
 
-void print_sweep(std::ostream& out, const objectives::Scenario& s, const FaultSweepResult& r,
-                 const FaultSweepOptions& o, const std::string& controller, const std::string& gains_source) {
+void print_sweep(std::ostream& out, const simulation::Scenario& s, const simulation::FaultSweepResult& r,
+                 const simulation::FaultSweepOptions& o, const std::string& controller,
+                 const std::string& gains_source) {
   out << "fault sweep of " << s.name << " with " << controller << " gains from " << gains_source
       << ": one rotor at a time "
       << "loses 0.." << format_cell(100.0 * r.losses.back()) << " % in " << format_cell(100.0 * o.loss_step)
@@ -185,7 +186,7 @@ void print_sweep(std::ostream& out, const objectives::Scenario& s, const FaultSw
     for (int rotor = 1; rotor <= 4; ++rotor) {
       std::string pair;
       for (int p = 0; p < 2; ++p) {
-        const FaultSweepCell& c = r.cell(rotor, int(l), p == 1);
+        const simulation::FaultSweepCell& c = r.cell(rotor, int(l), p == 1);
         pair += (p ? " / " : "") + (c.metrics.diverged ? std::string("x") : format_cell(c.recovery.peak, 3));
       }
       std::snprintf(line, sizeof line, " %19s", pair.c_str());
@@ -195,41 +196,43 @@ void print_sweep(std::ostream& out, const objectives::Scenario& s, const FaultSw
   }
 }
 
-Json sweep_to_json(const objectives::Scenario& s, const FaultSweepResult& r, const FaultSweepOptions& o,
-                   const std::string& controller, const std::string& gains_source) {
-  Json cells = Json::array();
-  for (const FaultSweepCell& c : r.cells) {
-    cells.push_back({{"rotor", c.rotor},
-                     {"loss", c.loss},
-                     {"fault_processor", c.processor},
-                     {"diverged", c.metrics.diverged},
-                     {"divergence_time",
-                      std::isfinite(c.metrics.divergence_time) ? Json(c.metrics.divergence_time) : Json(nullptr)},
-                     {"divergence_reason", objectives::divergence_reason_name(c.metrics.reason)},
-                     {"saturation_fraction", c.metrics.saturation_fraction},
-                     {"recovery", recovery_to_json(c.recovery)}});
+config::Json sweep_to_json(const simulation::Scenario& s, const simulation::FaultSweepResult& r,
+                           const simulation::FaultSweepOptions& o, const std::string& controller,
+                           const std::string& gains_source) {
+  config::Json cells = config::Json::array();
+  for (const simulation::FaultSweepCell& c : r.cells) {
+    cells.push_back(
+        {{"rotor", c.rotor},
+         {"loss", c.loss},
+         {"fault_processor", c.processor},
+         {"diverged", c.metrics.diverged},
+         {"divergence_time",
+          std::isfinite(c.metrics.divergence_time) ? config::Json(c.metrics.divergence_time) : config::Json(nullptr)},
+         {"divergence_reason", simulation::divergence_reason_name(c.metrics.reason)},
+         {"saturation_fraction", c.metrics.saturation_fraction},
+         {"recovery", recovery_to_json(c.recovery)}});
   }
-  Json largest = Json::array();
+  config::Json largest = config::Json::array();
   for (int rotor = 1; rotor <= 4; ++rotor) {
     const auto value = [&](int p) {
-      return r.largest_flown[rotor - 1][p] < 0 ? Json(nullptr) : Json(r.largest_flown[rotor - 1][p]);
+      return r.largest_flown[rotor - 1][p] < 0 ? config::Json(nullptr) : config::Json(r.largest_flown[rotor - 1][p]);
     };
     largest.push_back({{"rotor", rotor}, {"without_processor", value(0)}, {"with_processor", value(1)}});
   }
-  return Json{{"scenario", s.name},
-              {"controller", controller},
-              {"gains_source", gains_source},
-              {"fault_time", o.fault_time},
-              {"loss_step", o.loss_step},
-              {"losses", r.losses},
-              {"filter_tau", o.processor.filter_tau},
-              {"largest_loss_flown", largest},
-              {"cells", cells}};
+  return config::Json{{"scenario", s.name},
+                      {"controller", controller},
+                      {"gains_source", gains_source},
+                      {"fault_time", o.fault_time},
+                      {"loss_step", o.loss_step},
+                      {"losses", r.losses},
+                      {"filter_tau", o.processor.filter_tau},
+                      {"largest_loss_flown", largest},
+                      {"cells", cells}};
 }
 
-int run_sweep(const SimulateOptions& o, const LoadedScenario& loaded, const GainsFile& gains,
+int run_sweep(const SimulateOptions& o, const config::LoadedScenario& loaded, const config::GainsFile& gains,
               control::EsoDiscretisation discretisation) {
-  FaultSweepOptions so;
+  simulation::FaultSweepOptions so;
   so.loss_step = o.sweep_step_percent / 100.0;
   so.loss_max = o.sweep_max_percent / 100.0;
   const double scenario_fault = first_fault_time(loaded.scenario);
@@ -237,118 +240,123 @@ int run_sweep(const SimulateOptions& o, const LoadedScenario& loaded, const Gain
   so.processor = loaded.scenario.fault_processor;
   so.threads = static_cast<int>(o.threads);
   if (o.threads > 4096)
-    throw InputError("--threads: must be in [0, 4096] (0 = all cores), got " + std::to_string(o.threads));
+    throw config::InputError("--threads: must be in [0, 4096] (0 = all cores), got " + std::to_string(o.threads));
   if (o.fault_time < 0.0 && o.given("--fault-time"))
-    throw InputError("--fault-time: must be a time >= 0 s, got " + format_cell(o.fault_time));
-  if (const auto problems = validate_fault_sweep(so, loaded.scenario); !problems.empty()) {
+    throw config::InputError("--fault-time: must be a time >= 0 s, got " + format_cell(o.fault_time));
+  if (const auto problems = simulation::validate_fault_sweep(so, loaded.scenario); !problems.empty()) {
     std::string message = problems.front();
     for (std::size_t i = 1; i < problems.size(); ++i) message += "; " + problems[i];
-    throw InputError(message);
+    throw config::InputError(message);
   }
-  FaultSweepResult result;
+  simulation::FaultSweepResult result;
   try {
-    SweepFlight flight;
+    simulation::SweepFlight flight;
     if (o.controller == "ladrc") {
       const auto cascade = objectives::make_ladrc_cascade(loaded.plant, gains.ladrc, discretisation);
-      flight = [cascade](const objectives::PreparedScenario& p, PositionErrorRecorder& r) {
-        return objectives::fly(p, cascade, r);
+      flight = [cascade](const simulation::PreparedScenario& p, simulation::PositionErrorRecorder& r) {
+        return simulation::fly(p, cascade, r);
       };
     } else {
       const auto cascade = objectives::make_pid_cascade(loaded.plant, gains.pid);
-      flight = [cascade](const objectives::PreparedScenario& p, PositionErrorRecorder& r) {
-        return objectives::fly(p, cascade, r);
+      flight = [cascade](const simulation::PreparedScenario& p, simulation::PositionErrorRecorder& r) {
+        return simulation::fly(p, cascade, r);
       };
     }
-    result = run_fault_sweep(loaded.scenario, loaded.plant, flight, so);
+    result = simulation::run_fault_sweep(loaded.scenario, loaded.plant, flight, so);
   } catch (const std::invalid_argument& e) {
-    throw InputError(o.scenario + ": " + e.what());
+    throw config::InputError(o.scenario + ": " + e.what());
   }
   if (!o.sweep_json.empty()) {
-    write_file_atomically(o.sweep_json,
-                          sweep_to_json(loaded.scenario, result, so, o.controller, gains.source).dump(2) + "\n");
+    output::write_file_atomically(
+        o.sweep_json, sweep_to_json(loaded.scenario, result, so, o.controller, gains.source).dump(2) + "\n");
   }
   if (!o.quiet) print_sweep(std::cout, loaded.scenario, result, so, o.controller, gains.source);
-  return kExitSuccess;
+  return config::kExitSuccess;
 }
 
 int run_simulate(const SimulateOptions& o) {
   if (o.controller != "ladrc" && o.controller != "pid")
-    throw InputError("--controller: must be ladrc or pid, got \"" + o.controller + "\"");
-  if (o.eso != "zoh" && o.eso != "euler") throw InputError("--eso: must be zoh or euler, got \"" + o.eso + "\"");
+    throw config::InputError("--controller: must be ladrc or pid, got \"" + o.controller + "\"");
+  if (o.eso != "zoh" && o.eso != "euler")
+    throw config::InputError("--eso: must be zoh or euler, got \"" + o.eso + "\"");
   if (o.fault_processor != "on" && o.fault_processor != "off" && o.fault_processor != "scenario")
-    throw InputError("--fault-processor: must be on, off or scenario, got \"" + o.fault_processor + "\"");
+    throw config::InputError("--fault-processor: must be on, off or scenario, got \"" + o.fault_processor + "\"");
   if (o.given("--filter-tau") && !(std::isfinite(o.filter_tau) && o.filter_tau >= 0.0 && o.filter_tau <= 10.0))
-    throw InputError("--filter-tau: must be a time in [0, 10] s (0: unfiltered), got " + format_cell(o.filter_tau));
-  if (o.fault_sweep && !o.trace.empty()) throw InputError("--trace: not available with --fault-sweep (many flights)");
+    throw config::InputError("--filter-tau: must be a time in [0, 10] s (0: unfiltered), got " +
+                             format_cell(o.filter_tau));
+  if (o.fault_sweep && !o.trace.empty())
+    throw config::InputError("--trace: not available with --fault-sweep (many flights)");
   if (!o.fault_sweep) {
     for (const char* flag : {"--sweep-step", "--sweep-max", "--fault-time", "--sweep-json", "--threads"}) {
-      if (o.given(flag)) throw InputError(std::string(flag) + ": only with --fault-sweep");
+      if (o.given(flag)) throw config::InputError(std::string(flag) + ": only with --fault-sweep");
     }
   }
   for (const std::string* path : {&o.trace, &o.metrics, &o.sweep_json}) {
     if (path->empty()) continue;
     const std::filesystem::path parent = std::filesystem::path(*path).parent_path();
     if (!parent.empty() && !std::filesystem::is_directory(parent))
-      throw InputError(*path + ": directory " + parent.string() + " does not exist");
+      throw config::InputError(*path + ": directory " + parent.string() + " does not exist");
   }
 
-  LoadedScenario loaded = load_scenario(o.scenario);
+  config::LoadedScenario loaded = config::load_scenario(o.scenario);
   loaded.scenario.fault_processor = processor_spec(o, loaded.scenario);
-  const GainsFile gains =
-      o.gains.empty() ? hand_picked_gains() : overlay(hand_picked_gains(), load_gains_file(o.gains));
+  const config::GainsFile gains = o.gains.empty()
+                                      ? config::hand_picked_gains()
+                                      : config::overlay(config::hand_picked_gains(), config::load_gains_file(o.gains));
   const auto discretisation =
       o.eso == "euler" ? control::EsoDiscretisation::kEuler : control::EsoDiscretisation::kZeroOrderHold;
   if (o.fault_sweep) return run_sweep(o, loaded, gains, discretisation);
 
-  const objectives::PreparedScenario prepared = [&] {
+  const simulation::PreparedScenario prepared = [&] {
     try {
-      return objectives::prepare_scenario(loaded.scenario, loaded.plant);
+      return simulation::prepare_scenario(loaded.scenario, loaded.plant);
     } catch (const std::invalid_argument& e) {
-      throw InputError(o.scenario + ": " + e.what());
+      throw config::InputError(o.scenario + ": " + e.what());
     }
   }();
 
   const bool want_trace = !o.trace.empty();
-  objectives::TraceRecorder trace(want_trace ? prepared.steps : 0, o.controller == "ladrc");
-  PositionErrorRecorder errors(prepared.steps, loaded.scenario.attitude_mode);
-  RecorderPair<objectives::TraceRecorder, PositionErrorRecorder> both{trace, errors};
-  objectives::RolloutMetrics metrics;
+  simulation::TraceRecorder trace(want_trace ? prepared.steps : 0, o.controller == "ladrc");
+  simulation::PositionErrorRecorder errors(prepared.steps, loaded.scenario.attitude_mode);
+  simulation::RecorderPair<simulation::TraceRecorder, simulation::PositionErrorRecorder> both{trace, errors};
+  simulation::RolloutMetrics metrics;
   try {
     if (o.controller == "ladrc") {
       const auto cascade = objectives::make_ladrc_cascade(loaded.plant, gains.ladrc, discretisation);
-      metrics = want_trace ? objectives::fly(prepared, cascade, both) : objectives::fly(prepared, cascade, errors);
+      metrics = want_trace ? simulation::fly(prepared, cascade, both) : simulation::fly(prepared, cascade, errors);
     } else {
       const auto cascade = objectives::make_pid_cascade(loaded.plant, gains.pid);
-      metrics = want_trace ? objectives::fly(prepared, cascade, both) : objectives::fly(prepared, cascade, errors);
+      metrics = want_trace ? simulation::fly(prepared, cascade, both) : simulation::fly(prepared, cascade, errors);
     }
   } catch (const std::invalid_argument& e) {
-    throw InputError(gains.source + ": " + e.what());
+    throw config::InputError(gains.source + ": " + e.what());
   }
   const double cost = objectives::rollout_cost(objectives::CostSpec{}, metrics);
   const double fault_time = first_fault_time(loaded.scenario);
   const bool has_fault = std::isfinite(fault_time);
-  const FaultRecovery recovery =
-      has_fault ? analyse_fault_recovery(errors, fault_time, loaded.scenario.duration, loaded.plant.sample_time)
-                : FaultRecovery{};
+  const simulation::FaultRecovery recovery =
+      has_fault
+          ? simulation::analyse_fault_recovery(errors, fault_time, loaded.scenario.duration, loaded.plant.sample_time)
+          : simulation::FaultRecovery{};
 
   // The result is computed; write it before anything can fail on the console.
-  if (want_trace) write_file_atomically(o.trace, format_trace_csv(trace));
+  if (want_trace) output::write_file_atomically(o.trace, output::format_trace_csv(trace));
   if (!o.metrics.empty()) {
-    Json j = metrics_to_json(metrics, loaded.scenario, cost);
+    config::Json j = output::metrics_to_json(metrics, loaded.scenario, cost);
     j["controller"] = o.controller;
     j["eso"] = o.eso;
     j["gains_source"] = gains.source;
     j["fault_processor"] = {{"enabled", loaded.scenario.fault_processor.enabled},
                             {"filter_tau", loaded.scenario.fault_processor.filter_tau}};
     if (has_fault) j["fault_recovery"] = recovery_to_json(recovery);
-    write_file_atomically(o.metrics, j.dump(2) + "\n");
+    output::write_file_atomically(o.metrics, j.dump(2) + "\n");
   }
   if (!o.quiet) {
     print_summary(std::cout, loaded.scenario, metrics, o.controller, gains.source, cost);
     std::cout << "fault processor " << processor_label(loaded.scenario.fault_processor) << "\n";
     if (has_fault) print_recovery(std::cout, recovery);
   }
-  return kExitSuccess;
+  return config::kExitSuccess;
 }
 
 }  // namespace

@@ -11,14 +11,14 @@
 #include <iostream>
 #include <sstream>
 
-#include "app/checkpoint.hpp"
 #include "app/commands.hpp"
-#include "app/input_error.hpp"
-#include "app/job_loader.hpp"
-#include "app/progress.hpp"
-#include "app/tune_cluster.hpp"
-#include "app/tune_outputs.hpp"
-#include "app/tuner.hpp"
+#include "cluster/tune_cluster.hpp"
+#include "config/input_error.hpp"
+#include "config/job_loader.hpp"
+#include "output/progress.hpp"
+#include "tuning/checkpoint.hpp"
+#include "tuning/tune_outputs.hpp"
+#include "tuning/tuner.hpp"
 
 namespace ladrc::app {
 namespace {
@@ -38,42 +38,44 @@ void prepare_out_dir(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code error;
   if (fs::exists(dir, error) && !fs::is_directory(dir, error))
-    throw InputError("--out " + dir + ": exists and is not a directory");
+    throw config::InputError("--out " + dir + ": exists and is not a directory");
   fs::create_directories(dir, error);
-  if (error) throw InputError("--out " + dir + ": cannot create (" + error.message() + ")");
-  if (::access(dir.c_str(), W_OK) != 0) throw InputError("--out " + dir + ": directory is not writable");
+  if (error) throw config::InputError("--out " + dir + ": cannot create (" + error.message() + ")");
+  if (::access(dir.c_str(), W_OK) != 0) throw config::InputError("--out " + dir + ": directory is not writable");
 }
 
 // Said in one write before the checkpoint is saved, and saved without fsync: after a rank
 // ends, mpirun kills the others 1 s after its SIGTERM and may drop what they print late
 // (docs/distributed.md).
 void report_cluster_stop(const std::string& what, const std::string& out_dir) {
-  const std::string message = "ladrc-tune: " + what + "; writing the checkpoint " + Checkpoint::path_in(out_dir) +
-                              "\nresume with: ladrc-tune tune --resume " + out_dir +
-                              " (on any number of ranks, or without mpirun: the result is the same)\n";
+  const std::string message = "ladrc-tune: " + what + "; writing the checkpoint " +
+                              tuning::Checkpoint::path_in(out_dir) + "\nresume with: ladrc-tune tune --resume " +
+                              out_dir + " (on any number of ranks, or without mpirun: the result is the same)\n";
   std::cerr << message << std::flush;
 }
 
 int run(const TuneOptions& o) {
-  if (o.threads < 0) throw InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
+  if (o.threads < 0)
+    throw config::InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
   if (!std::isfinite(o.rank_timeout) || o.rank_timeout <= 0.0)
-    throw InputError("--rank-timeout: must be a number of seconds > 0, got " +
-                     (std::ostringstream() << o.rank_timeout).str());
+    throw config::InputError("--rank-timeout: must be a number of seconds > 0, got " +
+                             (std::ostringstream() << o.rank_timeout).str());
   // Every rank parsed the same command line; from here on only rank 0 reads files and
   // writes outputs, the others fly what it hands them.
-  const std::unique_ptr<TuneCluster> cluster = join_tune_cluster(o.rank_timeout);
+  const std::unique_ptr<cluster::TuneCluster> cluster = cluster::join_tune_cluster(o.rank_timeout);
   if (cluster && cluster->rank() != 0) return cluster->serve(o.threads);
-  Checkpoint checkpoint;
-  Job job;
+  tuning::Checkpoint checkpoint;
+  config::Job job;
   std::string out_dir = o.out;
   if (!o.resume.empty()) {
-    if (!o.job.empty()) throw InputError("--resume DIR takes the job from its checkpoint; do not also give " + o.job);
-    checkpoint = Checkpoint::load(o.resume);
-    job = parse_job(checkpoint.job_text, checkpoint.job_source, checkpoint.job_base_dir);
+    if (!o.job.empty())
+      throw config::InputError("--resume DIR takes the job from its checkpoint; do not also give " + o.job);
+    checkpoint = tuning::Checkpoint::load(o.resume);
+    job = config::parse_job(checkpoint.job_text, checkpoint.job_source, checkpoint.job_base_dir);
     out_dir = o.resume;
   } else {
     // Validate everything before creating or touching any output.
-    job = o.job.empty() ? builtin_job() : load_job(o.job);
+    job = o.job.empty() ? config::builtin_job() : config::load_job(o.job);
     checkpoint.job_text = job.text;
     checkpoint.job_source = job.source;
     checkpoint.job_base_dir = o.job.empty() ? "" : std::filesystem::absolute(o.job).parent_path().string();
@@ -81,37 +83,38 @@ int run(const TuneOptions& o) {
   }
   const std::string only_stage = o.resume.empty() ? o.stage : checkpoint.only_stage;
   if (!o.stage.empty() && !o.resume.empty() && o.stage != checkpoint.only_stage)
-    throw InputError("--stage " + o.stage + ": the checkpoint in " + o.resume + " was for " +
-                     (checkpoint.only_stage.empty() ? std::string("every stage") : "stage " + checkpoint.only_stage));
+    throw config::InputError(
+        "--stage " + o.stage + ": the checkpoint in " + o.resume + " was for " +
+        (checkpoint.only_stage.empty() ? std::string("every stage") : "stage " + checkpoint.only_stage));
   if (!only_stage.empty()) {
     bool found = false;
-    for (const StageSpec& s : job.stages) found |= s.name == only_stage;
+    for (const config::StageSpec& s : job.stages) found |= s.name == only_stage;
     if (!found) {
       std::string names;
-      for (const StageSpec& s : job.stages) names += " " + s.name;
-      throw InputError("--stage " + only_stage + ": no such stage in " + job.source + "; stages are" + names);
+      for (const config::StageSpec& s : job.stages) names += " " + s.name;
+      throw config::InputError("--stage " + only_stage + ": no such stage in " + job.source + "; stages are" + names);
     }
   }
   prepare_out_dir(out_dir);
   if (cluster) cluster->share_job(checkpoint, job, o.threads);
 
   const bool terminal = !o.quiet && ::isatty(STDERR_FILENO);
-  Progress progress(terminal, o.log_jsonl);
-  TuneSettings settings;
+  output::Progress progress(terminal, o.log_jsonl);
+  tuning::TuneSettings settings;
   settings.out_dir = out_dir;
   settings.threads = o.threads;
   settings.only_stage = only_stage;
   settings.progress = &progress;
   settings.distributor = cluster ? cluster->distributor() : nullptr;
-  install_stop_handlers();
-  TuneOutcome outcome;
+  tuning::install_stop_handlers();
+  tuning::TuneOutcome outcome;
   try {
-    outcome = run_tune(job, settings, checkpoint);
-  } catch (const Interrupted& e) {
+    outcome = tuning::run_tune(job, settings, checkpoint);
+  } catch (const tuning::Interrupted& e) {
     if (!cluster) {
-      std::cerr << "ladrc-tune: " << e.what() << "; checkpoint written to " << Checkpoint::path_in(out_dir)
+      std::cerr << "ladrc-tune: " << e.what() << "; checkpoint written to " << tuning::Checkpoint::path_in(out_dir)
                 << "\nresume with: ladrc-tune tune --resume " << out_dir << "\n";
-      return kExitInterrupted;
+      return config::kExitInterrupted;
     }
     // A distributed batch stops mid-way (its ranks may be gone), before the tuner could
     // save: the checkpoint holds the completed batches only, the state it saves anyway.
@@ -121,24 +124,24 @@ int run(const TuneOptions& o) {
                         out_dir);
     checkpoint.save(out_dir, false);
     std::cerr << "ladrc-tune: checkpoint written\n";
-    cluster->abort(kExitInterrupted);
-  } catch (const ClusterFailure& e) {
+    cluster->abort(config::kExitInterrupted);
+  } catch (const cluster::ClusterFailure& e) {
     report_cluster_stop(std::string("error: ") + e.what(), out_dir);
     checkpoint.save(out_dir, false);
     std::cerr << "ladrc-tune: checkpoint written\n";
-    cluster->abort(kExitInternalError);
+    cluster->abort(config::kExitInternalError);
   }
   if (cluster) {
     outcome.ranks = cluster->size();
     outcome.layout = cluster->layout();
   }
-  write_tune_outputs(out_dir, job, outcome);
+  tuning::write_tune_outputs(out_dir, job, outcome);
   if (cluster && !o.quiet) std::cerr << "ladrc-tune: " << cluster->statistics(outcome.wall_seconds) << "\n";
   if (!o.quiet) {
-    std::cout << table_markdown(job, outcome);
+    std::cout << tuning::table_markdown(job, outcome);
     std::cout << "outputs in " << out_dir << ": gains.json table.md table.csv gains.hpp history.csv metrics.json\n";
   }
-  return kExitSuccess;
+  return config::kExitSuccess;
 }
 
 }  // namespace
@@ -164,12 +167,12 @@ void add_validate_command(CLI::App& root, int& exit_code) {
   CLI::App* sub = root.add_subcommand("validate", "Check a job file and report every problem with its JSON pointer");
   sub->add_option("job", *job, "Job file")->required();
   sub->callback([job, &exit_code] {
-    const Job parsed = load_job(*job);  // throws InputError (exit 2) with every problem
+    const config::Job parsed = config::load_job(*job);  // throws InputError (exit 2) with every problem
     std::size_t scenarios = 0;
-    for (const StageSpec& s : parsed.stages) scenarios += s.scenarios.size();
+    for (const config::StageSpec& s : parsed.stages) scenarios += s.scenarios.size();
     std::cout << *job << ": valid job \"" << parsed.name << "\" with " << parsed.stages.size() << " stage(s) and "
               << scenarios << " stage scenario(s)\n";
-    exit_code = kExitSuccess;
+    exit_code = config::kExitSuccess;
   });
 }
 

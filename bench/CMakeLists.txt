@@ -3,8 +3,9 @@ file(GLOB LADRC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_be
 list(FILTER LADRC_BENCH_SOURCES EXCLUDE REGEX "/mpi_[^/]*_bench\\.cpp$")
 if(LADRC_BENCH_SOURCES)
   add_executable(ladrc_bench ${LADRC_BENCH_SOURCES})
-  target_link_libraries(ladrc_bench PRIVATE ladrc::app_lib ladrc::objectives ladrc::plant ladrc::control
-                                            ladrc::optimizer benchmark::benchmark_main)
+  target_link_libraries(ladrc_bench PRIVATE ladrc::config ladrc::objectives ladrc::simulation ladrc::plant
+                                            ladrc::control ladrc::optimizer benchmark::benchmark_main)
+  target_compile_definitions(ladrc_bench PRIVATE LADRC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   ladrc_target_defaults(ladrc_bench)
 endif()
 if(LADRC_HAVE_MPI)

@@ -4,7 +4,7 @@
 //                        noise and the fault processor, plus the plant (noisy rotor-fault
 //                        hover, measured over whole rollouts)
 //   BM_RolloutBatch      many rollouts of one batch through the tuner's batch objective, which
-//                        flies them in lane groups of 8 (objectives/batched_rollout.hpp, structure
+//                        flies them in lane groups of 8 (simulation/batched_rollout.hpp, structure
 //                        of arrays, vectorised sin/cos); ns_per_rollout_step counter
 //   BM_ClosedLoopStepLanes  BM_ClosedLoopStep's flight, 8 rollouts in one lane group: the same
 //                        period per rollout in the batched form
@@ -13,21 +13,22 @@
 
 #include <benchmark/benchmark.h>
 
-#include "app/gains_file.hpp"
-#include "app/scenario_loader.hpp"
-#include "objectives/batched_rollout.hpp"
-#include "objectives/closed_loop.hpp"
+#include "config/gains_file.hpp"
+#include "config/scenario_loader.hpp"
 #include "objectives/controller_setup.hpp"
 #include "objectives/stage_objective.hpp"
+#include "simulation/batched_rollout.hpp"
+#include "simulation/closed_loop.hpp"
 
 namespace {
 
 using namespace ladrc;
 
-objectives::PreparedScenario prepared(const char* name, bool fault_processor) {
-  app::LoadedScenario loaded = app::load_scenario(std::string(LADRC_SOURCE_DIR "/configs/scenarios/") + name + ".json");
+simulation::PreparedScenario prepared(const char* name, bool fault_processor) {
+  config::LoadedScenario loaded =
+      config::load_scenario(std::string(LADRC_SOURCE_DIR "/configs/scenarios/") + name + ".json");
   loaded.scenario.fault_processor.enabled = fault_processor;
-  return objectives::prepare_scenario(loaded.scenario, loaded.plant);
+  return simulation::prepare_scenario(loaded.scenario, loaded.plant);
 }
 
 void BM_PlantStep(benchmark::State& state) {
@@ -56,10 +57,10 @@ void per_step_counter(benchmark::State& state, long steps) {
 }
 
 template <class Controller>
-void fly_repeatedly(benchmark::State& state, const objectives::PreparedScenario& p, const Controller& controller) {
+void fly_repeatedly(benchmark::State& state, const simulation::PreparedScenario& p, const Controller& controller) {
   long steps = 0;
   for (auto _ : state) {
-    const objectives::RolloutMetrics m = objectives::fly(p, controller);
+    const simulation::RolloutMetrics m = simulation::fly(p, controller);
     benchmark::DoNotOptimize(m.channels[0].itae);
     steps += m.steps;
   }
@@ -67,19 +68,19 @@ void fly_repeatedly(benchmark::State& state, const objectives::PreparedScenario&
 }
 
 void BM_ClosedLoopStep(benchmark::State& state) {
-  const objectives::PreparedScenario p = prepared("paper_rotor_fault", true);
-  fly_repeatedly(state, p, objectives::make_ladrc_cascade(p.nominal, app::hand_picked_gains().ladrc));
+  const simulation::PreparedScenario p = prepared("paper_rotor_fault", true);
+  fly_repeatedly(state, p, objectives::make_ladrc_cascade(p.nominal, config::hand_picked_gains().ladrc));
 }
 BENCHMARK(BM_ClosedLoopStep)->Unit(benchmark::kMillisecond);
 
 void BM_ClosedLoopStepLanes(benchmark::State& state) {
-  const objectives::PreparedScenario p = prepared("paper_rotor_fault", true);
-  const auto cascade = objectives::make_ladrc_cascade(p.nominal, app::hand_picked_gains().ladrc);
-  std::vector<control::LadrcCascade<double>> cascades(objectives::kRolloutLanes, cascade);
-  std::vector<objectives::RolloutMetrics> out(cascades.size());
+  const simulation::PreparedScenario p = prepared("paper_rotor_fault", true);
+  const auto cascade = objectives::make_ladrc_cascade(p.nominal, config::hand_picked_gains().ladrc);
+  std::vector<control::LadrcCascade<double>> cascades(simulation::kRolloutLanes, cascade);
+  std::vector<simulation::RolloutMetrics> out(cascades.size());
   long steps = 0;
   for (auto _ : state) {
-    objectives::fly_lanes(p, cascades, out);
+    simulation::fly_lanes(p, cascades, out);
     benchmark::DoNotOptimize(out[0].channels[0].itae);
     for (const auto& m : out) steps += m.steps;
   }
@@ -88,8 +89,8 @@ void BM_ClosedLoopStepLanes(benchmark::State& state) {
 BENCHMARK(BM_ClosedLoopStepLanes)->Unit(benchmark::kMillisecond);
 
 void BM_ClosedLoopStepPid(benchmark::State& state) {
-  const objectives::PreparedScenario p = prepared("paper_rotor_fault", false);
-  fly_repeatedly(state, p, objectives::make_pid_cascade(p.nominal, app::hand_picked_gains().pid));
+  const simulation::PreparedScenario p = prepared("paper_rotor_fault", false);
+  fly_repeatedly(state, p, objectives::make_pid_cascade(p.nominal, config::hand_picked_gains().pid));
 }
 BENCHMARK(BM_ClosedLoopStepPid)->Unit(benchmark::kMillisecond);
 
@@ -101,13 +102,13 @@ objectives::StageObjective batch_stage(int threads) {
   for (control::Loop l : {control::Loop::kX, control::Loop::kVx, control::Loop::kTheta}) {
     for (int f = 0; f < 3; ++f) tuned.push_back({l, static_cast<objectives::GainField>(f)});
   }
-  return objectives::StageObjective(plant::QuadrotorParams{}, app::hand_picked_gains().ladrc, tuned,
+  return objectives::StageObjective(plant::QuadrotorParams{}, config::hand_picked_gains().ladrc, tuned,
                                     std::move(scenarios), objectives::CostSpec{}, objectives::EnsembleSpec{}, {},
                                     control::EsoDiscretisation::kZeroOrderHold, threads);
 }
 
 Eigen::MatrixXd candidates(const objectives::StageObjective& stage, int n) {
-  const std::vector<double> centre = stage.point_of(app::hand_picked_gains().ladrc);
+  const std::vector<double> centre = stage.point_of(config::hand_picked_gains().ladrc);
   Eigen::MatrixXd points(static_cast<Eigen::Index>(centre.size()), n);
   for (int j = 0; j < n; ++j) {
     for (std::size_t i = 0; i < centre.size(); ++i) {

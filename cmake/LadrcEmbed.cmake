@@ -1,7 +1,7 @@
 # Compiles a text file into the binary as a std::string_view, so the default job and the
 # hand-picked gains work from any directory, installed or not.
 function(ladrc_embed_text target symbol source)
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/app/embedded_${symbol}.hpp)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/config/embedded_${symbol}.hpp)
   add_custom_command(
     OUTPUT ${out}
     COMMAND ${CMAKE_COMMAND} -DSOURCE=${source} -DOUTPUT=${out} -DSYMBOL=${symbol}
@@ -19,7 +19,7 @@ function(ladrc_embed_files target symbol base)
   foreach(f ${files})
     list(APPEND absolute ${base}/${f})
   endforeach()
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/app/embedded_${symbol}.hpp)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/config/embedded_${symbol}.hpp)
   string(REPLACE ";" "\\;" files_arg "${files}")
   add_custom_command(
     OUTPUT ${out}

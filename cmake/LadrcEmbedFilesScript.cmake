@@ -1,6 +1,6 @@
 # Writes a header with a table of {relative path, content} for every file in FILES
 # (a ;-separated list of paths relative to BASE).
-set(body "#pragma once\n// Generated from ${BASE}; do not edit.\n#include <string_view>\nnamespace ladrc::app::embedded {\nstruct EmbeddedFile { std::string_view path; std::string_view content; };\ninline constexpr EmbeddedFile ${SYMBOL}[] = {\n")
+set(body "#pragma once\n// Generated from ${BASE}; do not edit.\n#include <string_view>\nnamespace ladrc::config::embedded {\nstruct EmbeddedFile { std::string_view path; std::string_view content; };\ninline constexpr EmbeddedFile ${SYMBOL}[] = {\n")
 foreach(relative ${FILES})
   file(READ ${BASE}/${relative} content)
   string(FIND "${content}" ")ladrc_embed\"" clash)

@@ -83,14 +83,14 @@ if(_ladrc_instrument_flags)
 endif()
 
 if(LADRC_FUZZ)
-  # Coverage feedback only where the parsers live (app: job, scenario and gains loaders); the
+  # Coverage feedback only where the parsers live (config: job, scenario and gains loaders); the
   # fuzz executables add -fsanitize=fuzzer themselves (tests/fuzz/CMakeLists.txt), which
   # brings libFuzzer's main. The rollout libraries stay without it: the test suite, built in
   # the same folder, spends its time in their loops, and trace-pc/trace-cmp callbacks there
   # would cost a call per comparison of the hot loop for feedback the parsers do not need.
-  # cmake/fuzz_coverage_ignorelist.txt keeps the flight code's inline copies in app's objects
+  # cmake/fuzz_coverage_ignorelist.txt keeps the flight code's inline copies in config's objects
   # uninstrumented, since the linker may choose those copies for the executables.
-  target_compile_options(ladrc_app_lib PRIVATE -fsanitize=fuzzer-no-link
+  target_compile_options(ladrc_config PRIVATE -fsanitize=fuzzer-no-link
                          -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/cmake/fuzz_coverage_ignorelist.txt)
 endif()
 

@@ -17,7 +17,19 @@ function(ladrc_target_defaults target)
   if(LADRC_NATIVE)
     # No fused multiply-add contraction: GCC contracts a*b+c where the machine has FMA, and
     # where it does so differs between the scalar and the lane (vectorised) form of the same
-    # formula, which must give the same bits (objectives/batched_rollout.hpp).
+    # formula, which must give the same bits (simulation/batched_rollout.hpp).
     target_compile_options(${target} PRIVATE -march=native -ffp-contract=off)
   endif()
+endfunction()
+
+# One folder's library: ladrc_<name> (alias ladrc::<name>) from the sources listed, with the
+# project root as include root and the links given as its public dependencies.
+#   ladrc_library(simulation SOURCES a.cpp b.cpp LINKS ladrc::plant ladrc::control)
+function(ladrc_library name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LINKS")
+  add_library(ladrc_${name} STATIC ${arg_SOURCES})
+  add_library(ladrc::${name} ALIAS ladrc_${name})
+  target_include_directories(ladrc_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(ladrc_${name} PUBLIC ${arg_LINKS})
+  ladrc_target_defaults(ladrc_${name})
 endfunction()

@@ -47,9 +47,17 @@ struct Airframe {
 
   MixerGeometry<T> mixer() const { return {thrust_coeff, torque_coeff, arm_length, rotor_speed_max}; }
 
-  // Envelope defaults of CascadeLimits, actuator limits from this airframe.
+  // Envelope defaults of CascadeLimits; actuator limits are the largest commands the mixer
+  // (DESIGN.md section 2) produces with every rotor in [0, w_max]: U1 = 4 b w_max^2;
+  // U2, U3 = 2 b l w_max^2 (two rotors full, two off); U4 = 2 d w_max^2.
   CascadeLimits<T> limits() const {
-    return CascadeLimits<T>::from_airframe(mass, gravity, thrust_coeff, torque_coeff, arm_length, rotor_speed_max);
+    CascadeLimits<T> l;
+    const T w2 = rotor_speed_max * rotor_speed_max;
+    l.thrust_max = T(4) * thrust_coeff * w2;
+    l.roll_torque_max = T(2) * thrust_coeff * arm_length * w2;
+    l.pitch_torque_max = l.roll_torque_max;
+    l.yaw_torque_max = T(2) * torque_coeff * w2;
+    return l;
   }
 };
 

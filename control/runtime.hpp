@@ -4,6 +4,7 @@
 // them from a generated gains.hpp (control/tuned_cascade.hpp). Standard library only.
 
 #include "control/airframe.hpp"
+#include "control/airframe_config.hpp"
 #include "control/cascade_limits.hpp"
 #include "control/eso.hpp"
 #include "control/fault_processor.hpp"

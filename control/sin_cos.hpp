@@ -1,7 +1,7 @@
 #pragma once
 // sin and cos of one angle at once, in plain double arithmetic without branches or calls, so
 // that the compiler vectorises it when it is called in a loop over rollout lanes
-// (objectives/batched_rollout.hpp) and inlines it into scalar code. Everything that takes a
+// (simulation/batched_rollout.hpp) and inlines it into scalar code. Everything that takes a
 // sine or cosine in a rollout uses it -- the plant (12 per RK4 step, half the plant's
 // instructions as library calls), the cascade's yaw rotation, the fault processor's tilt --
 // so that scalar and lane code run the very same operations and a rollout gives the same bits

@@ -14,8 +14,8 @@
 //   ladrc::control::LadrcCascade<float> cascade;
 //   if (!ladrc::control::configure_tuned(cascade, tuned_gains::kTuned)) { /* refuse to arm */ }
 //
-// The same CascadeConfig the simulator builds (objectives/controller_setup.cpp) follows:
-// limits and hover thrust from the airframe, the envelope defaults of CascadeLimits. The
+// The same configuration path as the simulator (control/airframe_config.hpp): limits and
+// hover thrust from the airframe, the envelope defaults of CascadeLimits. The
 // observers are discretised at the sample time given, the tuned one unless the caller
 // passes its own rate (docs/integration.md: what changes then).
 //
@@ -26,6 +26,7 @@
 #include <optional>
 
 #include "control/airframe.hpp"
+#include "control/airframe_config.hpp"
 #include "control/fault_processor.hpp"
 #include "control/ladrc_cascade.hpp"
 #include "control/ladrc_gains.hpp"
@@ -40,16 +41,15 @@ template <class T, class Tuned>
 std::optional<CascadeConfig<T>> tuned_cascade_config(const Tuned& tuned, T sample_time) {
   const Airframe<T> airframe = Airframe<T>::from(tuned.airframe);
   if (!airframe.valid() || !(std::isfinite(sample_time) && sample_time > T(0))) return std::nullopt;
-  CascadeConfig<T> config;
+  LadrcGainSet<T> gains{};
   for (const Loop l : kAllLoops) {
     const auto& g = tuned.loops[loop_index(l)];
     if (g.order != loop_order(l)) return std::nullopt;
-    config.gains[loop_index(l)] = {T(g.b0), T(g.w0), T(g.wc)};
+    gains[loop_index(l)] = {T(g.b0), T(g.w0), T(g.wc)};
   }
-  config.limits = airframe.limits();
-  config.sample_time = sample_time;
-  config.hover_thrust = airframe.hover_thrust();
-  config.discretisation = tuned.euler_observer ? EsoDiscretisation::kEuler : EsoDiscretisation::kZeroOrderHold;
+  const CascadeConfig<T> config =
+      ladrc_cascade_config(airframe, gains, sample_time,
+                           tuned.euler_observer ? EsoDiscretisation::kEuler : EsoDiscretisation::kZeroOrderHold);
   // Validate here too, so that nullopt means "this cascade would refuse it".
   LadrcCascade<T> probe;
   if (!probe.configure(config)) return std::nullopt;
@@ -86,16 +86,7 @@ MixerGeometry<T> tuned_mixer(const Tuned& tuned) {
 // filter, at the sample time given; nullopt when the processor refuses it.
 template <class T, class Tuned>
 std::optional<FaultProcessorConfig<T>> tuned_fault_processor_config(const Tuned& tuned, T sample_time) {
-  const Airframe<T> a = Airframe<T>::from(tuned.airframe);
-  FaultProcessorConfig<T> c;
-  c.sample_time = sample_time;
-  c.mass = a.mass;
-  c.gravity = a.gravity;
-  c.inertia_x = a.inertia_x;
-  c.inertia_y = a.inertia_y;
-  c.inertia_z = a.inertia_z;
-  c.mixer = a.mixer();
-  c.limits = a.limits();
+  const FaultProcessorConfig<T> c = fault_processor_config(Airframe<T>::from(tuned.airframe), sample_time);
   FaultProcessor<T> probe;
   if (!probe.configure(c)) return std::nullopt;
   return c;

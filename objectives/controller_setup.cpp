@@ -5,11 +5,6 @@
 
 namespace ladrc::objectives {
 
-control::CascadeLimits<double> cascade_limits(const plant::QuadrotorParams& p) {
-  return control::CascadeLimits<double>::from_airframe(p.mass, p.gravity, p.thrust_coeff, p.torque_coeff, p.arm_length,
-                                                       p.max_rotor_speed());
-}
-
 std::array<double, control::kLoopCount> nominal_b0(const plant::QuadrotorParams& p) {
   using control::Loop;
   using control::loop_index;
@@ -37,25 +32,15 @@ control::LadrcCascade<double> make_ladrc_cascade(const plant::QuadrotorParams& n
       }
     }
   }
-  control::CascadeConfig<double> config;
-  config.gains = gains;
-  config.limits = cascade_limits(nominal);
-  config.sample_time = nominal.sample_time;
-  config.hover_thrust = nominal.mass * nominal.gravity;
-  config.discretisation = discretisation;
   control::LadrcCascade<double> cascade;
-  if (!cascade.configure(config)) throw std::invalid_argument("LADRC cascade: configuration refused");
+  if (!cascade.configure(control::ladrc_cascade_config(nominal.airframe(), gains, nominal.sample_time, discretisation)))
+    throw std::invalid_argument("LADRC cascade: configuration refused");
   return cascade;
 }
 
 control::PidCascade<double> make_pid_cascade(const plant::QuadrotorParams& nominal, const PidGainSet& gains) {
-  control::PidCascadeConfig<double> config;
-  config.gains = gains;
-  config.limits = cascade_limits(nominal);
-  config.sample_time = nominal.sample_time;
-  config.hover_thrust = nominal.mass * nominal.gravity;
   control::PidCascade<double> cascade;
-  if (!cascade.configure(config)) {
+  if (!cascade.configure(control::pid_cascade_config(nominal.airframe(), gains, nominal.sample_time))) {
     throw std::invalid_argument("PID cascade: configuration refused (gains must be finite and >= 0)");
   }
   return cascade;

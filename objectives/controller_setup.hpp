@@ -5,7 +5,7 @@
 #include <array>
 #include <stdexcept>
 
-#include "control/cascade_limits.hpp"
+#include "control/airframe_config.hpp"
 #include "control/ladrc_cascade.hpp"
 #include "control/ladrc_gains.hpp"
 #include "control/loops.hpp"
@@ -14,17 +14,14 @@
 
 namespace ladrc::objectives {
 
-using LadrcGainSet = std::array<control::LadrcGains<double>, control::kLoopCount>;
-using PidGainSet = std::array<control::PidGains<double>, control::kLoopCount>;
-
-// The limits every cascade flies with: envelope defaults of CascadeLimits and actuator
-// limits from the nominal airframe (thrust 4 b w_max^2, torques 2 b l w_max^2, 2 d w_max^2).
-control::CascadeLimits<double> cascade_limits(const plant::QuadrotorParams& nominal);
+using LadrcGainSet = control::LadrcGainSet<double>;
+using PidGainSet = control::PidGainSet<double>;
 
 // Nominal b0 of DESIGN.md section 3 for each loop: 1 for x, y, z; g for vx, vy; 1/m for vz;
 // 1/Jy, 1/Jx, 1/Jz for theta, phi, psi.
 std::array<double, control::kLoopCount> nominal_b0(const plant::QuadrotorParams& nominal);
 
+// Both cascades are configured from nominal.airframe() (control/airframe_config.hpp).
 // Throws std::invalid_argument naming the loop when a gain is not a positive finite number.
 control::LadrcCascade<double> make_ladrc_cascade(
     const plant::QuadrotorParams& nominal, const LadrcGainSet& gains,

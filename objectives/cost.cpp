@@ -39,7 +39,8 @@ std::vector<std::string> CostSpec::validate() const {
       errors.push_back(m.str());
     }
   };
-  for (int c = 0; c < kChannelCount; ++c) check(std::string("weights/") + kChannelNames[c], weights[c]);
+  for (int c = 0; c < simulation::kChannelCount; ++c)
+    check(std::string("weights/") + simulation::kChannelNames[c], weights[c]);
   check("overshoot_weight", overshoot_weight);
   check("settling_weight", settling_weight);
   check("effort_weight", effort_weight);
@@ -52,14 +53,14 @@ std::vector<std::string> CostSpec::validate() const {
   return errors;
 }
 
-double rollout_cost(const CostSpec& spec, const RolloutMetrics& m) {
+double rollout_cost(const CostSpec& spec, const simulation::RolloutMetrics& m) {
   if (m.diverged) {
     const double fraction = m.duration > 0.0 ? std::clamp(m.divergence_time / m.duration, 0.0, 1.0) : 0.0;
     return spec.divergence_penalty * (2.0 - fraction);
   }
   double cost = 0.0;
-  for (int c = 0; c < kChannelCount; ++c) {
-    const ChannelMetrics& ch = m.channels[c];
+  for (int c = 0; c < simulation::kChannelCount; ++c) {
+    const simulation::ChannelMetrics& ch = m.channels[c];
     if (!ch.tracked || spec.weights[c] == 0.0) continue;
     double criterion = 0.0;
     switch (spec.criterion) {

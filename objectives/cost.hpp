@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "objectives/rollout_metrics.hpp"
+#include "simulation/rollout_metrics.hpp"
 
 namespace ladrc::objectives {
 
@@ -18,7 +18,7 @@ bool criterion_from_name(const std::string& name, Criterion& out);
 struct CostSpec {
   Criterion criterion = Criterion::kItae;  // the paper scores with ITAE
   // Weight per channel (x, y, z, psi, phi, theta); only tracked channels count.
-  std::array<double, kChannelCount> weights{1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+  std::array<double, simulation::kChannelCount> weights{1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
   double overshoot_weight = 0.0;   // per percent of the worst overshoot, summed over channels
   double settling_weight = 0.0;    // per second of the worst settling time (unsettled: flown time)
   double effort_weight = 0.0;      // per unit of RolloutMetrics::effort
@@ -30,6 +30,6 @@ struct CostSpec {
   std::vector<std::string> validate() const;
 };
 
-double rollout_cost(const CostSpec& spec, const RolloutMetrics& metrics);
+double rollout_cost(const CostSpec& spec, const simulation::RolloutMetrics& metrics);
 
 }  // namespace ladrc::objectives

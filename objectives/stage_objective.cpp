@@ -8,8 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "objectives/batched_rollout.hpp"
-#include "objectives/closed_loop.hpp"
+#include "objectives/lane_group_cost.hpp"
+#include "simulation/batched_rollout.hpp"
+#include "simulation/closed_loop.hpp"
 
 namespace ladrc::objectives {
 namespace {
@@ -119,9 +120,9 @@ double StageObjective::constraint_violation(const LadrcGainSet& g) const {
 }
 
 double StageObjective::scenario_cost(const LadrcGainSet& gains, std::size_t scenario) const {
-  const PreparedScenario& p = scenarios_[scenario].prepared;
+  const simulation::PreparedScenario& p = scenarios_[scenario].prepared;
   const control::LadrcCascade<double> cascade = make_ladrc_cascade(p.nominal, gains, eso_);
-  return rollout_cost(cost_, fly(p, cascade));
+  return rollout_cost(cost_, simulation::fly(p, cascade));
 }
 
 std::vector<double> StageObjective::scenario_costs(const LadrcGainSet& gains) const {
@@ -137,10 +138,10 @@ double StageObjective::cost(const LadrcGainSet& gains) const {
   return aggregate_costs(ensemble_, costs, weights_);
 }
 
-std::vector<RolloutMetrics> StageObjective::metrics(const LadrcGainSet& gains) const {
-  std::vector<RolloutMetrics> out;
+std::vector<simulation::RolloutMetrics> StageObjective::metrics(const LadrcGainSet& gains) const {
+  std::vector<simulation::RolloutMetrics> out;
   for (const StageScenario& s : scenarios_)
-    out.push_back(fly(s.prepared, make_ladrc_cascade(s.prepared.nominal, gains, eso_)));
+    out.push_back(simulation::fly(s.prepared, make_ladrc_cascade(s.prepared.nominal, gains, eso_)));
   return out;
 }
 
@@ -174,7 +175,7 @@ void StageObjective::fly_pairs(const Eigen::MatrixXd& points, std::size_t first,
   }
   // Candidates that break a constraint are not flown. For each scenario, the range's other
   // candidates form lane groups of kRolloutLanes in index order, flown together
-  // (objectives/batched_rollout.hpp): a lane's cost is the candidate's cost flown alone, so
+  // (simulation/batched_rollout.hpp): a lane's cost is the candidate's cost flown alone, so
   // neither the grouping (which follows the range) nor the thread count changes a result.
   // One task per (scenario, group).
   struct Group {
@@ -182,7 +183,7 @@ void StageObjective::fly_pairs(const Eigen::MatrixXd& points, std::size_t first,
   };
   std::vector<std::size_t> members;  // candidate offsets, grouped
   std::vector<Group> groups;
-  const std::size_t lanes = static_cast<std::size_t>(kRolloutLanes);
+  const std::size_t lanes = static_cast<std::size_t>(simulation::kRolloutLanes);
   for (std::size_t s = 0; s < scenario_count; ++s) {
     std::size_t open = 0;
     for (std::size_t c = 0; c < candidate_count; ++c) {
@@ -205,8 +206,8 @@ void StageObjective::fly_pairs(const Eigen::MatrixXd& points, std::size_t first,
   for (long task = 0; task < tasks; ++task) {
     const Group& g = groups[static_cast<std::size_t>(task)];
     try {
-      const LadrcGainSet* group[kRolloutLanes];
-      double group_costs[kRolloutLanes];
+      const LadrcGainSet* group[simulation::kRolloutLanes];
+      double group_costs[simulation::kRolloutLanes];
       for (std::size_t i = 0; i < g.count; ++i) group[i] = &candidates[members[g.begin + i]];
       lane_group_costs(scenarios_[g.scenario].prepared, std::span<const LadrcGainSet* const>(group, g.count), eso_,
                        cost_, group_costs);

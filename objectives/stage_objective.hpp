@@ -18,8 +18,8 @@
 #include "objectives/controller_setup.hpp"
 #include "objectives/cost.hpp"
 #include "objectives/ensemble.hpp"
-#include "objectives/prepared_scenario.hpp"
-#include "objectives/rollout_metrics.hpp"
+#include "simulation/prepared_scenario.hpp"
+#include "simulation/rollout_metrics.hpp"
 
 namespace ladrc::objectives {
 
@@ -43,7 +43,7 @@ struct StageConstraints {
 
 struct StageScenario {
   std::string name;
-  PreparedScenario prepared;
+  simulation::PreparedScenario prepared;
   double weight = 1.0;
 };
 
@@ -71,7 +71,7 @@ class StageObjective {
   std::vector<double> scenario_costs(const LadrcGainSet& gains) const;
   // The stage cost: constraint penalty, else the ensemble aggregate of scenario_costs().
   double cost(const LadrcGainSet& gains) const;
-  std::vector<RolloutMetrics> metrics(const LadrcGainSet& gains) const;
+  std::vector<simulation::RolloutMetrics> metrics(const LadrcGainSet& gains) const;
 
   // One cost per column of `points` (dim() x n, user coordinates), in parallel. If
   // `scenario_costs_out` is not empty (n x scenarios().size(), candidate-major) it receives
@@ -80,7 +80,7 @@ class StageObjective {
                 std::span<double> scenario_costs_out = {}) const;
 
   // evaluate() in two halves, so that the rollouts of one batch can be flown by several
-  // processes (app/mpi_*) and still aggregated exactly as here. Pair p of a batch of n
+  // processes (cluster/mpi_tune_cluster.cpp) and still aggregated exactly as here. Pair p of a batch of n
   // points is (candidate p / S, scenario p % S), S = scenarios().size(): the layout of
   // scenario_costs_out. fly_pairs writes the rollout cost of pairs [first, last) to
   // out[0 .. last - first), in parallel (0 for a candidate that breaks a constraint: it is

@@ -22,6 +22,10 @@ double QuadrotorParams::max_rotor_speed() const {
   return rotor_speed_max > 0.0 ? rotor_speed_max : std::sqrt(2.0) * hover_rotor_speed();
 }
 
+control::Airframe<double> QuadrotorParams::airframe() const {
+  return {mass, gravity, arm_length, thrust_coeff, torque_coeff, inertia_x, inertia_y, inertia_z, max_rotor_speed()};
+}
+
 std::vector<std::string> QuadrotorParams::validate() const {
   std::vector<std::string> errors;
   require_positive(errors, "mass", mass);

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "control/airframe.hpp"
+
 namespace ladrc::plant {
 
 struct QuadrotorParams {
@@ -27,6 +29,9 @@ struct QuadrotorParams {
   // Rotor speed [rad/s] at which four healthy rotors carry the weight.
   double hover_rotor_speed() const;
   double max_rotor_speed() const;
+  // The controller's nominal model of this aircraft (w_max resolved), from which every
+  // controller configuration is built (control/airframe_config.hpp).
+  control::Airframe<double> airframe() const;
 
   // Every violated rule, one message each, naming the field, its value and the rule.
   std::vector<std::string> validate() const;

@@ -7,8 +7,9 @@ if(NOT LADRC_MPI_TESTS)
   list(FILTER LADRC_TEST_SOURCES EXCLUDE REGEX "/mpi_[^/]*_test\\.cpp$")
 endif()
 add_executable(ladrc_tests ${LADRC_TEST_SOURCES})
-target_link_libraries(ladrc_tests PRIVATE ladrc::app_lib ladrc::objectives ladrc::plant
-                                          ladrc::control ladrc::optimizer GTest::gtest_main)
+target_link_libraries(ladrc_tests PRIVATE ladrc::cluster ladrc::tuning ladrc::report ladrc::compare ladrc::output
+                                          ladrc::config ladrc::objectives ladrc::simulation ladrc::plant ladrc::control
+                                          ladrc::optimizer GTest::gtest_main)
 target_compile_definitions(ladrc_tests PRIVATE
   LADRC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LADRC_CLI_PATH="$<TARGET_FILE:ladrc-tune>")
@@ -18,3 +19,11 @@ endif()
 ladrc_target_defaults(ladrc_tests)
 add_dependencies(ladrc_tests ladrc-tune)
 gtest_discover_tests(ladrc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The layout's one-way dependencies on the sources' includes (the links are checked when
+# CMake configures, cmake/LadrcLayering.cmake).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Layout.SourcesIncludeOnlyTheFoldersBelowThem
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/layering_check.py ${PROJECT_SOURCE_DIR})
+endif()

@@ -1,6 +1,6 @@
 // Broken input, made by mutating the shipped configs, fed to every parser and to every
 // subcommand that reads it (issue 10, item 3). Every mutation must be refused with
-// app::InputError (exit code 2 in the CLI) whose message names the file and the JSON pointer
+// config::InputError (exit code 2 in the CLI) whose message names the file and the JSON pointer
 // of what is wrong, and nothing may be written.
 //
 // The exhaustive walks (every value of every shipped job, scenario and gains file replaced by
@@ -17,18 +17,18 @@
 #include <string>
 #include <vector>
 
-#include "app/gains_file.hpp"
-#include "app/input_error.hpp"
-#include "app/job_loader.hpp"
-#include "app/json_reader.hpp"
-#include "app/scenario_loader.hpp"
+#include "config/gains_file.hpp"
+#include "config/input_error.hpp"
+#include "config/job_loader.hpp"
+#include "config/json_reader.hpp"
+#include "config/scenario_loader.hpp"
 #include "test_support.hpp"
 
 namespace ladrc {
 namespace {
 
 namespace fs = std::filesystem;
-using app::Json;
+using config::Json;
 using testing::CommandResult;
 using testing::read_text;
 using testing::run_cli;
@@ -104,7 +104,7 @@ bool gains_informational(const std::string& p) {
 std::string refusal(const std::function<void()>& load) {
   try {
     load();
-  } catch (const app::InputError& e) {
+  } catch (const config::InputError& e) {
     return e.what();
   }
   return "";
@@ -148,7 +148,7 @@ TEST(BadInput, EveryWrongTypedValueAndUnknownKeyOfTheShippedJobsIsRefusedByField
     const std::string file = source_path(name);
     const auto mutations = mutations_of(Json::parse(read_text(file)), never_skip);
     expect_every_mutation_refused(
-        mutations, file, [&](const std::string& text) { (void)app::parse_job(text, file, source_path("configs")); });
+        mutations, file, [&](const std::string& text) { (void)config::parse_job(text, file, source_path("configs")); });
   }
 }
 
@@ -156,7 +156,7 @@ TEST(BadInput, EveryWrongTypedValueAndUnknownKeyOfTheShippedScenariosIsRefusedBy
   for (const std::string& file : shipped_scenarios()) {
     const auto mutations = mutations_of(Json::parse(read_text(file)), never_skip);
     expect_every_mutation_refused(mutations, file,
-                                  [&](const std::string& text) { (void)app::load_scenario_text(text, file); });
+                                  [&](const std::string& text) { (void)config::load_scenario_text(text, file); });
   }
 }
 
@@ -164,7 +164,7 @@ TEST(BadInput, EveryWrongTypedValueAndUnknownKeyOfTheGainsFileIsRefusedByField) 
   const std::string file = source_path("configs/gains/hand_picked.json");
   const auto mutations = mutations_of(Json::parse(read_text(file)), gains_informational);
   expect_every_mutation_refused(mutations, file, [&](const std::string& text) {
-    (void)app::parse_gains(app::parse_json_text(text, file), file);
+    (void)config::parse_gains(config::parse_json_text(text, file), file);
   });
 }
 
@@ -181,7 +181,7 @@ TEST(BadInput, InformationalSectionsOfAGainsFileMustHaveTheTypeTuneWritesButThei
   for (const auto& [pointer, value] : broken) {
     Json doc = shipped;
     doc[Json::json_pointer(pointer)] = value;
-    const std::string message = refusal([&] { (void)app::parse_gains(doc, file); });
+    const std::string message = refusal([&] { (void)config::parse_gains(doc, file); });
     EXPECT_TRUE(names_field(message, file, pointer)) << pointer << " = " << value.dump() << ": " << message;
   }
   // What the sections hold is shown, never read: a hand edit inside them is no error.
@@ -189,7 +189,7 @@ TEST(BadInput, InformationalSectionsOfAGainsFileMustHaveTheTypeTuneWritesButThei
   doc["provenance"]["seed"] = "seven";
   doc["job"]["name"] = 7;
   doc["cost"]["note"] = "hand-edited";
-  EXPECT_EQ(refusal([&] { (void)app::parse_gains(doc, file); }), "");
+  EXPECT_EQ(refusal([&] { (void)config::parse_gains(doc, file); }), "");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -404,7 +404,8 @@ TEST_F(BadInputCli, InvertedBoundsZeroNegativeSizesAndAbsurdBudgetsExitTwoNaming
     Json doc = quick;
     apply(doc, e);
     const std::string named = e.named.empty() ? e.pointer : e.named;
-    const std::string message = refusal([&] { (void)app::parse_job(doc.dump(2), "broken.json", dir.file("configs")); });
+    const std::string message =
+        refusal([&] { (void)config::parse_job(doc.dump(2), "broken.json", dir.file("configs")); });
     EXPECT_TRUE(names_field(message, "broken.json", named)) << message;
   }
   // A sample through every subcommand.
@@ -442,7 +443,7 @@ TEST_F(BadInputCli, ZeroNegativeAndOversizedScenarioValuesExitTwoNamingTheField)
     SCOPED_TRACE(e.pointer + " = " + e.value.dump());
     Json doc = base;
     apply(doc, e);
-    const std::string message = refusal([&] { (void)app::load_scenario_text(doc.dump(2), "broken.json"); });
+    const std::string message = refusal([&] { (void)config::load_scenario_text(doc.dump(2), "broken.json"); });
     EXPECT_TRUE(names_field(message, "broken.json", e.named.empty() ? e.pointer : e.named)) << message;
   }
   for (std::size_t i : {0, 4, 8}) {

@@ -1,10 +1,11 @@
-// The lane-form rollout (objectives/batched_rollout.hpp) against the scalar one: on every
+// The lane-form rollout (simulation/batched_rollout.hpp) against the scalar one: on every
 // shipped scenario, with the fault processor on and off, eight gain sets flown together give
 // bit for bit the metrics, costs and final states of the same sets flown alone -- including
 // lanes that diverge at different times, a group with padding lanes, and a group in which
 // every lane diverges (the flight then stops early).
 
-#include "objectives/batched_rollout.hpp"
+#include "simulation/batched_rollout.hpp"
+#include "objectives/lane_group_cost.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,10 +16,10 @@
 #include <tuple>
 #include <vector>
 
-#include "app/gains_file.hpp"
-#include "app/scenario_loader.hpp"
-#include "objectives/closed_loop.hpp"
+#include "config/gains_file.hpp"
+#include "config/scenario_loader.hpp"
 #include "objectives/stage_objective.hpp"
+#include "simulation/closed_loop.hpp"
 #include "test_support.hpp"
 
 namespace ladrc::objectives {
@@ -31,17 +32,17 @@ const char* const kScenarios[] = {"paper_attitude_steps", "paper_hover_noise",  
                                   "paper_mass_plus30",    "paper_inertia_minus30", "paper_rotor_fault",
                                   "paper_ellipse",        "paper_ellipse_fault"};
 
-PreparedScenario prepared(const std::string& name, bool fault_processor) {
-  app::LoadedScenario loaded = app::load_scenario(testing::source_path("configs/scenarios/" + name + ".json"));
+simulation::PreparedScenario prepared(const std::string& name, bool fault_processor) {
+  config::LoadedScenario loaded = config::load_scenario(testing::source_path("configs/scenarios/" + name + ".json"));
   loaded.scenario.fault_processor.enabled = fault_processor;
-  return prepare_scenario(loaded.scenario, loaded.plant);
+  return simulation::prepare_scenario(loaded.scenario, loaded.plant);
 }
 
 // Eight gain sets around the hand-picked ones: mild changes that fly, and attitude and yaw
 // loops pushed until they lose stability at different times.
 std::vector<LadrcGainSet> gain_sets() {
-  const LadrcGainSet base = app::hand_picked_gains().ladrc;
-  std::vector<LadrcGainSet> sets(kRolloutLanes, base);
+  const LadrcGainSet base = config::hand_picked_gains().ladrc;
+  std::vector<LadrcGainSet> sets(simulation::kRolloutLanes, base);
   auto scale = [&](int set, Loop l, double b0, double w0, double wc) {
     auto& g = sets[static_cast<std::size_t>(set)][loop_index(l)];
     g.b0 *= b0;
@@ -69,7 +70,8 @@ std::vector<LadrcGainSet> gain_sets() {
 // Bitwise equality, so that NaN (an unsettled step) equals NaN and -0 differs from +0.
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-void expect_same(const RolloutMetrics& lane, const RolloutMetrics& alone, const std::string& what) {
+void expect_same(const simulation::RolloutMetrics& lane, const simulation::RolloutMetrics& alone,
+                 const std::string& what) {
   EXPECT_EQ(lane.steps, alone.steps) << what;
   EXPECT_EQ(lane.diverged, alone.diverged) << what;
   EXPECT_EQ(lane.reason, alone.reason) << what;
@@ -78,10 +80,10 @@ void expect_same(const RolloutMetrics& lane, const RolloutMetrics& alone, const 
   EXPECT_TRUE(same_bits(lane.duration, alone.duration)) << what;
   EXPECT_TRUE(same_bits(lane.effort, alone.effort)) << what << ": effort " << lane.effort << " vs " << alone.effort;
   EXPECT_TRUE(same_bits(lane.saturation_fraction, alone.saturation_fraction)) << what;
-  for (int c = 0; c < kChannelCount; ++c) {
-    const ChannelMetrics& a = lane.channels[c];
-    const ChannelMetrics& b = alone.channels[c];
-    const std::string ch = what + " channel " + kChannelNames[c];
+  for (int c = 0; c < simulation::kChannelCount; ++c) {
+    const simulation::ChannelMetrics& a = lane.channels[c];
+    const simulation::ChannelMetrics& b = alone.channels[c];
+    const std::string ch = what + " channel " + simulation::kChannelNames[c];
     EXPECT_EQ(a.tracked, b.tracked) << ch;
     EXPECT_EQ(a.step_count, b.step_count) << ch;
     EXPECT_EQ(a.settled, b.settled) << ch;
@@ -105,15 +107,15 @@ struct Coverage {
   int flights = 0, diverged = 0, held = 0;
 };
 
-void expect_lanes_equal_scalar(const PreparedScenario& p, const std::vector<LadrcGainSet>& sets, Coverage& coverage,
-                               const std::string& what) {
+void expect_lanes_equal_scalar(const simulation::PreparedScenario& p, const std::vector<LadrcGainSet>& sets,
+                               Coverage& coverage, const std::string& what) {
   std::vector<control::LadrcCascade<double>> cascades;
   for (const LadrcGainSet& g : sets) cascades.push_back(make_ladrc_cascade(p.nominal, g));
-  std::vector<RolloutMetrics> lanes(cascades.size());
-  fly_lanes(p, cascades, lanes);
+  std::vector<simulation::RolloutMetrics> lanes(cascades.size());
+  simulation::fly_lanes(p, cascades, lanes);
   const CostSpec cost;
   for (std::size_t i = 0; i < cascades.size(); ++i) {
-    const RolloutMetrics alone = fly(p, cascades[i]);
+    const simulation::RolloutMetrics alone = simulation::fly(p, cascades[i]);
     const std::string lane = what + " lane " + std::to_string(i);
     expect_same(lanes[i], alone, lane);
     EXPECT_TRUE(same_bits(rollout_cost(cost, lanes[i]), rollout_cost(cost, alone))) << lane;
@@ -128,10 +130,10 @@ TEST(BatchedRollout, LanesEqualScalarRolloutsOnEveryShippedScenario) {
   std::vector<double> divergence_times;
   for (const char* name : kScenarios) {
     for (bool processor : {false, true}) {
-      const PreparedScenario p = prepared(name, processor);
+      const simulation::PreparedScenario p = prepared(name, processor);
       expect_lanes_equal_scalar(p, sets, coverage, std::string(name) + (processor ? " +TDC" : ""));
       for (const LadrcGainSet& g : sets) {
-        const RolloutMetrics m = fly(p, make_ladrc_cascade(p.nominal, g));
+        const simulation::RolloutMetrics m = simulation::fly(p, make_ladrc_cascade(p.nominal, g));
         if (m.diverged) divergence_times.push_back(m.divergence_time);
       }
     }
@@ -161,28 +163,28 @@ TEST(BatchedRollout, FlightStopsWhenEveryLaneHasDiverged) {
       g[loop_index(l)].wc *= 1.5;
     }
   }
-  const PreparedScenario p = prepared("paper_hover_noise", false);
+  const simulation::PreparedScenario p = prepared("paper_hover_noise", false);
   Coverage coverage;
   expect_lanes_equal_scalar(p, sets, coverage, "all diverge");
-  EXPECT_EQ(coverage.diverged, kRolloutLanes);
+  EXPECT_EQ(coverage.diverged, simulation::kRolloutLanes);
   std::vector<control::LadrcCascade<double>> cascades;
   for (const LadrcGainSet& g : sets) cascades.push_back(make_ladrc_cascade(p.nominal, g));
-  std::vector<RolloutMetrics> out(cascades.size());
-  fly_lanes(p, cascades, out);
-  for (const RolloutMetrics& m : out) EXPECT_LT(m.steps, p.steps / 4);
+  std::vector<simulation::RolloutMetrics> out(cascades.size());
+  simulation::fly_lanes(p, cascades, out);
+  for (const simulation::RolloutMetrics& m : out) EXPECT_LT(m.steps, p.steps / 4);
 }
 
 TEST(BatchedRollout, EulerObserverIsLeftToTheScalarPath) {
-  const PreparedScenario p = prepared("paper_hover_noise", false);
-  const LadrcGainSet g = app::hand_picked_gains().ladrc;
-  EXPECT_TRUE(lanes_support(p, make_ladrc_cascade(p.nominal, g)));
-  EXPECT_FALSE(lanes_support(p, make_ladrc_cascade(p.nominal, g, control::EsoDiscretisation::kEuler)));
+  const simulation::PreparedScenario p = prepared("paper_hover_noise", false);
+  const LadrcGainSet g = config::hand_picked_gains().ladrc;
+  EXPECT_TRUE(simulation::lanes_support(p, make_ladrc_cascade(p.nominal, g)));
+  EXPECT_FALSE(simulation::lanes_support(p, make_ladrc_cascade(p.nominal, g, control::EsoDiscretisation::kEuler)));
   // lane_group_costs falls back to fly() and gives fly()'s costs.
   const LadrcGainSet* group[4] = {&g, &g, &g, &g};
   double costs[4];
-  lane_group_costs(p, group, control::EsoDiscretisation::kEuler, CostSpec{}, costs);
-  const double alone =
-      rollout_cost(CostSpec{}, fly(p, make_ladrc_cascade(p.nominal, g, control::EsoDiscretisation::kEuler)));
+  objectives::lane_group_costs(p, group, control::EsoDiscretisation::kEuler, CostSpec{}, costs);
+  const double alone = rollout_cost(
+      CostSpec{}, simulation::fly(p, make_ladrc_cascade(p.nominal, g, control::EsoDiscretisation::kEuler)));
   for (double c : costs) EXPECT_TRUE(same_bits(c, alone));
 }
 
@@ -201,11 +203,11 @@ TEST(BatchedRollout, StageBatchCostsEqualSingleCostsWhateverTheGrouping) {
   StageConstraints constraints;
   constraints.w0_over_wc_min = 1.0;
   auto stage = [&](int threads) {
-    return StageObjective(plant::QuadrotorParams{}, app::hand_picked_gains().ladrc, tuned, scenarios, CostSpec{},
+    return StageObjective(plant::QuadrotorParams{}, config::hand_picked_gains().ladrc, tuned, scenarios, CostSpec{},
                           EnsembleSpec{}, constraints, control::EsoDiscretisation::kZeroOrderHold, threads);
   };
   const StageObjective one = stage(1), two = stage(2);
-  const std::vector<double> centre = one.point_of(app::hand_picked_gains().ladrc);
+  const std::vector<double> centre = one.point_of(config::hand_picked_gains().ladrc);
   const int n = 19;  // 17 flown (two full groups, one short), 2 broken constraints
   Eigen::MatrixXd points(static_cast<Eigen::Index>(centre.size()), n);
   for (int j = 0; j < n; ++j) {

@@ -12,12 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "app/gains_file.hpp"
-#include "app/scenario_loader.hpp"
-#include "objectives/closed_loop.hpp"
+#include "config/gains_file.hpp"
+#include "config/scenario_loader.hpp"
+#include "control/airframe_config.hpp"
 #include "objectives/controller_setup.hpp"
-#include "objectives/prepared_scenario.hpp"
-#include "objectives/trace_recorder.hpp"
+#include "simulation/closed_loop.hpp"
+#include "simulation/prepared_scenario.hpp"
+#include "simulation/trace_recorder.hpp"
 #include "test_support.hpp"
 
 namespace ladrc::objectives {
@@ -26,25 +27,15 @@ namespace {
 const plant::QuadrotorParams kNominal;
 
 control::FaultProcessorConfig<double> nominal_config(double filter_tau) {
-  control::FaultProcessorConfig<double> c;
-  c.sample_time = kNominal.sample_time;
-  c.mass = kNominal.mass;
-  c.gravity = kNominal.gravity;
-  c.inertia_x = kNominal.inertia_x;
-  c.inertia_y = kNominal.inertia_y;
-  c.inertia_z = kNominal.inertia_z;
-  c.mixer = {kNominal.thrust_coeff, kNominal.torque_coeff, kNominal.arm_length, kNominal.max_rotor_speed()};
-  c.limits = cascade_limits(kNominal);
-  c.filter_tau = filter_tau;
-  return c;
+  return control::fault_processor_config(kNominal.airframe(), kNominal.sample_time, filter_tau);
 }
 
-Scenario hover(double duration) {
-  Scenario s;
+simulation::Scenario hover(double duration) {
+  simulation::Scenario s;
   s.name = "fault_processor_hover";
   s.duration = duration;
   s.initial_state[plant::kZ] = 1.0;
-  s.references[static_cast<int>(Channel::kZ)].initial = 1.0;
+  s.references[static_cast<int>(simulation::Channel::kZ)].initial = 1.0;
   return s;
 }
 
@@ -54,7 +45,7 @@ struct CommandRecorder {
   double worst_difference = 0.0;
   std::array<double, 4> u{}, u_a{}, w{}, alpha{};
   template <class State>
-  void record(const PeriodRecord<State>& r) {
+  void record(const simulation::PeriodRecord<State>& r) {
     u = r.command.U;
     u_a = r.mixer_command;
     for (int i = 0; i < 4; ++i) {
@@ -70,10 +61,10 @@ struct PeakPositionError {
   double t_from = 0.0;
   double worst = 0.0;
   template <class State>
-  void record(const PeriodRecord<State>& r) {
+  void record(const simulation::PeriodRecord<State>& r) {
     if (r.t < t_from) return;
     double e2 = 0.0;
-    for (int c = 0; c < 3; ++c) e2 += std::pow(r.references[c] - r.state[kChannelState[c]], 2);
+    for (int c = 0; c < 3; ++c) e2 += std::pow(r.references[c] - r.state[simulation::kChannelState[c]], 2);
     worst = std::max(worst, std::sqrt(e2));
   }
 };
@@ -161,13 +152,13 @@ TEST(FaultProcessor, EstimateConvergesToTheAnalyticDeficitOfAWeakRotorInTheClose
   // Noise-free hover; rotor 1 at alpha = 0.8 from t = 2 s. In a settled state the deficit is
   // U' - Ubar = P_A (P - I) w^2 (3.6), i.e. for rotor 1 with Delta = (alpha - 1) w1^2:
   // (b Delta, b l Delta, -b l Delta, -d Delta). The filtered estimate equals U - U_A.
-  Scenario s = hover(30.0);
+  simulation::Scenario s = hover(30.0);
   s.faults.add({1, 0.8, 2.0});
   s.fault_processor.enabled = true;
-  const PreparedScenario p = prepare_scenario(s, kNominal);
-  const auto cascade = make_ladrc_cascade(kNominal, app::hand_picked_gains().ladrc);
+  const simulation::PreparedScenario p = simulation::prepare_scenario(s, kNominal);
+  const auto cascade = make_ladrc_cascade(kNominal, config::hand_picked_gains().ladrc);
   CommandRecorder rec;
-  const RolloutMetrics m = fly(p, cascade, rec);
+  const simulation::RolloutMetrics m = simulation::fly(p, cascade, rec);
   ASSERT_FALSE(m.diverged);
   ASSERT_EQ(rec.alpha[0], 0.8);
   const double b = kNominal.thrust_coeff, l = kNominal.arm_length, d = kNominal.torque_coeff;
@@ -186,27 +177,28 @@ TEST(FaultProcessor, NoFaultNoNoiseLeavesTheCommandsUnchangedOnceSettled) {
   // paper_hover_noise without its noise: a 2 m, -2 m, 1 m step from rest, then hover. During
   // the manoeuvre the processor corrects the model's discretisation residual (and the
   // gyroscopic term it omits); once settled it must pass U through to 1e-9.
-  app::LoadedScenario loaded = app::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
+  config::LoadedScenario loaded =
+      config::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
   loaded.scenario.noise.level = 0.0;
   loaded.scenario.fault_processor.enabled = true;
-  const PreparedScenario p = prepare_scenario(loaded.scenario, loaded.plant);
+  const simulation::PreparedScenario p = simulation::prepare_scenario(loaded.scenario, loaded.plant);
   CommandRecorder ladrc, pid;
   ladrc.t_from = pid.t_from = 15.0;
-  fly(p, make_ladrc_cascade(loaded.plant, app::hand_picked_gains().ladrc), ladrc);
-  fly(p, make_pid_cascade(loaded.plant, app::hand_picked_gains().pid), pid);
+  simulation::fly(p, make_ladrc_cascade(loaded.plant, config::hand_picked_gains().ladrc), ladrc);
+  simulation::fly(p, make_pid_cascade(loaded.plant, config::hand_picked_gains().pid), pid);
   EXPECT_LT(ladrc.worst_difference, 1e-9);
   EXPECT_LT(pid.worst_difference, 1e-9);
 }
 
-void expect_identical(const RolloutMetrics& a, const RolloutMetrics& b) {
-  for (int c = 0; c < kChannelCount; ++c) {
-    const ChannelMetrics &x = a.channels[c], &y = b.channels[c];
-    EXPECT_EQ(x.iae, y.iae) << kChannelNames[c];
-    EXPECT_EQ(x.ise, y.ise) << kChannelNames[c];
-    EXPECT_EQ(x.itae, y.itae) << kChannelNames[c];
-    EXPECT_EQ(x.itse, y.itse) << kChannelNames[c];
-    EXPECT_EQ(x.max_abs_error, y.max_abs_error) << kChannelNames[c];
-    EXPECT_EQ(x.rms_error, y.rms_error) << kChannelNames[c];
+void expect_identical(const simulation::RolloutMetrics& a, const simulation::RolloutMetrics& b) {
+  for (int c = 0; c < simulation::kChannelCount; ++c) {
+    const simulation::ChannelMetrics &x = a.channels[c], &y = b.channels[c];
+    EXPECT_EQ(x.iae, y.iae) << simulation::kChannelNames[c];
+    EXPECT_EQ(x.ise, y.ise) << simulation::kChannelNames[c];
+    EXPECT_EQ(x.itae, y.itae) << simulation::kChannelNames[c];
+    EXPECT_EQ(x.itse, y.itse) << simulation::kChannelNames[c];
+    EXPECT_EQ(x.max_abs_error, y.max_abs_error) << simulation::kChannelNames[c];
+    EXPECT_EQ(x.rms_error, y.rms_error) << simulation::kChannelNames[c];
   }
   EXPECT_EQ(a.effort, b.effort);
   EXPECT_EQ(a.saturation_fraction, b.saturation_fraction);
@@ -218,26 +210,26 @@ TEST(FaultProcessor, SwitchedOffRestoresPlainControlBitForBit) {
   // The shipped fault scenario has no "fault_processor" key. Off via the key, via
   // set_fault_processor on a prepared scenario, or never mentioned: the same flight, to the bit,
   // and the mixer gets exactly the cascade's commands.
-  const app::LoadedScenario loaded =
-      app::load_scenario(testing::source_path("configs/scenarios/paper_rotor_fault.json"));
+  const config::LoadedScenario loaded =
+      config::load_scenario(testing::source_path("configs/scenarios/paper_rotor_fault.json"));
   ASSERT_FALSE(loaded.scenario.fault_processor.enabled);
-  const auto cascade = make_ladrc_cascade(loaded.plant, app::hand_picked_gains().ladrc);
-  const auto pid = make_pid_cascade(loaded.plant, app::hand_picked_gains().pid);
-  const PreparedScenario plain = prepare_scenario(loaded.scenario, loaded.plant);
+  const auto cascade = make_ladrc_cascade(loaded.plant, config::hand_picked_gains().ladrc);
+  const auto pid = make_pid_cascade(loaded.plant, config::hand_picked_gains().pid);
+  const simulation::PreparedScenario plain = simulation::prepare_scenario(loaded.scenario, loaded.plant);
 
-  Scenario keyed = loaded.scenario;
+  simulation::Scenario keyed = loaded.scenario;
   keyed.fault_processor = {false, 0.3};
-  const PreparedScenario off_by_key = prepare_scenario(keyed, loaded.plant);
-  PreparedScenario switched = plain;
-  set_fault_processor(switched, {true, 0.1});
-  const RolloutMetrics on = fly(switched, cascade);
-  set_fault_processor(switched, {false, 0.1});
+  const simulation::PreparedScenario off_by_key = simulation::prepare_scenario(keyed, loaded.plant);
+  simulation::PreparedScenario switched = plain;
+  simulation::set_fault_processor(switched, {true, 0.1});
+  const simulation::RolloutMetrics on = simulation::fly(switched, cascade);
+  simulation::set_fault_processor(switched, {false, 0.1});
 
   CommandRecorder rec;
-  const RolloutMetrics reference = fly(plain, cascade);
-  expect_identical(reference, fly(off_by_key, cascade));
-  expect_identical(reference, fly(switched, cascade, rec));
-  expect_identical(fly(plain, pid), fly(switched, pid));
+  const simulation::RolloutMetrics reference = simulation::fly(plain, cascade);
+  expect_identical(reference, simulation::fly(off_by_key, cascade));
+  expect_identical(reference, simulation::fly(switched, cascade, rec));
+  expect_identical(simulation::fly(plain, pid), simulation::fly(switched, pid));
   EXPECT_EQ(rec.worst_difference, 0.0);
   EXPECT_NE(on.effort, reference.effort);  // and on is a different flight
 }
@@ -248,15 +240,16 @@ TEST(FaultProcessor, NoiseEffectIsBoundedByTheFilteredDifferentiator) {
   // = 0.87 N at tau = 0.1 s (5 % of the hover thrust); the torque corrections stay below
   // 0.01 N m (0.3 % of the 3.8 N m limit), and the position error before the fault is within
   // 5 % of the flight without the processor.
-  app::LoadedScenario loaded = app::load_scenario(testing::source_path("configs/scenarios/paper_rotor_fault.json"));
-  const auto cascade = make_ladrc_cascade(loaded.plant, app::hand_picked_gains().ladrc);
-  const PreparedScenario off = prepare_scenario(loaded.scenario, loaded.plant);
+  config::LoadedScenario loaded =
+      config::load_scenario(testing::source_path("configs/scenarios/paper_rotor_fault.json"));
+  const auto cascade = make_ladrc_cascade(loaded.plant, config::hand_picked_gains().ladrc);
+  const simulation::PreparedScenario off = simulation::prepare_scenario(loaded.scenario, loaded.plant);
   loaded.scenario.fault_processor = {true, 0.1};
-  const PreparedScenario on = prepare_scenario(loaded.scenario, loaded.plant);
+  const simulation::PreparedScenario on = simulation::prepare_scenario(loaded.scenario, loaded.plant);
 
-  TraceRecorder trace_on(on.steps, false);
-  const RolloutMetrics m_on = fly(on, cascade, trace_on);
-  const RolloutMetrics m_off = fly(off, cascade);
+  simulation::TraceRecorder trace_on(on.steps, false);
+  const simulation::RolloutMetrics m_on = simulation::fly(on, cascade, trace_on);
+  const simulation::RolloutMetrics m_off = simulation::fly(off, cascade);
   ASSERT_FALSE(m_on.diverged);
   const auto& cols = trace_on.columns();
   const auto col = [&](const char* name) { return int(std::find(cols.begin(), cols.end(), name) - cols.begin()); };
@@ -280,10 +273,10 @@ TEST(FaultProcessor, NoiseEffectIsBoundedByTheFilteredDifferentiator) {
   const double predicted = kNominal.mass * 0.05 / 0.1;
   EXPECT_NEAR(sd, predicted, 0.2 * predicted);
   EXPECT_LT(worst_torque, 0.01);
-  for (const Channel c : {Channel::kX, Channel::kY, Channel::kZ}) {
+  for (const simulation::Channel c : {simulation::Channel::kX, simulation::Channel::kY, simulation::Channel::kZ}) {
     const int i = static_cast<int>(c);
     EXPECT_NEAR(m_on.channels[i].rms_error, m_off.channels[i].rms_error, 0.05 * m_off.channels[i].rms_error)
-        << kChannelNames[i];
+        << simulation::kChannelNames[i];
   }
 }
 
@@ -291,19 +284,20 @@ TEST(FaultProcessor, HalvesThePeakDeviationOfTheNoiseFreeRotorFault) {
   // paper_rotor_fault without noise (the fault alone): the processor at tau = 0.1 s brings the
   // peak position error after the fault from 29 mm to 15 mm with LADRC, and PID's from 234 mm
   // to under 30 mm (docs/fault_tolerance.md).
-  app::LoadedScenario loaded = app::load_scenario(testing::source_path("configs/scenarios/paper_rotor_fault.json"));
+  config::LoadedScenario loaded =
+      config::load_scenario(testing::source_path("configs/scenarios/paper_rotor_fault.json"));
   loaded.scenario.noise.level = 0.0;
-  const PreparedScenario off = prepare_scenario(loaded.scenario, loaded.plant);
+  const simulation::PreparedScenario off = simulation::prepare_scenario(loaded.scenario, loaded.plant);
   loaded.scenario.fault_processor = {true, 0.1};
-  const PreparedScenario on = prepare_scenario(loaded.scenario, loaded.plant);
-  const auto peak_after_fault = [&](const PreparedScenario& p, const auto& controller) {
+  const simulation::PreparedScenario on = simulation::prepare_scenario(loaded.scenario, loaded.plant);
+  const auto peak_after_fault = [&](const simulation::PreparedScenario& p, const auto& controller) {
     PeakPositionError peak;
     peak.t_from = 20.0;
-    fly(p, controller, peak);
+    simulation::fly(p, controller, peak);
     return peak.worst;
   };
-  const auto ladrc = make_ladrc_cascade(loaded.plant, app::hand_picked_gains().ladrc);
-  const auto pid = make_pid_cascade(loaded.plant, app::hand_picked_gains().pid);
+  const auto ladrc = make_ladrc_cascade(loaded.plant, config::hand_picked_gains().ladrc);
+  const auto pid = make_pid_cascade(loaded.plant, config::hand_picked_gains().pid);
   const double ladrc_off = peak_after_fault(off, ladrc), ladrc_on = peak_after_fault(on, ladrc);
   const double pid_off = peak_after_fault(off, pid), pid_on = peak_after_fault(on, pid);
   EXPECT_LT(ladrc_on, 0.6 * ladrc_off) << ladrc_on << " vs " << ladrc_off;

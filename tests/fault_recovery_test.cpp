@@ -1,6 +1,6 @@
-// Fault recovery figures (app/fault_recovery.hpp) on an error record built by hand.
+// Fault recovery figures (simulation/fault_recovery.hpp) on an error record built by hand.
 
-#include "app/fault_recovery.hpp"
+#include "simulation/fault_recovery.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,21 +10,21 @@ namespace ladrc::app {
 namespace {
 
 // Feeds one period into the recorder through a PeriodRecord with a chosen z error.
-void add(PositionErrorRecorder& rec, int k, double ts, double z_error) {
+void add(simulation::PositionErrorRecorder& rec, int k, double ts, double z_error) {
   plant::StateVector x = plant::StateVector::Zero();
   control::Measurement<double> y{};
-  objectives::ChannelValues r{};
-  r[static_cast<int>(objectives::Channel::kZ)] = z_error;
+  simulation::ChannelValues r{};
+  r[static_cast<int>(simulation::Channel::kZ)] = z_error;
   control::CascadeCommand<double> cmd{};
   plant::RotorVector w, a;
   const int state = 0;
   const std::array<double, 4> u{};
-  rec.record(objectives::PeriodRecord<int>{k, k * ts, x, y, r, cmd, w, a, state, u});
+  rec.record(simulation::PeriodRecord<int>{k, k * ts, x, y, r, cmd, w, a, state, u});
 }
 
 TEST(FaultRecovery, BandPeakRecoveryAndSteadyErrorOfAHandMadeRecord) {
   const double ts = 0.1, fault = 10.0, duration = 20.0;
-  PositionErrorRecorder rec(200, false);
+  simulation::PositionErrorRecorder rec(200, false);
   for (int k = 0; k < 200; ++k) {
     const double t = k * ts;
     double e = 0.01 * (k % 2);                         // pre-fault band 0.01
@@ -32,7 +32,7 @@ TEST(FaultRecovery, BandPeakRecoveryAndSteadyErrorOfAHandMadeRecord) {
     if (t >= 15.0) e = 0.002;
     add(rec, k, ts, e);
   }
-  const FaultRecovery f = analyse_fault_recovery(rec, fault, duration, ts, 5.0);
+  const simulation::FaultRecovery f = simulation::analyse_fault_recovery(rec, fault, duration, ts, 5.0);
   EXPECT_NEAR(f.band, 0.01, 1e-15);
   EXPECT_NEAR(f.pre_fault_mean, 0.005, 1e-12);
   EXPECT_NEAR(f.peak, 0.5, 1e-12);
@@ -46,9 +46,9 @@ TEST(FaultRecovery, BandPeakRecoveryAndSteadyErrorOfAHandMadeRecord) {
 
 TEST(FaultRecovery, EndingOutsideTheBandIsNotRecovered) {
   const double ts = 0.1;
-  PositionErrorRecorder rec(100, false);
+  simulation::PositionErrorRecorder rec(100, false);
   for (int k = 0; k < 100; ++k) add(rec, k, ts, k * ts < 5.0 ? 0.01 : 0.1);
-  const FaultRecovery f = analyse_fault_recovery(rec, 5.0, 10.0, ts, 2.0);
+  const simulation::FaultRecovery f = simulation::analyse_fault_recovery(rec, 5.0, 10.0, ts, 2.0);
   EXPECT_FALSE(f.recovered);
   EXPECT_TRUE(std::isnan(f.recovery_time));
   EXPECT_NEAR(f.steady_error, 0.1, 1e-12);

@@ -1,42 +1,42 @@
-// The fault sweep (app/fault_sweep.hpp): the grid, the largest loss flown, and a result that
+// The fault sweep (simulation/fault_sweep.hpp): the grid, the largest loss flown, and a result that
 // does not depend on the number of threads.
 
-#include "app/fault_sweep.hpp"
+#include "simulation/fault_sweep.hpp"
 
 #include <gtest/gtest.h>
 
-#include "app/gains_file.hpp"
-#include "objectives/closed_loop.hpp"
+#include "config/gains_file.hpp"
 #include "objectives/controller_setup.hpp"
+#include "simulation/closed_loop.hpp"
 
 namespace ladrc::app {
 namespace {
 
 const plant::QuadrotorParams kNominal;
 
-objectives::Scenario short_hover() {
-  objectives::Scenario s;
+simulation::Scenario short_hover() {
+  simulation::Scenario s;
   s.name = "sweep_hover";
   s.duration = 6.0;
   s.initial_state[plant::kZ] = 1.0;
-  s.references[static_cast<int>(objectives::Channel::kZ)].initial = 1.0;
+  s.references[static_cast<int>(simulation::Channel::kZ)].initial = 1.0;
   s.noise.level = 0.05;  // the noise realisation is shared by every cell
   return s;
 }
 
-SweepFlight ladrc_flight() {
-  const auto cascade = objectives::make_ladrc_cascade(kNominal, hand_picked_gains().ladrc);
-  return [cascade](const objectives::PreparedScenario& p, PositionErrorRecorder& r) {
-    return objectives::fly(p, cascade, r);
+simulation::SweepFlight ladrc_flight() {
+  const auto cascade = objectives::make_ladrc_cascade(kNominal, config::hand_picked_gains().ladrc);
+  return [cascade](const simulation::PreparedScenario& p, simulation::PositionErrorRecorder& r) {
+    return simulation::fly(p, cascade, r);
   };
 }
 
 TEST(FaultSweep, GridEndsExactlyAtTheLargestLoss) {
-  FaultSweepOptions o;
+  simulation::FaultSweepOptions o;
   o.loss_step = 0.2;
   o.loss_max = 0.6;
   o.fault_time = 1.0;
-  const FaultSweepResult r = run_fault_sweep(short_hover(), kNominal, ladrc_flight(), o);
+  const simulation::FaultSweepResult r = simulation::run_fault_sweep(short_hover(), kNominal, ladrc_flight(), o);
   ASSERT_EQ(r.losses.size(), 4u);
   EXPECT_DOUBLE_EQ(r.losses.back(), 0.6);
   EXPECT_EQ(r.cells.size(), 4u * 4u * 2u);
@@ -60,21 +60,21 @@ TEST(FaultSweep, GridEndsExactlyAtTheLargestLoss) {
 }
 
 TEST(FaultSweep, ResultDoesNotDependOnTheThreadCount) {
-  FaultSweepOptions o;
+  simulation::FaultSweepOptions o;
   o.loss_step = 0.2;
   o.loss_max = 0.6;
   o.fault_time = 1.0;
   o.threads = 1;
-  const FaultSweepResult one = run_fault_sweep(short_hover(), kNominal, ladrc_flight(), o);
+  const simulation::FaultSweepResult one = simulation::run_fault_sweep(short_hover(), kNominal, ladrc_flight(), o);
   o.threads = 2;
-  const FaultSweepResult two = run_fault_sweep(short_hover(), kNominal, ladrc_flight(), o);
+  const simulation::FaultSweepResult two = simulation::run_fault_sweep(short_hover(), kNominal, ladrc_flight(), o);
   ASSERT_EQ(one.cells.size(), two.cells.size());
   for (std::size_t i = 0; i < one.cells.size(); ++i) {
     const auto &a = one.cells[i], &b = two.cells[i];
     EXPECT_EQ(a.metrics.diverged, b.metrics.diverged) << i;
     EXPECT_EQ(a.metrics.effort, b.metrics.effort) << i;
     EXPECT_EQ(a.metrics.steps, b.metrics.steps) << i;
-    for (int c = 0; c < objectives::kChannelCount; ++c)
+    for (int c = 0; c < simulation::kChannelCount; ++c)
       EXPECT_EQ(a.metrics.channels[c].itae, b.metrics.channels[c].itae) << i;
     EXPECT_EQ(a.recovery.peak, b.recovery.peak) << i;
   }
@@ -82,14 +82,14 @@ TEST(FaultSweep, ResultDoesNotDependOnTheThreadCount) {
 }
 
 TEST(FaultSweep, RefusesOptionsNamingTheFlag) {
-  FaultSweepOptions o;
+  simulation::FaultSweepOptions o;
   o.loss_step = 0.0;
   o.fault_time = 99.0;
-  const auto errors = validate_fault_sweep(o, short_hover());
+  const auto errors = simulation::validate_fault_sweep(o, short_hover());
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_NE(errors[0].find("--sweep-step"), std::string::npos);
   EXPECT_NE(errors[1].find("--fault-time"), std::string::npos);
-  EXPECT_THROW(run_fault_sweep(short_hover(), kNominal, ladrc_flight(), o), std::invalid_argument);
+  EXPECT_THROW(simulation::run_fault_sweep(short_hover(), kNominal, ladrc_flight(), o), std::invalid_argument);
 }
 
 }  // namespace

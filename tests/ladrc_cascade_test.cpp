@@ -30,7 +30,7 @@ CascadeConfig<double> paper_like_config() {
   set(Loop::kTheta, 1.0 / kJy, 100.0, 15.0);
   set(Loop::kPhi, 1.0 / kJx, 100.0, 15.0);
   set(Loop::kPsi, 1.0 / kJz, 60.0, 8.0);
-  c.limits = CascadeLimits<double>::from_airframe(kMass, kG, kCt, kCm, kArm, kWMax);
+  c.limits = airframe<double>().limits();
   c.sample_time = kTs;
   c.hover_thrust = kMass * kG;
   return c;
@@ -45,8 +45,8 @@ Measurement<double> hover_at(double x, double y, double z, double psi) {
   return m;
 }
 
-TEST(CascadeLimits, FromAirframeGivesMixerMaxima) {
-  const auto lim = CascadeLimits<double>::from_airframe(kMass, kG, kCt, kCm, kArm, kWMax);
+TEST(CascadeLimits, AirframeLimitsAreTheMixerMaxima) {
+  const auto lim = airframe<double>().limits();
   const double w2 = kWMax * kWMax;
   EXPECT_DOUBLE_EQ(lim.thrust_max, 4 * kCt * w2);
   EXPECT_DOUBLE_EQ(lim.roll_torque_max, 2 * kCt * kArm * w2);
@@ -261,7 +261,7 @@ TEST(LadrcCascade, FloatInstantiationHoversLikeTheDoubleOne) {
     c.gains[i] = {static_cast<float>(d.gains[i].b0), static_cast<float>(d.gains[i].w0),
                   static_cast<float>(d.gains[i].wc)};
   }
-  c.limits = CascadeLimits<float>::from_airframe(1.731f, 9.7913f, 1.0792e-5f, 1.8992e-7f, 0.225f, 1000.0f);
+  c.limits = airframe<float>().limits();
   c.sample_time = 0.01f;
   c.hover_thrust = 1.731f * 9.7913f;
   LadrcCascade<float> cascade;

@@ -1,4 +1,4 @@
-#include "objectives/noise_table.hpp"
+#include "simulation/noise_table.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,12 +14,13 @@ std::array<double, plant::kStateSize> unit_scale() {
 }
 
 TEST(NoiseTable, SamplesHaveTheRequestedSigma) {
-  NoiseSpec spec;
+  simulation::NoiseSpec spec;
   spec.level = 0.05;
   auto scale = unit_scale();
   scale[plant::kX] = 2.0;
   const int n = 40000;
-  const NoiseTable table(spec, scale, hash_name("s"), RolloutPurpose::kEvaluation, n);
+  const simulation::NoiseTable table(spec, scale, simulation::hash_name("s"), simulation::RolloutPurpose::kEvaluation,
+                                     n);
   double sum = 0.0, sum2 = 0.0;
   for (int k = 0; k < n; ++k) {
     sum += table.at(k)[plant::kX];
@@ -32,13 +33,17 @@ TEST(NoiseTable, SamplesHaveTheRequestedSigma) {
 }
 
 TEST(NoiseTable, RealisationIsAPureFunctionOfItsKey) {
-  NoiseSpec spec;
+  simulation::NoiseSpec spec;
   spec.level = 0.05;
   spec.seed = 7;
-  const NoiseTable a(spec, unit_scale(), hash_name("hover"), RolloutPurpose::kEvaluation, 100);
-  const NoiseTable b(spec, unit_scale(), hash_name("hover"), RolloutPurpose::kEvaluation, 100);
-  const NoiseTable other_scenario(spec, unit_scale(), hash_name("ellipse"), RolloutPurpose::kEvaluation, 100);
-  const NoiseTable other_purpose(spec, unit_scale(), hash_name("hover"), RolloutPurpose::kValidation, 100);
+  const simulation::NoiseTable a(spec, unit_scale(), simulation::hash_name("hover"),
+                                 simulation::RolloutPurpose::kEvaluation, 100);
+  const simulation::NoiseTable b(spec, unit_scale(), simulation::hash_name("hover"),
+                                 simulation::RolloutPurpose::kEvaluation, 100);
+  const simulation::NoiseTable other_scenario(spec, unit_scale(), simulation::hash_name("ellipse"),
+                                              simulation::RolloutPurpose::kEvaluation, 100);
+  const simulation::NoiseTable other_purpose(spec, unit_scale(), simulation::hash_name("hover"),
+                                             simulation::RolloutPurpose::kValidation, 100);
   EXPECT_EQ(a.at(50)[3], b.at(50)[3]);
   EXPECT_NE(a.at(50)[3], other_scenario.at(50)[3]);
   EXPECT_NE(a.at(50)[3], other_purpose.at(50)[3]);
@@ -47,11 +52,11 @@ TEST(NoiseTable, RealisationIsAPureFunctionOfItsKey) {
 }
 
 TEST(NoiseTable, SignalsNotListedStayClean) {
-  NoiseSpec spec;
+  simulation::NoiseSpec spec;
   spec.level = 0.05;
   spec.applies.fill(false);
   spec.applies[plant::kPsi] = true;
-  const NoiseTable t(spec, unit_scale(), 1, RolloutPurpose::kEvaluation, 10);
+  const simulation::NoiseTable t(spec, unit_scale(), 1, simulation::RolloutPurpose::kEvaluation, 10);
   EXPECT_EQ(t.at(3)[plant::kPhi], 0.0);
   EXPECT_NE(t.at(3)[plant::kPsi], 0.0);
 }

@@ -11,16 +11,16 @@
 #include <limits>
 #include <vector>
 
-#include "app/gains_file.hpp"
-#include "app/job_loader.hpp"
-#include "app/scenario_loader.hpp"
-#include "app/stage_setup.hpp"
-#include "objectives/closed_loop.hpp"
+#include "config/gains_file.hpp"
+#include "config/job_loader.hpp"
+#include "config/scenario_loader.hpp"
 #include "objectives/controller_setup.hpp"
 #include "objectives/cost.hpp"
-#include "objectives/prepared_scenario.hpp"
 #include "optimizer/optimizer_registry.hpp"
+#include "simulation/closed_loop.hpp"
+#include "simulation/prepared_scenario.hpp"
 #include "test_support.hpp"
+#include "tuning/stage_setup.hpp"
 
 namespace ladrc {
 namespace {
@@ -30,7 +30,7 @@ using objectives::LadrcGainSet;
 
 const plant::QuadrotorParams kNominal{};
 
-app::Job quick_job() { return app::load_job(testing::source_path("configs/quick.json")); }
+config::Job quick_job() { return config::load_job(testing::source_path("configs/quick.json")); }
 
 TEST(NumericSafety, CascadeRefusesZeroNegativeAndNonFiniteGainsOfEveryLoop) {
   const double bad[] = {0.0,
@@ -42,7 +42,7 @@ TEST(NumericSafety, CascadeRefusesZeroNegativeAndNonFiniteGainsOfEveryLoop) {
   for (Loop loop : control::kAllLoops) {
     for (int field = 0; field < 3; ++field) {
       for (double v : bad) {
-        LadrcGainSet gains = app::hand_picked_gains().ladrc;
+        LadrcGainSet gains = config::hand_picked_gains().ladrc;
         control::LadrcGains<double>& g = gains[control::loop_index(loop)];
         (field == 0 ? g.b0 : field == 1 ? g.w0 : g.wc) = v;
         EXPECT_THROW((void)objectives::make_ladrc_cascade(kNominal, gains), std::invalid_argument)
@@ -53,9 +53,9 @@ TEST(NumericSafety, CascadeRefusesZeroNegativeAndNonFiniteGainsOfEveryLoop) {
 }
 
 TEST(NumericSafety, ExtremeBandwidthsAndTinyB0FlyToAFiniteCost) {
-  const app::LoadedScenario loaded =
-      app::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
-  const objectives::PreparedScenario prepared = objectives::prepare_scenario(loaded.scenario, loaded.plant);
+  const config::LoadedScenario loaded =
+      config::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
+  const simulation::PreparedScenario prepared = simulation::prepare_scenario(loaded.scenario, loaded.plant);
   const objectives::CostSpec spec;
   // Every loop at once at each extreme, and each loop alone, for both observers.
   const double extremes[] = {1e-6, 1e-3, 1e3, 1e6};
@@ -64,13 +64,13 @@ TEST(NumericSafety, ExtremeBandwidthsAndTinyB0FlyToAFiniteCost) {
     for (int field = 0; field < 3; ++field) {
       for (double v : extremes) {
         for (int only = -1; only < control::kLoopCount; ++only) {
-          LadrcGainSet gains = app::hand_picked_gains().ladrc;
+          LadrcGainSet gains = config::hand_picked_gains().ladrc;
           for (int l = 0; l < control::kLoopCount; ++l) {
             if (only >= 0 && l != only) continue;
             (field == 0 ? gains[l].b0 : field == 1 ? gains[l].w0 : gains[l].wc) = v;
           }
           const auto cascade = objectives::make_ladrc_cascade(loaded.plant, gains, eso);
-          const objectives::RolloutMetrics m = objectives::fly(prepared, cascade);
+          const simulation::RolloutMetrics m = simulation::fly(prepared, cascade);
           const double cost = objectives::rollout_cost(spec, m);
           ASSERT_TRUE(std::isfinite(cost)) << "field " << field << " = " << v << " loop " << only;
           if (m.diverged) {
@@ -86,16 +86,17 @@ TEST(NumericSafety, ExtremeBandwidthsAndTinyB0FlyToAFiniteCost) {
 }
 
 TEST(NumericSafety, FlyingIntoTheGroundEndsEarlyWithAFinitePenalty) {
-  app::LoadedScenario loaded = app::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
-  loaded.scenario.references[static_cast<int>(objectives::Channel::kZ)] = {};
-  loaded.scenario.references[static_cast<int>(objectives::Channel::kZ)].initial = -20.0;
-  const auto prepared = objectives::prepare_scenario(loaded.scenario, loaded.plant);
-  for (const LadrcGainSet& gains : {app::hand_picked_gains().ladrc, [] {
-                                      LadrcGainSet g = app::hand_picked_gains().ladrc;
+  config::LoadedScenario loaded =
+      config::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
+  loaded.scenario.references[static_cast<int>(simulation::Channel::kZ)] = {};
+  loaded.scenario.references[static_cast<int>(simulation::Channel::kZ)].initial = -20.0;
+  const auto prepared = simulation::prepare_scenario(loaded.scenario, loaded.plant);
+  for (const LadrcGainSet& gains : {config::hand_picked_gains().ladrc, [] {
+                                      LadrcGainSet g = config::hand_picked_gains().ladrc;
                                       for (auto& l : g) l.wc *= 50.0;  // aggressive: hits harder
                                       return g;
                                     }()}) {
-    const objectives::RolloutMetrics m = objectives::fly(prepared, objectives::make_ladrc_cascade(loaded.plant, gains));
+    const simulation::RolloutMetrics m = simulation::fly(prepared, objectives::make_ladrc_cascade(loaded.plant, gains));
     ASSERT_TRUE(m.diverged);
     EXPECT_LT(m.flown_time, loaded.scenario.duration);
     const double cost = objectives::rollout_cost(objectives::CostSpec{}, m);
@@ -107,11 +108,11 @@ TEST(NumericSafety, FlyingIntoTheGroundEndsEarlyWithAFinitePenalty) {
 // Every corner of the stage's box (the optimiser's walls, where particles pile up with
 // "clamp"), and points far outside it, cost a finite number in the batch evaluator.
 TEST(NumericSafety, StageObjectiveGivesFiniteCostsAtEveryCornerOfTheBoxAndFarOutsideIt) {
-  const app::Job job = quick_job();
-  for (const app::StageSpec& stage : job.stages) {
+  const config::Job job = quick_job();
+  for (const config::StageSpec& stage : job.stages) {
     if (stage.name != "altitude" && stage.name != "yaw") continue;  // 6 and 3 dimensions: 64 + 8 corners
-    const auto objective = app::make_stage_objective(job, stage, job.initial_gains, 2);
-    const optimizer::BoxScaling box = app::stage_box(stage);
+    const auto objective = tuning::make_stage_objective(job, stage, job.initial_gains, 2);
+    const optimizer::BoxScaling box = tuning::stage_box(stage);
     const std::size_t d = box.dim();
     const std::size_t corners = std::size_t{1} << d;
     Eigen::MatrixXd points(static_cast<Eigen::Index>(d), static_cast<Eigen::Index>(corners + 2 * d));
@@ -140,20 +141,21 @@ TEST(NumericSafety, StageObjectiveGivesFiniteCostsAtEveryCornerOfTheBoxAndFarOut
 // An optimiser let loose on a box from 1e-6 to 1e6 in every gain only ever receives finite
 // costs (the problem's objective is the batch function it is handed).
 TEST(NumericSafety, OptimiserOnAHugeBoxNeverReceivesNanOrInf) {
-  const app::Job job = quick_job();
-  app::StageSpec stage = job.stages.back();  // yaw: psi alone, the cheapest stage
+  const config::Job job = quick_job();
+  config::StageSpec stage = job.stages.back();  // yaw: psi alone, the cheapest stage
   for (auto& boxes : stage.boxes) {
-    for (app::ParameterBox& b : boxes) b = {1e-6, 1e6, optimizer::Scaling::kLog};
+    for (config::ParameterBox& b : boxes) b = {1e-6, 1e6, optimizer::Scaling::kLog};
   }
-  const auto objective = app::make_stage_objective(job, stage, job.initial_gains, 2);
+  const auto objective = tuning::make_stage_objective(job, stage, job.initial_gains, 2);
   std::size_t seen = 0, non_finite = 0;
-  const optimizer::Problem problem(app::stage_box(stage), [&](const Eigen::MatrixXd& points, std::span<double> costs) {
-    objective->evaluate(points, costs);
-    for (double c : costs) {
-      ++seen;
-      non_finite += !std::isfinite(c);
-    }
-  });
+  const optimizer::Problem problem(tuning::stage_box(stage),
+                                   [&](const Eigen::MatrixXd& points, std::span<double> costs) {
+                                     objective->evaluate(points, costs);
+                                     for (double c : costs) {
+                                       ++seen;
+                                       non_finite += !std::isfinite(c);
+                                     }
+                                   });
   optimizer::OptimizerOptions options = stage.optimizer;
   options.stop.max_evaluations = 240;
   options.pso.bounds = optimizer::BoundHandling::kClamp;  // particles pile up on the walls

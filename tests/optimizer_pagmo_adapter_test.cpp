@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/bench_optimizers.hpp"
+#include "compare/bench_optimizers.hpp"
 #include "optimizer/pagmo/pagmo_adapter.hpp"
 #include "optimizer/test_functions.hpp"
 
@@ -171,7 +171,7 @@ TEST(PagmoAdapter, RefusesUnknownNamesAndTooSmallPopulationsWithTheFieldNamed) {
   OptimizerOptions via_app;
   via_app.optimizer = "pagmo:sade";
   via_app.pso.swarm_size = 6;
-  const OptionIssues app_issues = app::validate_bench_optimizer(via_app);
+  const OptionIssues app_issues = compare::validate_bench_optimizer(via_app);
   ASSERT_EQ(app_issues.size(), 1u);
   EXPECT_EQ(app_issues[0].field, "pso.swarm_size");
 }

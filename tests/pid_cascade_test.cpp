@@ -29,7 +29,7 @@ PidCascadeConfig<double> config() {
   set(Loop::kTheta, 225.0 * kJy, 20.0 * kJy, 30.0 * kJy);
   set(Loop::kPhi, 225.0 * kJx, 20.0 * kJx, 30.0 * kJx);
   set(Loop::kPsi, 64.0 * kJz, 5.0 * kJz, 16.0 * kJz);
-  c.limits = CascadeLimits<double>::from_airframe(kMass, kG, kCt, kCm, kArm, kWMax);
+  c.limits = airframe<double>().limits();
   c.sample_time = kTs;
   c.hover_thrust = kMass * kG;
   return c;
@@ -210,7 +210,7 @@ TEST(PidCascade, FloatInstantiationHovers) {
     c.gains[i] = {static_cast<float>(d.gains[i].kp), static_cast<float>(d.gains[i].ki),
                   static_cast<float>(d.gains[i].kd)};
   }
-  c.limits = CascadeLimits<float>::from_airframe(1.731f, 9.7913f, 1.0792e-5f, 1.8992e-7f, 0.225f, 1000.0f);
+  c.limits = airframe<float>().limits();
   c.sample_time = 0.01f;
   c.hover_thrust = 1.731f * 9.7913f;
   PidCascade<float> pid;

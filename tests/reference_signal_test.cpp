@@ -1,4 +1,4 @@
-#include "objectives/reference_signal.hpp"
+#include "simulation/reference_signal.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@ namespace ladrc::objectives {
 namespace {
 
 TEST(ReferenceSignal, LevelStepsHoldTheirValueFromTheirTime) {
-  ReferenceSignal r;
+  simulation::ReferenceSignal r;
   r.initial = 1.0;
   r.steps = {{2.0, 3.0}, {5.0, -1.0}};
   EXPECT_EQ(r.value(1.99), 1.0);
@@ -22,7 +22,7 @@ TEST(ReferenceSignal, LevelStepsHoldTheirValueFromTheirTime) {
 }
 
 TEST(ReferenceSignal, RectangularWaveHasItsEdgesAndCycles) {
-  ReferenceSignal r;
+  simulation::ReferenceSignal r;
   r.has_wave = true;
   r.wave = {3.0, 0.2, 6.0, 0.5, 1};
   EXPECT_EQ(r.value(2.9), 0.0);
@@ -38,7 +38,7 @@ TEST(ReferenceSignal, RectangularWaveHasItsEdgesAndCycles) {
 }
 
 TEST(ReferenceSignal, SineGivesTheEllipseOfThePaper) {
-  ReferenceSignal y;
+  simulation::ReferenceSignal y;
   y.has_sine = true;
   y.sine = {6.0, 0.5, std::acos(0.0)};
   EXPECT_NEAR(y.value(1.3), 6.0 * std::cos(0.5 * 1.3), 1e-12);
@@ -46,7 +46,7 @@ TEST(ReferenceSignal, SineGivesTheEllipseOfThePaper) {
 }
 
 TEST(ReferenceSignal, ValidateNamesTheField) {
-  ReferenceSignal r;
+  simulation::ReferenceSignal r;
   r.has_wave = true;
   r.wave.period = -1.0;
   const auto errors = r.validate("references/phi");

@@ -8,8 +8,8 @@
 
 #include <limits>
 
-#include "app/gains_file.hpp"
-#include "app/scenario_loader.hpp"
+#include "config/gains_file.hpp"
+#include "config/scenario_loader.hpp"
 #include "test_support.hpp"
 
 namespace ladrc::objectives {
@@ -21,19 +21,19 @@ using control::Loop;
 StageObjective make_yaw_stage(int threads) {
   std::vector<StageScenario> scenarios;
   for (const char* name : {"paper_attitude_steps", "paper_mass_plus30"}) {
-    const auto loaded = app::load_scenario(testing::source_path(std::string("configs/scenarios/") + name + ".json"));
-    scenarios.push_back({name, prepare_scenario(loaded.scenario, loaded.plant), 1.0});
+    const auto loaded = config::load_scenario(testing::source_path(std::string("configs/scenarios/") + name + ".json"));
+    scenarios.push_back({name, simulation::prepare_scenario(loaded.scenario, loaded.plant), 1.0});
   }
   std::vector<TunedGain> tuned;
   for (int f = 0; f < 3; ++f) tuned.push_back({Loop::kPsi, static_cast<GainField>(f)});
-  return StageObjective(plant::QuadrotorParams{}, app::hand_picked_gains().ladrc, tuned, std::move(scenarios),
+  return StageObjective(plant::QuadrotorParams{}, config::hand_picked_gains().ladrc, tuned, std::move(scenarios),
                         CostSpec{}, EnsembleSpec{}, StageConstraints{}, control::EsoDiscretisation::kZeroOrderHold,
                         threads);
 }
 
 RegressionGuard make_guard(const StageObjective& stage, double weight, int threads) {
   std::vector<GuardedFlight> flights;
-  const std::vector<double> references = stage.scenario_costs(app::hand_picked_gains().ladrc);
+  const std::vector<double> references = stage.scenario_costs(config::hand_picked_gains().ladrc);
   for (std::size_t s = 0; s < references.size(); ++s)
     flights.push_back({&stage, s, references[s], stage.scenarios()[s].name});
   return RegressionGuard(std::move(flights), weight, threads);
@@ -54,7 +54,7 @@ TEST(RegressionGuard, RelativeRegressionCountsOnlyWorseCosts) {
 TEST(RegressionGuard, PenaltyIsZeroAtTheReferenceGainsAndGrowsWithARegression) {
   const StageObjective stage = make_yaw_stage(1);
   const RegressionGuard guard = make_guard(stage, 10.0, 1);
-  const LadrcGainSet initial = app::hand_picked_gains().ladrc;
+  const LadrcGainSet initial = config::hand_picked_gains().ladrc;
   EXPECT_EQ(guard.penalty(initial, 1.0), 0.0);
 
   // A sluggish yaw loop flies the attitude steps worse than the initial gains.
@@ -79,7 +79,7 @@ TEST(RegressionGuard, BatchLeavesTheLowestCostExactAndHopelessCandidatesAsLowerB
   const StageObjective stage = make_yaw_stage(1);
   const RegressionGuard guard = make_guard(stage, 10.0, 1);
   // Columns: the initial psi gains, a sluggish psi loop, and the sluggish loop again.
-  const LadrcGainSet initial = app::hand_picked_gains().ladrc;
+  const LadrcGainSet initial = config::hand_picked_gains().ladrc;
   const auto& psi = initial[control::loop_index(Loop::kPsi)];
   Eigen::MatrixXd points(3, 3);
   points << psi.b0, 60.3, 60.3, psi.w0, 4.0, 4.0, psi.wc, 1.0, 1.0;

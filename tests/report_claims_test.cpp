@@ -1,17 +1,17 @@
 // The measurements behind the report's claims table, on series whose answers are known.
 
-#include "app/report_claims.hpp"
+#include "report/report_claims.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "app/report_experiments.hpp"
+#include "report/report_experiments.hpp"
 
 namespace {
 
-using namespace ladrc::app;
+using namespace ladrc::report;
 
 std::vector<double> times(int n, double ts) {
   std::vector<double> t(n);

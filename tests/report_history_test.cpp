@@ -1,15 +1,15 @@
 // Reading the tuning history.csv that `tune` writes, for the report's Fig. 6.
 
-#include "app/report_history.hpp"
+#include "report/report_history.hpp"
 
 #include <gtest/gtest.h>
 
-#include "app/input_error.hpp"
+#include "config/input_error.hpp"
 
 namespace {
 
-using ladrc::app::InputError;
-using ladrc::app::parse_history_csv;
+using ladrc::config::InputError;
+using ladrc::report::parse_history_csv;
 
 TEST(ReportHistory, ReadsTheRowsTuneWrites) {
   const auto rows = parse_history_csv(

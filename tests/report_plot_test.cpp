@@ -1,7 +1,7 @@
 // The gnuplot writer: data blocks line up with the plot clauses, references are dashed,
 // labels are quoted safely, and a missing gnuplot is reported rather than thrown.
 
-#include "app/report_plot.hpp"
+#include "report/report_plot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 namespace {
 
-using namespace ladrc::app;
+using namespace ladrc::report;
 
 Figure two_series() {
   Figure f;

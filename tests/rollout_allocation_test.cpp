@@ -7,11 +7,11 @@
 #include <cstdlib>
 #include <new>
 
-#include "app/gains_file.hpp"
-#include "app/scenario_loader.hpp"
-#include "objectives/batched_rollout.hpp"
-#include "objectives/closed_loop.hpp"
+#include "config/gains_file.hpp"
+#include "config/scenario_loader.hpp"
 #include "objectives/controller_setup.hpp"
+#include "simulation/batched_rollout.hpp"
+#include "simulation/closed_loop.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -44,20 +44,21 @@ namespace ladrc::objectives {
 namespace {
 
 template <class Controller>
-long allocations_while_flying(const PreparedScenario& p, const Controller& controller, RolloutMetrics& out) {
+long allocations_while_flying(const simulation::PreparedScenario& p, const Controller& controller,
+                              simulation::RolloutMetrics& out) {
   const long before = g_allocations.load();
-  out = fly(p, controller);
+  out = simulation::fly(p, controller);
   return g_allocations.load() - before;
 }
 
 TEST(RolloutAllocation, FlyingAPreparedScenarioAllocatesNothing) {
   // The noisiest, longest scenario with a fault: every branch of the loop is taken.
-  const app::LoadedScenario loaded =
-      app::load_scenario(testing::source_path("configs/scenarios/paper_ellipse_fault.json"));
-  const PreparedScenario p = prepare_scenario(loaded.scenario, loaded.plant);
-  const auto ladrc = make_ladrc_cascade(loaded.plant, app::hand_picked_gains().ladrc);
-  const auto pid = make_pid_cascade(loaded.plant, app::hand_picked_gains().pid);
-  RolloutMetrics m;
+  const config::LoadedScenario loaded =
+      config::load_scenario(testing::source_path("configs/scenarios/paper_ellipse_fault.json"));
+  const simulation::PreparedScenario p = simulation::prepare_scenario(loaded.scenario, loaded.plant);
+  const auto ladrc = make_ladrc_cascade(loaded.plant, config::hand_picked_gains().ladrc);
+  const auto pid = make_pid_cascade(loaded.plant, config::hand_picked_gains().pid);
+  simulation::RolloutMetrics m;
   EXPECT_EQ(allocations_while_flying(p, ladrc, m), 0);
   EXPECT_EQ(m.steps, p.steps);
   EXPECT_EQ(allocations_while_flying(p, pid, m), 0);
@@ -66,22 +67,23 @@ TEST(RolloutAllocation, FlyingAPreparedScenarioAllocatesNothing) {
 
 TEST(RolloutAllocation, FlyingLanesAllocatesNothing) {
   // Noise, a fault, the fault processor, and one lane that diverges early (masked after).
-  app::LoadedScenario loaded = app::load_scenario(testing::source_path("configs/scenarios/paper_ellipse_fault.json"));
+  config::LoadedScenario loaded =
+      config::load_scenario(testing::source_path("configs/scenarios/paper_ellipse_fault.json"));
   loaded.scenario.fault_processor.enabled = true;
-  const PreparedScenario p = prepare_scenario(loaded.scenario, loaded.plant);
-  LadrcGainSet unstable = app::hand_picked_gains().ladrc;
+  const simulation::PreparedScenario p = simulation::prepare_scenario(loaded.scenario, loaded.plant);
+  LadrcGainSet unstable = config::hand_picked_gains().ladrc;
   for (control::Loop l : {control::Loop::kTheta, control::Loop::kPhi}) {
     unstable[control::loop_index(l)].b0 *= 0.1;
     unstable[control::loop_index(l)].w0 *= 0.3;
     unstable[control::loop_index(l)].wc *= 1.5;
   }
-  control::LadrcCascade<double> cascades[kRolloutLanes];
-  for (int l = 0; l < kRolloutLanes; ++l) {
-    cascades[l] = make_ladrc_cascade(loaded.plant, l == 2 ? unstable : app::hand_picked_gains().ladrc);
+  control::LadrcCascade<double> cascades[simulation::kRolloutLanes];
+  for (int l = 0; l < simulation::kRolloutLanes; ++l) {
+    cascades[l] = make_ladrc_cascade(loaded.plant, l == 2 ? unstable : config::hand_picked_gains().ladrc);
   }
-  RolloutMetrics out[kRolloutLanes];
+  simulation::RolloutMetrics out[simulation::kRolloutLanes];
   const long before = g_allocations.load();
-  fly_lanes(p, cascades, out);
+  simulation::fly_lanes(p, cascades, out);
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_TRUE(out[2].diverged);
   EXPECT_EQ(out[0].steps, p.steps);

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "app/gains_file.hpp"
-#include "app/scenario_loader.hpp"
+#include "config/gains_file.hpp"
+#include "config/scenario_loader.hpp"
 #include "control/ladrc_cascade.hpp"
-#include "objectives/closed_loop.hpp"
 #include "objectives/controller_setup.hpp"
+#include "simulation/closed_loop.hpp"
 #include "test_support.hpp"
 
 namespace ladrc::objectives {
@@ -66,9 +66,7 @@ control::LadrcCascade<float> float_cascade(const plant::QuadrotorParams& nominal
   control::CascadeConfig<float> f;
   for (int i = 0; i < control::kLoopCount; ++i)
     f.gains[i] = {float(d.gains[i].b0), float(d.gains[i].w0), float(d.gains[i].wc)};
-  f.limits = control::CascadeLimits<float>::from_airframe(float(nominal.mass), float(nominal.gravity),
-                                                          float(nominal.thrust_coeff), float(nominal.torque_coeff),
-                                                          float(nominal.arm_length), float(nominal.max_rotor_speed()));
+  f.limits = control::Airframe<float>::from(nominal.airframe()).limits();
   f.sample_time = float(d.sample_time);
   f.hover_thrust = float(d.hover_thrust);
   control::LadrcCascade<float> cascade;
@@ -86,28 +84,28 @@ struct PositionRecorder {
 };
 
 // Sum of ITAE over the channels the scenario tracks.
-double total_itae(const RolloutMetrics& m) {
+double total_itae(const simulation::RolloutMetrics& m) {
   double sum = 0.0;
-  for (const ChannelMetrics& c : m.channels) sum += c.tracked ? c.itae : 0.0;
+  for (const simulation::ChannelMetrics& c : m.channels) sum += c.tracked ? c.itae : 0.0;
   return sum;
 }
 
 struct Comparison {
-  RolloutMetrics as_double, as_float;
+  simulation::RolloutMetrics as_double, as_float;
   double largest_position_gap = 0.0;  // max over periods of |p_float - p_double| [m]
 };
 
 Comparison fly_both(const std::string& scenario_file, const LadrcGainSet& gains) {
-  const app::LoadedScenario loaded = app::load_scenario(testing::source_path(scenario_file));
-  const PreparedScenario p = prepare_scenario(loaded.scenario, loaded.plant);
+  const config::LoadedScenario loaded = config::load_scenario(testing::source_path(scenario_file));
+  const simulation::PreparedScenario p = simulation::prepare_scenario(loaded.scenario, loaded.plant);
   const auto d = make_ladrc_cascade(loaded.plant, gains);
   const auto f = float_cascade(loaded.plant, gains);
   PositionRecorder rd, rf;
   rd.positions.reserve(p.steps);
   rf.positions.reserve(p.steps);
   Comparison c;
-  c.as_double = fly(p, d, rd);
-  c.as_float = fly(p, ScalarAdapter<float>(f), rf);
+  c.as_double = simulation::fly(p, d, rd);
+  c.as_float = simulation::fly(p, ScalarAdapter<float>(f), rf);
   EXPECT_EQ(rd.positions.size(), rf.positions.size());
   for (std::size_t k = 0; k < std::min(rd.positions.size(), rf.positions.size()); ++k) {
     double gap = 0.0;
@@ -137,7 +135,7 @@ LadrcGainSet readme_tuned_gains() {
 }
 
 TEST(RuntimeFloat, FloatCascadeFliesTheHoverLikeTheDoubleOneWithHandPickedGains) {
-  const Comparison c = fly_both("configs/scenarios/paper_hover_noise.json", app::hand_picked_gains().ladrc);
+  const Comparison c = fly_both("configs/scenarios/paper_hover_noise.json", config::hand_picked_gains().ladrc);
   ASSERT_FALSE(c.as_double.diverged);
   ASSERT_FALSE(c.as_float.diverged);
   // Float rounding (relative 6e-8) in a loop that rejects it. Measured: 1.7e-6 m at worst

@@ -1,4 +1,4 @@
-// The gains.json loader of the full library (app/gains_file.hpp, issue 8 item 4): what a
+// The gains.json loader of the full library (config/gains_file.hpp, issue 8 item 4): what a
 // simulator linked against ladrc::app_lib reads instead of a compiled-in gains.hpp. It
 // checks format and version and names every bad field by its JSON pointer, all at once.
 
@@ -6,27 +6,27 @@
 
 #include <string>
 
-#include "app/gains_file.hpp"
-#include "app/input_error.hpp"
-#include "app/json_reader.hpp"
+#include "config/gains_file.hpp"
+#include "config/input_error.hpp"
+#include "config/json_reader.hpp"
 
 namespace ladrc::app {
 namespace {
 
 std::string error_of(const std::string& text) {
   try {
-    parse_gains(Json::parse(text), "g.json");
-  } catch (const InputError& e) {
+    config::parse_gains(config::Json::parse(text), "g.json");
+  } catch (const config::InputError& e) {
     return e.what();
   }
   return "";
 }
 
 TEST(RuntimeGainsFile, ReadsEveryLoopOfAWellFormedFile) {
-  const GainsFile g = parse_gains(Json::parse(R"({"format": "ladrc-gains", "version": 1,
+  const config::GainsFile g = config::parse_gains(config::Json::parse(R"({"format": "ladrc-gains", "version": 1,
       "controllers": {"theta": {"order": 2, "b0": 100, "w0": 45, "wc": 15}},
       "fixed": {"vz": {"order": 1, "b0": 0.5, "w0": 18, "wc": 6}}})"),
-                                  "g.json");
+                                                  "g.json");
   const int theta = control::loop_index(control::Loop::kTheta), vz = control::loop_index(control::Loop::kVz);
   EXPECT_TRUE(g.has_ladrc[theta]);
   EXPECT_TRUE(g.has_ladrc[vz]);

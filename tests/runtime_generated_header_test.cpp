@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "app/gains_file.hpp"
-#include "app/job.hpp"
-#include "app/tune_outputs.hpp"
-#include "app/tuner.hpp"
+#include "config/gains_file.hpp"
+#include "config/job.hpp"
 #include "objectives/controller_setup.hpp"
 #include "test_support.hpp"
+#include "tuning/tune_outputs.hpp"
+#include "tuning/tuner.hpp"
 
 namespace ladrc::app {
 namespace {
@@ -49,20 +49,20 @@ std::vector<double> expected_values(const control::CascadeConfig<double>& c) {
 }
 
 TEST(RuntimeGeneratedHeader, HeaderConfiguresTheSimulatorsCascadeInACxx17NoExceptionsBuild) {
-  Job job;
+  config::Job job;
   job.name = "integration";
   job.header_namespace = "my_gains";
   job.eso = control::EsoDiscretisation::kEuler;  // every field off its default, so none is lost
   job.plant.mass = 2.1;
   job.plant.sample_time = 0.005;
   job.plant.rotor_speed_max = 1000.0;
-  TuneOutcome outcome;
-  outcome.gains = hand_picked_gains().ladrc;
+  tuning::TuneOutcome outcome;
+  outcome.gains = config::hand_picked_gains().ladrc;
   outcome.gains[control::loop_index(control::Loop::kTheta)] = {123.456789012345, 98.7654321, 31.4159265358979};
   outcome.tuned_by[control::loop_index(control::Loop::kTheta)] = "x";
 
   testing::TempDir dir;
-  dir.write("gains.hpp", gains_header(job, outcome));
+  dir.write("gains.hpp", tuning::gains_header(job, outcome));
   dir.write("main.cpp", kProgram);
   const std::string compile = "c++ -std=c++17 -fno-exceptions -fno-rtti -Wall -Wextra -Werror -I" + dir.file("") +
                               " -I" + testing::source_path("") + " " + dir.file("main.cpp") + " -o " + dir.file("app") +

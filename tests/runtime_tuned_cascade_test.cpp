@@ -6,18 +6,18 @@
 
 #include <cmath>
 
-#include "app/gains_file.hpp"
-#include "app/scenario_loader.hpp"
+#include "config/gains_file.hpp"
+#include "config/scenario_loader.hpp"
 #include "control/tuned_cascade.hpp"
-#include "objectives/closed_loop.hpp"
 #include "objectives/controller_setup.hpp"
-#include "objectives/prepared_scenario.hpp"
+#include "simulation/closed_loop.hpp"
+#include "simulation/prepared_scenario.hpp"
 #include "test_support.hpp"
 
 namespace ladrc::control {
 namespace {
 
-// The shape of the generated header's kTuned (app/tune_outputs.cpp, gains_header), with
+// The shape of the generated header's kTuned (tuning/tune_outputs.cpp, gains_header), with
 // different type names: the helpers must not depend on the header's namespace.
 struct HeaderLoopGains {
   int order;
@@ -68,7 +68,7 @@ TEST(RuntimeTunedCascade, ConfigFromHeaderEqualsTheSimulatorsConfig) {
   plant::QuadrotorParams p;
   p.mass = 2.1;  // off Table 1, so a field the helper ignored would show
   p.rotor_speed_max = 1000.0;
-  const auto& gains = app::hand_picked_gains().ladrc;
+  const auto& gains = config::hand_picked_gains().ladrc;
   for (const bool euler : {false, true}) {
     const auto simulator =
         objectives::make_ladrc_cascade(p, gains, euler ? EsoDiscretisation::kEuler : EsoDiscretisation::kZeroOrderHold);
@@ -79,17 +79,17 @@ TEST(RuntimeTunedCascade, ConfigFromHeaderEqualsTheSimulatorsConfig) {
 }
 
 TEST(RuntimeTunedCascade, CascadeFromHeaderFliesTheHoverExactlyLikeTheSimulator) {
-  const app::LoadedScenario loaded =
-      app::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
-  const objectives::PreparedScenario prepared = objectives::prepare_scenario(loaded.scenario, loaded.plant);
-  const auto& gains = app::hand_picked_gains().ladrc;
+  const config::LoadedScenario loaded =
+      config::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
+  const simulation::PreparedScenario prepared = simulation::prepare_scenario(loaded.scenario, loaded.plant);
+  const auto& gains = config::hand_picked_gains().ladrc;
   const auto simulator = objectives::make_ladrc_cascade(loaded.plant, gains);
   LadrcCascade<double> from_header;
   ASSERT_TRUE(configure_tuned(from_header, header_for(loaded.plant, gains)));
-  const objectives::RolloutMetrics a = objectives::fly(prepared, simulator);
-  const objectives::RolloutMetrics b = objectives::fly(prepared, from_header);
+  const simulation::RolloutMetrics a = simulation::fly(prepared, simulator);
+  const simulation::RolloutMetrics b = simulation::fly(prepared, from_header);
   ASSERT_EQ(a.steps, b.steps);
-  for (int c = 0; c < objectives::kChannelCount; ++c) {
+  for (int c = 0; c < simulation::kChannelCount; ++c) {
     EXPECT_EQ(a.channels[c].itae, b.channels[c].itae) << c;
     EXPECT_EQ(a.channels[c].max_abs_error, b.channels[c].max_abs_error) << c;
   }
@@ -97,13 +97,13 @@ TEST(RuntimeTunedCascade, CascadeFromHeaderFliesTheHoverExactlyLikeTheSimulator)
 }
 
 TEST(RuntimeTunedCascade, FaultProcessorAndMixerFromHeaderEqualTheSimulators) {
-  const app::LoadedScenario loaded =
-      app::load_scenario(testing::source_path("configs/scenarios/paper_rotor_fault.json"));
-  objectives::PreparedScenario prepared = objectives::prepare_scenario(loaded.scenario, loaded.plant);
-  objectives::FaultProcessorSpec spec;
+  const config::LoadedScenario loaded =
+      config::load_scenario(testing::source_path("configs/scenarios/paper_rotor_fault.json"));
+  simulation::PreparedScenario prepared = simulation::prepare_scenario(loaded.scenario, loaded.plant);
+  simulation::FaultProcessorSpec spec;
   spec.enabled = true;
-  objectives::set_fault_processor(prepared, spec);
-  const HeaderTuned tuned = header_for(loaded.plant, app::hand_picked_gains().ladrc);
+  simulation::set_fault_processor(prepared, spec);
+  const HeaderTuned tuned = header_for(loaded.plant, config::hand_picked_gains().ladrc);
   const auto c = tuned_fault_processor_config<double>(tuned);
   ASSERT_TRUE(c.has_value());
   const FaultProcessorConfig<double>& s = prepared.fault_processor.config();
@@ -127,7 +127,7 @@ TEST(RuntimeTunedCascade, FaultProcessorAndMixerFromHeaderEqualTheSimulators) {
 
 TEST(RuntimeTunedCascade, AnotherSampleTimeRebuildsTheObserversAtThatRate) {
   const plant::QuadrotorParams p;
-  const HeaderTuned tuned = header_for(p, app::hand_picked_gains().ladrc);
+  const HeaderTuned tuned = header_for(p, config::hand_picked_gains().ladrc);
   LadrcCascade<float> cascade;
   ASSERT_TRUE(configure_tuned(cascade, tuned, 0.005f));
   EXPECT_EQ(cascade.config().sample_time, 0.005f);
@@ -139,7 +139,7 @@ TEST(RuntimeTunedCascade, AnotherSampleTimeRebuildsTheObserversAtThatRate) {
 
 TEST(RuntimeTunedCascade, RefusesAWrongOrderABadAirframeOrSampleTimeAndKeepsTheOldConfig) {
   const plant::QuadrotorParams p;
-  const HeaderTuned good = header_for(p, app::hand_picked_gains().ladrc);
+  const HeaderTuned good = header_for(p, config::hand_picked_gains().ladrc);
   LadrcCascade<double> cascade;
   ASSERT_TRUE(configure_tuned(cascade, good));
 

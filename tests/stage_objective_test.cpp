@@ -8,8 +8,8 @@
 #include <bit>
 #include <cstdint>
 
-#include "app/gains_file.hpp"
-#include "app/scenario_loader.hpp"
+#include "config/gains_file.hpp"
+#include "config/scenario_loader.hpp"
 #include "test_support.hpp"
 
 namespace ladrc::objectives {
@@ -20,13 +20,13 @@ using control::Loop;
 StageObjective make_stage(int threads, StageConstraints constraints = {}) {
   std::vector<StageScenario> scenarios;
   for (const char* name : {"paper_mass_plus30", "paper_attitude_steps"}) {
-    const auto loaded = app::load_scenario(testing::source_path(std::string("configs/scenarios/") + name + ".json"));
-    scenarios.push_back({name, prepare_scenario(loaded.scenario, loaded.plant), 1.0});
+    const auto loaded = config::load_scenario(testing::source_path(std::string("configs/scenarios/") + name + ".json"));
+    scenarios.push_back({name, simulation::prepare_scenario(loaded.scenario, loaded.plant), 1.0});
   }
   std::vector<TunedGain> tuned;
   for (int f = 0; f < 3; ++f) tuned.push_back({Loop::kPsi, static_cast<GainField>(f)});
   tuned.push_back({Loop::kTheta, GainField::kWc});
-  return StageObjective(plant::QuadrotorParams{}, app::hand_picked_gains().ladrc, tuned, std::move(scenarios),
+  return StageObjective(plant::QuadrotorParams{}, config::hand_picked_gains().ladrc, tuned, std::move(scenarios),
                         CostSpec{}, EnsembleSpec{}, constraints, control::EsoDiscretisation::kZeroOrderHold, threads);
 }
 
@@ -39,7 +39,7 @@ TEST(StageObjective, PointMapsOntoTheTunedGainsOnly) {
   EXPECT_EQ(g[control::loop_index(Loop::kPsi)].wc, 5.0);
   EXPECT_EQ(g[control::loop_index(Loop::kTheta)].wc, 12.0);
   EXPECT_EQ(g[control::loop_index(Loop::kTheta)].w0,
-            app::hand_picked_gains().ladrc[control::loop_index(Loop::kTheta)].w0);
+            config::hand_picked_gains().ladrc[control::loop_index(Loop::kTheta)].w0);
   EXPECT_EQ(stage.point_of(g), x);
 }
 

@@ -3,7 +3,7 @@
 // (tests/fuzz_regression_test.cpp) share, so that a replayed crash goes through exactly the
 // code the fuzzer found it in.
 //
-// Contract under test: any byte string fed to a parser either loads or throws app::InputError
+// Contract under test: any byte string fed to a parser either loads or throws config::InputError
 // (exit code 2 in the CLI). Anything else escaping — another exception, a crash, a sanitizer
 // report — is a finding.
 
@@ -13,14 +13,14 @@
 #include <string>
 #include <string_view>
 
-#include "app/gains_file.hpp"
-#include "app/input_error.hpp"
-#include "app/job_loader.hpp"
-#include "app/json_reader.hpp"
-#include "app/scenario_loader.hpp"
-#include "app/stage_setup.hpp"
+#include "config/gains_file.hpp"
+#include "config/input_error.hpp"
+#include "config/job_loader.hpp"
+#include "config/json_reader.hpp"
+#include "config/scenario_loader.hpp"
 #include "objectives/controller_setup.hpp"
-#include "objectives/prepared_scenario.hpp"
+#include "simulation/prepared_scenario.hpp"
+#include "tuning/stage_setup.hpp"
 
 namespace ladrc::fuzz {
 
@@ -32,27 +32,28 @@ enum class Outcome { kAccepted, kRefused };
 // noise realised), since a job can change what its scenarios fly (plant.sample_time).
 inline Outcome job_text(std::string_view text) {
   try {
-    const app::Job job = app::parse_job(std::string(text), "fuzz-job.json", "");
-    for (const app::StageSpec& stage : job.stages) (void)app::make_stage_objective(job, stage, job.initial_gains, 1);
+    const config::Job job = config::parse_job(std::string(text), "fuzz-job.json", "");
+    for (const config::StageSpec& stage : job.stages)
+      (void)tuning::make_stage_objective(job, stage, job.initial_gains, 1);
     return Outcome::kAccepted;
-  } catch (const app::InputError&) {
+  } catch (const config::InputError&) {
     return Outcome::kRefused;
   }
 }
 
-// A scenario file's text, read as `simulate` reads it (app::load_scenario on disk), then
+// A scenario file's text, read as `simulate` reads it (config::load_scenario on disk), then
 // prepared for flight: simulate turns prepare_scenario's std::invalid_argument into exit 2,
 // so both are refusals; anything else is not.
 inline Outcome scenario_text(std::string_view text) {
   try {
-    const app::LoadedScenario loaded = app::load_scenario_text(std::string(text), "fuzz-scenario.json");
+    const config::LoadedScenario loaded = config::load_scenario_text(std::string(text), "fuzz-scenario.json");
     try {
-      (void)objectives::prepare_scenario(loaded.scenario, loaded.plant);
+      (void)simulation::prepare_scenario(loaded.scenario, loaded.plant);
     } catch (const std::invalid_argument&) {
       return Outcome::kRefused;
     }
     return Outcome::kAccepted;
-  } catch (const app::InputError&) {
+  } catch (const config::InputError&) {
     return Outcome::kRefused;
   }
 }
@@ -61,9 +62,9 @@ inline Outcome scenario_text(std::string_view text) {
 // `simulate --gains` does (which maps the builders' std::invalid_argument to exit 2).
 inline Outcome gains_text(std::string_view text) {
   try {
-    const app::GainsFile g =
-        app::overlay(app::hand_picked_gains(),
-                     app::parse_gains(app::parse_json_text(std::string(text), "fuzz-gains.json"), "fuzz-gains.json"));
+    const config::GainsFile g = config::overlay(
+        config::hand_picked_gains(),
+        config::parse_gains(config::parse_json_text(std::string(text), "fuzz-gains.json"), "fuzz-gains.json"));
     try {
       const plant::QuadrotorParams nominal;
       (void)objectives::make_ladrc_cascade(nominal, g.ladrc, control::EsoDiscretisation::kZeroOrderHold);
@@ -73,7 +74,7 @@ inline Outcome gains_text(std::string_view text) {
       return Outcome::kRefused;
     }
     return Outcome::kAccepted;
-  } catch (const app::InputError&) {
+  } catch (const config::InputError&) {
     return Outcome::kRefused;
   }
 }

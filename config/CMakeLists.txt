@@ -1,0 +1,17 @@
+# The only code that parses input JSON: jobs, scenarios and gains files, with every problem
+# named by file and JSON pointer (InputError, exit code 2). It also holds the job model
+# (config/job.hpp) that the tuner takes, and the shipped configs compiled into the binary.
+ladrc_library(config
+  SOURCES
+  json_reader.cpp
+  scenario_loader.cpp
+  gains_file.cpp
+  job_loader.cpp
+  LINKS ladrc::objectives ladrc::simulation ladrc::optimizer ladrc::plant ladrc::control
+        nlohmann_json::nlohmann_json)
+target_include_directories(ladrc_config PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+include(${PROJECT_SOURCE_DIR}/cmake/LadrcEmbed.cmake)
+ladrc_embed_text(ladrc_config hand_picked_gains ${PROJECT_SOURCE_DIR}/configs/gains/hand_picked.json)
+# The default job and the scenarios it names, so `ladrc-tune tune` runs from anywhere.
+ladrc_embed_files(ladrc_config config_files ${PROJECT_SOURCE_DIR}/configs
+                  ${PROJECT_SOURCE_DIR}/configs/paper.json ${PROJECT_SOURCE_DIR}/configs/scenarios/*.json)

@@ -1,0 +1,75 @@
+#pragma once
+// A tuning job (docs/jobs.md): the nominal plant, the gains to start from, and an ordered
+// list of stages, each tuning some loops jointly on its scenarios with its cost, ensemble
+// aggregation and optimiser. Stages run in order; each feeds its tuned gains to the next.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/ladrc_gains.hpp"
+#include "control/loops.hpp"
+#include "objectives/controller_setup.hpp"
+#include "objectives/cost.hpp"
+#include "objectives/ensemble.hpp"
+#include "objectives/stage_objective.hpp"
+#include "optimizer/bounds_scaling.hpp"
+#include "optimizer/optimizer_registry.hpp"
+#include "plant/quadrotor_params.hpp"
+#include "simulation/scenario.hpp"
+
+namespace ladrc::config {
+
+struct ParameterBox {
+  double lower = 0.0;
+  double upper = 0.0;
+  optimizer::Scaling scaling = optimizer::Scaling::kLog;
+};
+
+struct StageScenarioSpec {
+  std::string name;  // after variant expansion, e.g. "paper_hover_noise#seed=2"
+  simulation::Scenario scenario;
+  plant::QuadrotorParams plant;  // nominal model the scenario is flown with
+  double weight = 1.0;
+};
+
+struct StageSpec {
+  std::string name;
+  std::vector<control::Loop> loops;
+  // Box per tuned loop and gain (b0, w0, wc), indexed by loop_index.
+  std::array<std::array<ParameterBox, 3>, control::kLoopCount> boxes{};
+  std::vector<StageScenarioSpec> scenarios;
+  objectives::CostSpec cost;
+  objectives::EnsembleSpec ensemble;
+  objectives::StageConstraints constraints;
+  optimizer::OptimizerOptions optimizer;
+  // Overrides every scenario's own "fault_processor" when the job or the stage sets one.
+  std::optional<simulation::FaultProcessorSpec> fault_processor;
+};
+
+struct Job {
+  std::string name = "job";
+  std::string description;
+  std::string source;  // file path or "built-in configs/paper.json"
+  std::string text;    // the job as read, so a checkpoint can resume it unchanged
+  plant::QuadrotorParams plant;
+  control::EsoDiscretisation eso = control::EsoDiscretisation::kZeroOrderHold;
+  objectives::LadrcGainSet initial_gains{};  // what every loop starts from
+  std::string initial_gains_source;
+  std::uint64_t seed = 1;
+  int threads = 0;           // 0: every core OpenMP reports
+  int checkpoint_every = 5;  // optimiser batches between checkpoints
+  // Weight of the penalty on any flight of the job ending worse than with the initial gains
+  // (objectives/regression_guard.hpp); 0 switches the guard off.
+  double no_regression_weight = 1000.0;
+  std::string header_namespace = "tuned_gains";  // C++ namespace of gains.hpp
+  std::vector<StageSpec> stages;
+};
+
+// Default box of each loop's gains: b0 within a factor 10 of its nominal value, bandwidths
+// over the range a loop of that kind can use at Ts = 0.01 s (docs/jobs.md).
+std::array<ParameterBox, 3> default_box(control::Loop loop, const plant::QuadrotorParams& nominal);
+
+}  // namespace ladrc::config

@@ -1,0 +1,23 @@
+#pragma once
+// Job files (docs/jobs.md) to a validated Job. Every problem is reported at once with its
+// file and JSON pointer, e.g. "/stages/0/optimizer/swarm_size: must be an integer in
+// [2, 100000], got -3"; unknown keys, loop, scenario and optimiser names get a did-you-mean.
+
+#include <string>
+#include <string_view>
+
+#include "config/job.hpp"
+#include "config/json_reader.hpp"
+
+namespace ladrc::config {
+
+inline constexpr const char* kBuiltinJobName = "built-in configs/paper.json";
+
+// Throws InputError listing every problem.
+Job load_job(const std::string& path);
+// The paper's job compiled into the binary (configs/paper.json).
+Job builtin_job();
+// `base_dir` resolves relative scenario paths; empty: the embedded configs.
+Job parse_job(const std::string& text, const std::string& source, const std::string& base_dir);
+
+}  // namespace ladrc::config

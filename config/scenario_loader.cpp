@@ -1,0 +1,321 @@
+#include "config/scenario_loader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "config/input_error.hpp"
+
+namespace ladrc::config {
+namespace {
+
+using simulation::Channel;
+using simulation::kChannelCount;
+using simulation::kChannelNames;
+using simulation::ReferenceSignal;
+
+std::vector<std::string> names(const char* const* list, int count) { return {list, list + count}; }
+
+int state_index(const std::string& name) {
+  for (int i = 0; i < plant::kStateSize; ++i) {
+    if (name == plant::kStateNames[i]) return i;
+  }
+  return -1;
+}
+
+simulation::ReferenceSignal parse_reference(const Json& json, const std::string& pointer, JsonIssues& issues,
+                                            double hold) {
+  simulation::ReferenceSignal ref;
+  ref.initial = hold;
+  if (json.is_number()) {  // shorthand: a constant reference
+    ref.initial = read_number(json, pointer, issues).value_or(hold);
+    return ref;
+  }
+  ObjectReader r(json, pointer, issues);
+  if (!r.valid()) return ref;
+  ref.initial = r.number("initial", hold);
+  if (const Json* steps = r.array("steps")) {
+    for (std::size_t i = 0; i < steps->size(); ++i) {
+      ObjectReader s((*steps)[i], r.pointer("steps") + "/" + std::to_string(i), issues);
+      if (!s.valid()) continue;
+      simulation::LevelStep step;
+      step.time = s.non_negative("t", 0.0);
+      step.value = s.number("value", 0.0);
+      if (!s.has("t")) issues.add(s.pointer("t"), "is required (the step time in seconds)");
+      if (!s.has("value")) issues.add(s.pointer("value"), "is required (the level from t on)");
+      s.finish();
+      if (!ref.steps.empty() && step.time < ref.steps.back().time)
+        issues.add(s.pointer("t"), "steps must be in time order");
+      ref.steps.push_back(step);
+    }
+  }
+  if (auto w = r.object("rectangular")) {
+    ref.has_wave = true;
+    ref.wave.start = w->non_negative("start", 0.0);
+    ref.wave.amplitude = w->number("amplitude", 0.0);
+    ref.wave.period = w->positive("period", 1.0);
+    ref.wave.duty = w->positive("duty", 0.5);
+    if (ref.wave.duty >= 1.0) issues.add(w->pointer("duty"), "must be in (0, 1), got " + std::to_string(ref.wave.duty));
+    ref.wave.cycles = static_cast<int>(w->integer("cycles", 0, 0, 1000000));
+    if (!w->has("period")) issues.add(w->pointer("period"), "is required (seconds)");
+    w->finish();
+  }
+  if (auto s = r.object("sine")) {
+    ref.has_sine = true;
+    ref.sine.amplitude = s->number("amplitude", 0.0);
+    ref.sine.omega = s->non_negative("omega", 0.0);
+    ref.sine.phase = s->number("phase", 0.0);
+    s->finish();
+  }
+  r.finish();
+  return ref;
+}
+
+plant::DisturbanceChannel parse_disturbance_channel(ObjectReader& r, bool& ok) {
+  static const std::vector<std::string> allowed = {"roll", "pitch", "yaw", "x", "y", "z"};
+  const std::string name = r.string("channel", "");
+  for (std::size_t i = 0; i < allowed.size(); ++i) {
+    if (name == allowed[i]) return static_cast<plant::DisturbanceChannel>(i);
+  }
+  ok = false;
+  if (!r.has("channel"))
+    r.issues().add(r.pointer("channel"), "is required: one of roll pitch yaw x y z");
+  else
+    add_unknown_name(r.issues(), r.pointer("channel"), "disturbance channel", name, allowed);
+  return plant::DisturbanceChannel::kRoll;
+}
+
+}  // namespace
+
+plant::QuadrotorParams parse_plant_params(ObjectReader& r, plant::QuadrotorParams p) {
+  p.mass = r.positive("mass", p.mass);
+  p.gravity = r.positive("gravity", p.gravity);
+  p.arm_length = r.positive("arm_length", p.arm_length);
+  p.thrust_coeff = r.positive("thrust_coeff", p.thrust_coeff);
+  p.torque_coeff = r.positive("torque_coeff", p.torque_coeff);
+  p.inertia_x = r.positive("inertia_x", p.inertia_x);
+  p.inertia_y = r.positive("inertia_y", p.inertia_y);
+  p.inertia_z = r.positive("inertia_z", p.inertia_z);
+  p.rotor_inertia = r.non_negative("rotor_inertia", p.rotor_inertia);
+  p.sample_time = r.positive("sample_time", p.sample_time);
+  p.rotor_speed_max = r.non_negative("rotor_speed_max", p.rotor_speed_max);
+  p.substeps = static_cast<int>(r.integer("substeps", p.substeps, 1, 1000));
+  for (const std::string& e : p.validate()) {
+    const auto colon = e.find(':');
+    r.issues().add(r.pointer(e.substr(0, colon)), e.substr(colon + 2));
+  }
+  return p;
+}
+
+simulation::Scenario parse_scenario(const Json& json, const std::string& pointer, JsonIssues& issues,
+                                    const std::string& default_name) {
+  simulation::Scenario s;
+  ObjectReader r(json, pointer, issues);
+  if (!r.valid()) return s;
+  s.name = r.string("name", default_name);
+  s.description = r.string("description", "");
+  s.duration = r.positive("duration", s.duration);
+  if (s.duration > 3600.0)
+    issues.add(r.pointer("duration"), "must be at most 3600 s, got " + std::to_string(s.duration));
+
+  if (auto init = r.object("initial_state")) {
+    for (int i = 0; i < plant::kStateSize; ++i) s.initial_state[i] = init->number(plant::kStateNames[i], 0.0);
+    init->finish();
+  }
+  const std::string mode = r.string("mode", "position");
+  if (mode == "attitude")
+    s.attitude_mode = true;
+  else if (mode != "position")
+    add_unknown_name(issues, r.pointer("mode"), "mode", mode, {"position", "attitude"});
+
+  // Each channel holds its initial value unless told otherwise.
+  for (int c = 0; c < simulation::kChannelCount; ++c)
+    s.references[c].initial = s.initial_state[simulation::kChannelState[c]];
+  if (auto refs = r.object("references")) {
+    for (int c = 0; c < simulation::kChannelCount; ++c) {
+      if (const Json* ref = refs->any(simulation::kChannelNames[c])) {
+        s.references[c] = parse_reference(*ref, refs->pointer(simulation::kChannelNames[c]), issues,
+                                          s.initial_state[simulation::kChannelState[c]]);
+      }
+    }
+    if (!s.attitude_mode) {
+      for (simulation::Channel c : {simulation::Channel::kPhi, simulation::Channel::kTheta}) {
+        if (refs->has(simulation::kChannelNames[static_cast<int>(c)]))
+          issues.add(
+              refs->pointer(simulation::kChannelNames[static_cast<int>(c)]),
+              "phi and theta references need \"mode\": \"attitude\" (in position mode the x and y loops set them)");
+      }
+    } else {
+      for (simulation::Channel c : {simulation::Channel::kX, simulation::Channel::kY}) {
+        if (refs->has(simulation::kChannelNames[static_cast<int>(c)]))
+          issues.add(refs->pointer(simulation::kChannelNames[static_cast<int>(c)]),
+                     "x and y references are not flown in \"mode\": \"attitude\"");
+      }
+    }
+    refs->finish();
+  }
+
+  if (auto noise = r.object("noise")) {
+    s.noise.level = noise->non_negative("level", 0.0);
+    if (s.noise.level > 1.0)
+      issues.add(noise->pointer("level"), "must be in [0, 1] (0.05 is 5 %), got " + std::to_string(s.noise.level));
+    s.noise.seed = static_cast<std::uint64_t>(noise->integer("seed", 1, 0, (1LL << 53)));
+    if (const Json* signals = noise->array("signals")) {
+      s.noise.applies.fill(false);
+      for (std::size_t i = 0; i < signals->size(); ++i) {
+        const Json& v = (*signals)[i];
+        const std::string at = noise->pointer("signals") + "/" + std::to_string(i);
+        const int idx = v.is_string() ? state_index(v.get<std::string>()) : -1;
+        if (!v.is_string())
+          issues.add(at, "must be a state name, got " + describe(v));
+        else if (idx < 0)
+          add_unknown_name(issues, at, "signal", v.get<std::string>(), names(plant::kStateNames, plant::kStateSize));
+        else
+          s.noise.applies[idx] = true;
+      }
+    }
+    if (auto scale = noise->object("scale")) {
+      for (int i = 0; i < plant::kStateSize; ++i) s.noise.scale[i] = scale->positive(plant::kStateNames[i], 0.0);
+      scale->finish();
+    }
+    noise->finish();
+  }
+
+  if (const Json* list = r.array("disturbances")) {
+    static const std::vector<std::string> kinds = {"constant", "step", "pulse", "sine"};
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      ObjectReader d((*list)[i], r.pointer("disturbances") + "/" + std::to_string(i), issues);
+      if (!d.valid()) continue;
+      plant::DisturbanceComponent c;
+      bool ok = true;
+      c.channel = parse_disturbance_channel(d, ok);
+      const std::string kind = d.string("kind", "");
+      const auto it = std::find(kinds.begin(), kinds.end(), kind);
+      if (it == kinds.end()) {
+        ok = false;
+        if (!d.has("kind"))
+          issues.add(d.pointer("kind"), "is required: one of constant step pulse sine");
+        else
+          add_unknown_name(issues, d.pointer("kind"), "disturbance kind", kind, kinds);
+      } else {
+        c.kind = static_cast<plant::DisturbanceKind>(it - kinds.begin());
+      }
+      c.amplitude = d.number("amplitude", 0.0);
+      c.start = d.non_negative("start", 0.0);
+      c.duration = d.positive("duration", 0.0);
+      c.omega = d.non_negative("omega", 0.0);
+      c.phase = d.number("phase", 0.0);
+      if (c.kind == plant::DisturbanceKind::kPulse && !d.has("duration"))
+        issues.add(d.pointer("duration"), "is required for a pulse (seconds)");
+      d.finish();
+      if (!ok) continue;
+      if (s.disturbances.size() >= plant::Disturbances::kCapacity) {
+        issues.add(d.pointer(),
+                   "too many disturbance components (at most " + std::to_string(plant::Disturbances::kCapacity) + ")");
+        continue;
+      }
+      s.disturbances.add(c);
+    }
+  }
+
+  if (const Json* list = r.array("faults")) {
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      ObjectReader f((*list)[i], r.pointer("faults") + "/" + std::to_string(i), issues);
+      if (!f.valid()) continue;
+      plant::RotorFault fault;
+      fault.rotor = static_cast<int>(f.integer("rotor", 1, 1, 4));
+      fault.alpha = f.non_negative("alpha", 1.0);
+      if (fault.alpha > 1.0)
+        issues.add(f.pointer("alpha"), "must be in [0, 1] (0.8 = 20 % loss), got " + std::to_string(fault.alpha));
+      fault.start = f.non_negative("start", 0.0);
+      if (!f.has("rotor")) issues.add(f.pointer("rotor"), "is required (1..4)");
+      if (!f.has("alpha")) issues.add(f.pointer("alpha"), "is required (effectiveness, 0..1)");
+      f.finish();
+      if (s.faults.size() >= plant::RotorFaultSchedule::kCapacity) {
+        issues.add(f.pointer(),
+                   "too many fault events (at most " + std::to_string(plant::RotorFaultSchedule::kCapacity) + ")");
+        continue;
+      }
+      s.faults.add(fault);
+    }
+  }
+
+  if (auto v = r.object("plant_variation")) {
+    s.variation.mass_scale = v->positive("mass_scale", 1.0);
+    s.variation.inertia_scale = v->positive("inertia_scale", 1.0);
+    v->finish();
+  }
+  if (auto g = r.object("divergence")) {
+    s.guard.max_tilt = g->positive("max_tilt", s.guard.max_tilt);
+    s.guard.ground_z = g->number("ground_z", s.guard.ground_z);
+    s.guard.max_position_error = g->positive("max_position_error", s.guard.max_position_error);
+    s.guard.max_speed = g->positive("max_speed", s.guard.max_speed);
+    s.guard.max_rate = g->positive("max_rate", s.guard.max_rate);
+    g->finish();
+  }
+  if (auto m = r.object("metrics")) {
+    s.metrics.settling_band = m->positive("settling_band", s.metrics.settling_band);
+    s.metrics.rise_low = m->non_negative("rise_low", s.metrics.rise_low);
+    s.metrics.rise_high = m->positive("rise_high", s.metrics.rise_high);
+    m->finish();
+  }
+  if (auto fp = r.object("fault_processor")) {
+    s.fault_processor.enabled = fp->boolean("enabled", s.fault_processor.enabled);
+    s.fault_processor.filter_tau = fp->non_negative("filter_tau", s.fault_processor.filter_tau);
+    if (s.fault_processor.filter_tau > 10.0)
+      issues.add(fp->pointer("filter_tau"),
+                 "must be a time in [0, 10] s (0: unfiltered), got " + std::to_string(s.fault_processor.filter_tau));
+    fp->finish();
+  }
+  r.mark_known("plant");  // read by load_scenario, which owns the nominal model
+  r.finish();
+
+  // Cross-field rules the readers cannot see (ordering, consistency), named by field.
+  if (issues.empty()) {
+    for (const std::string& e : s.validate()) {
+      const auto colon = e.find(':');
+      issues.add(pointer + "/" + e.substr(0, colon), e.substr(colon + 2));
+    }
+  }
+  return s;
+}
+
+void check_control_periods(const simulation::Scenario& s, const plant::QuadrotorParams& p, const std::string& pointer,
+                           JsonIssues& issues) {
+  if (!(s.duration > 0.0) || !(p.sample_time > 0.0)) return;  // already reported
+  // prepare_scenario stores a reference per period and the noise table a sample per state
+  // and period: a tiny sample_time over a long duration would ask for terabytes (and the
+  // period count would not fit an int) instead of failing with a message.
+  const double periods = std::round(s.duration / p.sample_time);
+  if (periods < 1.0 || periods > static_cast<double>(kMaxControlPeriods)) {
+    std::ostringstream m;
+    m << "flies round(duration / sample_time) = round(" << s.duration << " / " << p.sample_time << ") = " << periods
+      << " control periods; must be in [1, " << kMaxControlPeriods << "]";
+    issues.add(pointer + "/duration", m.str());
+  }
+}
+
+LoadedScenario load_scenario_text(const std::string& text, const std::string& source) {
+  return load_scenario_json(parse_json_text(text, source), source, std::filesystem::path(source).stem().string());
+}
+
+LoadedScenario load_scenario_json(const Json& json, const std::string& source, const std::string& stem) {
+  JsonIssues issues(source);
+  LoadedScenario loaded;
+  loaded.scenario = parse_scenario(json, "", issues, stem);
+  if (json.is_object() && json.contains("plant")) {
+    ObjectReader plant_reader(json["plant"], "/plant", issues);
+    if (plant_reader.valid()) {
+      loaded.plant = parse_plant_params(plant_reader, loaded.plant);
+      plant_reader.finish();
+    }
+  }
+  if (issues.empty()) check_control_periods(loaded.scenario, loaded.plant, "", issues);
+  issues.throw_if_any();
+  return loaded;
+}
+
+LoadedScenario load_scenario(const std::string& path) { return load_scenario_text(read_text_file(path), path); }
+
+}  // namespace ladrc::config

@@ -1,0 +1,101 @@
+#include "output/progress.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "config/input_error.hpp"
+
+namespace ladrc::output {
+
+Progress::Progress(bool terminal, const std::string& jsonl_path) : terminal_(terminal) {
+  if (!jsonl_path.empty()) {
+    jsonl_ = std::fopen(jsonl_path.c_str(), "w");
+    if (!jsonl_)
+      throw config::InputError("--log-jsonl " + jsonl_path + ": cannot write (" + std::strerror(errno) + ")");
+  }
+}
+
+Progress::~Progress() {
+  if (jsonl_) std::fclose(jsonl_);
+}
+
+void Progress::write_line(const config::Json& j) {
+  if (!jsonl_) return;
+  const std::string line = j.dump() + "\n";
+  std::fwrite(line.data(), 1, line.size(), jsonl_);
+  std::fflush(jsonl_);
+}
+
+void Progress::begin_stage(const std::string& name, int index, int count, std::size_t expected_evaluations) {
+  stage_ = name;
+  index_ = index;
+  count_ = count;
+  expected_ = expected_evaluations;
+  stage_start_ = std::chrono::steady_clock::now();
+  last_draw_ = {};
+  live_started_ = false;
+  iteration_ = iterations_total_ = 0;
+  write_line({{"event", "stage_start"}, {"stage", name}, {"index", index}, {"stages", count}});
+}
+
+void Progress::batch(std::size_t evaluations, double best_cost, bool replayed) {
+  // Done so far: the larger of the iteration and evaluation fractions, as the optimisers'
+  // own schedules count it (a stage often ends on its iteration limit, not its budget).
+  double done = 0.0;
+  if (iterations_total_ > 0) done = static_cast<double>(iteration_) / static_cast<double>(iterations_total_);
+  if (expected_ > 0) done = std::max(done, static_cast<double>(evaluations) / static_cast<double>(expected_));
+  const auto now = std::chrono::steady_clock::now();
+  if (!replayed && !live_started_) {
+    live_started_ = true;
+    live_evaluations_start_ = evaluations;
+    live_done_start_ = done;
+    stage_start_ = now;
+  }
+  const double seconds = std::chrono::duration<double>(now - stage_start_).count();
+  const double rate =
+      live_started_ && seconds > 0.0 ? static_cast<double>(evaluations - live_evaluations_start_) / seconds : 0.0;
+  write_line({{"event", "batch"},
+              {"stage", stage_},
+              {"iteration", iteration_},
+              {"evaluations", evaluations},
+              {"best", best_cost},
+              {"evaluations_per_second", rate},
+              {"replayed", replayed}});
+  if (!terminal_) return;
+  if (now - last_draw_ < std::chrono::milliseconds(100)) return;
+  last_draw_ = now;
+  char eta[32] = "?";
+  if (done >= 1.0)
+    std::snprintf(eta, sizeof eta, "finishing");
+  else if (done > live_done_start_ && live_started_ && seconds > 0.0)
+    std::snprintf(eta, sizeof eta, "%.0f s", seconds * (1.0 - done) / (done - live_done_start_));
+  char iteration[48] = "";
+  if (iterations_total_ > 0)
+    std::snprintf(iteration, sizeof iteration, "iteration %zu/%zu  ", iteration_, iterations_total_);
+  else
+    std::snprintf(iteration, sizeof iteration, "iteration %zu  ", iteration_);
+  std::fprintf(stderr, "\r\033[K[%d/%d %s] %sevaluations %zu%s%zu  best %.6g  %.0f/s  ETA %s%s", index_ + 1, count_,
+               stage_.c_str(), iteration, evaluations, expected_ ? "/~" : "", expected_, best_cost, rate, eta,
+               replayed ? "  (replaying checkpoint)" : "");
+  std::fflush(stderr);
+}
+
+void Progress::iteration(std::size_t completed, std::size_t total) {
+  iteration_ = completed;
+  iterations_total_ = total;
+}
+
+void Progress::end_stage(const config::Json& summary) {
+  if (terminal_) std::fprintf(stderr, "\r\033[K");
+  config::Json line = summary;
+  line["event"] = "stage_end";
+  write_line(line);
+}
+
+void Progress::message(const std::string& text) {
+  if (terminal_) std::fprintf(stderr, "\r\033[K%s\n", text.c_str());
+  write_line({{"event", "message"}, {"text", text}});
+}
+
+}  // namespace ladrc::output

@@ -1,0 +1,24 @@
+#include "output/trace_csv.hpp"
+
+#include "output/number_format.hpp"
+
+namespace ladrc::output {
+
+std::string format_trace_csv(const simulation::TraceRecorder& trace) {
+  const auto& columns = trace.columns();
+  const auto& values = trace.values();
+  std::string out;
+  out.reserve(values.size() * 20 + 1024);
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (c) out += ',';
+    out += columns[c];
+  }
+  out += '\n';
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    append_number(out, values[i]);
+    out += (i + 1) % columns.size() == 0 ? '\n' : ',';
+  }
+  return out;
+}
+
+}  // namespace ladrc::output

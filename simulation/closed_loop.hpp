@@ -1,0 +1,123 @@
+#pragma once
+// One closed-loop flight of a prepared scenario: measure (true state + noise), run the
+// cascade, allocate to rotors, hold over the period, integrate. Templated on the controller
+// and on a recorder so the loop has no virtual call; it allocates nothing.
+//
+// Per control period k, t = k Ts:
+//   y_k = x_k + n_k                         measurement (noise table row k)
+//   U_k = cascade(y_k, r(t_k))              LADRC or PID, state advanced in place
+//   UA_k = TDC(y_k, U_k)                    fault processor if the scenario enables it
+//                                           (control/fault_processor.hpp), else UA_k = U_k
+//   s_k = clamp(P_A^-1 UA_k, 0, w_max^2)    inverse mixer with the nominal geometry
+//   w_k = sqrt(s_k), alpha_k = alpha(t_k)   rotor speeds and effectiveness held on [t_k, t_k+Ts)
+//   x_{k+1} = RK4(x_k, w_k, alpha_k)        the true plant
+// then the divergence guard on x_{k+1}.
+
+#include <array>
+#include <cmath>
+
+#include "control/fault_processor.hpp"
+#include "control/measurement.hpp"
+#include "control/mixer_inverse.hpp"
+#include "simulation/divergence_check.hpp"
+#include "simulation/metrics_accumulator.hpp"
+#include "simulation/prepared_scenario.hpp"
+
+namespace ladrc::simulation {
+
+// What a recorder sees each period; references valid for the duration of the call only.
+template <class ControllerState>
+struct PeriodRecord {
+  int k;
+  double t;
+  const plant::StateVector& state;  // x_k, true
+  const control::Measurement<double>& measurement;
+  const ChannelValues& references;
+  const control::CascadeCommand<double>& command;
+  const plant::RotorVector& rotor_speeds;
+  const plant::RotorVector& effectiveness;
+  const ControllerState& controller_state;
+  // What went to the mixer: the fault processor's U_A, or the cascade's U when it is off.
+  const std::array<double, 4>& mixer_command;
+};
+
+struct NullRecorder {
+  template <class Record>
+  void record(const Record&) {}
+};
+
+inline control::Setpoint<double> setpoint_from(const Scenario& s, const ChannelValues& r) {
+  control::Setpoint<double> sp;
+  sp.x = r[static_cast<int>(Channel::kX)];
+  sp.y = r[static_cast<int>(Channel::kY)];
+  sp.z = r[static_cast<int>(Channel::kZ)];
+  sp.psi = r[static_cast<int>(Channel::kPsi)];
+  sp.attitude_mode = s.attitude_mode;
+  sp.phi = r[static_cast<int>(Channel::kPhi)];
+  sp.theta = r[static_cast<int>(Channel::kTheta)];
+  return sp;
+}
+
+template <class Controller, class Recorder = NullRecorder>
+RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Recorder&& recorder = Recorder{}) {
+  const Scenario& s = p.scenario;
+  const double ts = p.nominal.sample_time;
+  MetricsAccumulator metrics(s, p.events, ts, p.hover_rotor_speed);
+
+  plant::StateVector x = s.initial_state;
+  control::Measurement<double> y{};
+  auto measure = [&](int k) {
+    const bool noisy = !p.noise.empty();
+    const double* n = noisy ? p.noise.at(k) : nullptr;
+    for (int i = 0; i < plant::kStateSize; ++i) y[i] = noisy ? x[i] + n[i] : x[i];
+  };
+  measure(0);
+  auto controller_state = controller.initial_state(y);
+  // The processor is controller-agnostic: it acts on the command vector of either cascade.
+  const bool processed = p.fault_processor.configured();
+  control::FaultProcessorState<double> processor_state{};
+  if (processed) {
+    processor_state = p.fault_processor.initial_state(y, {p.nominal.mass * p.nominal.gravity, 0.0, 0.0, 0.0});
+  }
+
+  ChannelValues r{}, truth{};
+  plant::RotorVector w, alpha;
+  for (int k = 0; k < p.steps; ++k) {
+    const double t = k * ts;
+    if (k > 0) measure(k);
+    r = p.references[static_cast<std::size_t>(k)];
+    const control::Setpoint<double> sp = setpoint_from(s, r);
+    const control::CascadeCommand<double> command = controller.step(controller_state, y, sp);
+
+    const std::array<double, 4> mixer_command =
+        processed ? p.fault_processor.step(processor_state, y, command.U) : command.U;
+    const std::array<double, 4> raw = control::inverse_mix(p.mixer, mixer_command);
+    const std::array<double, 4> squares = control::clamp_rotor_squares(p.mixer, raw);
+    bool saturated = false;
+    for (int i = 0; i < 4; ++i) {
+      saturated |= squares[i] != raw[i];
+      w[i] = std::sqrt(squares[i]);
+    }
+    const std::array<double, 4> a = s.faults.effectiveness(t);
+    for (int i = 0; i < 4; ++i) alpha[i] = a[i];
+    const plant::HeldInputs held = p.plant.hold(w, alpha);
+
+    for (int c = 0; c < kChannelCount; ++c) truth[c] = x[kChannelState[c]];
+    metrics.add(t, r, truth, w.data(), saturated);
+    recorder.record(
+        PeriodRecord<decltype(controller_state)>{k, t, x, y, r, command, w, alpha, controller_state, mixer_command});
+
+    p.plant.step(x, t, held, s.disturbances);
+    const double position_ref[3] = {r[0], r[1], r[2]};
+    const DivergenceReason reason = check_divergence(s.guard, x, position_ref, s.attitude_mode);
+    if (reason != DivergenceReason::kNone) {
+      metrics.diverge(t + ts, reason);
+      break;
+    }
+  }
+  RolloutMetrics m = metrics.finish();
+  for (int i = 0; i < plant::kStateSize; ++i) m.final_state[i] = x[i];
+  return m;
+}
+
+}  // namespace ladrc::simulation

@@ -1,0 +1,49 @@
+#pragma once
+// What one closed-loop flight measured: integral error criteria and step-response figures
+// per reference channel, effort, saturation, and how (and when) it diverged if it did.
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "simulation/scenario.hpp"
+
+namespace ladrc::simulation {
+
+enum class DivergenceReason : int { kNone = 0, kNonFinite, kTilt, kGroundImpact, kRunaway, kSpin };
+const char* divergence_reason_name(DivergenceReason reason);
+
+struct ChannelMetrics {
+  bool tracked = false;
+  // Integrals over the flown time of the tracking error e = r - y of the true state,
+  // sampled once per control period (rectangle rule): IAE = sum |e| Ts,
+  // ISE = sum e^2 Ts, ITAE = sum t |e| Ts, ITSE = sum t e^2 Ts.
+  double iae = 0.0, ise = 0.0, itae = 0.0, itse = 0.0;
+  double max_abs_error = 0.0;
+  double rms_error = 0.0;
+  // Step-response figures over the channel's level changes; the worst one is kept.
+  int step_count = 0;
+  double overshoot_percent = 0.0;  // max over steps of the peak beyond the new level / |step|
+  double rise_time = std::numeric_limits<double>::quiet_NaN();      // [s], NaN if never risen
+  double settling_time = std::numeric_limits<double>::quiet_NaN();  // [s], NaN if never settled
+  bool settled = true;                                              // every step settled within its window
+};
+
+struct RolloutMetrics {
+  std::array<ChannelMetrics, kChannelCount> channels{};
+  // Effort: integral of sum_i ((w_i - w_hover) / w_hover)^2 dt [s], dimensionless speeds.
+  double effort = 0.0;
+  // Fraction of control periods in which at least one rotor command was clamped.
+  double saturation_fraction = 0.0;
+  bool diverged = false;
+  DivergenceReason reason = DivergenceReason::kNone;
+  double divergence_time = std::numeric_limits<double>::quiet_NaN();  // [s]
+  double flown_time = 0.0;                                            // [s]
+  double duration = 0.0;                                              // [s], what the scenario asked for
+  int steps = 0;                                                      // control periods flown
+  // The true plant state when the flight ended: after its last period, or the state that
+  // tripped the divergence guard.
+  std::array<double, plant::kStateSize> final_state{};
+};
+
+}  // namespace ladrc::simulation

@@ -1,0 +1,67 @@
+#pragma once
+// Records a rollout period by period for the trace CSV of DESIGN.md section 4. Rows go into
+// storage reserved before the flight, so recording allocates nothing in the loop.
+
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "control/ladrc_cascade.hpp"
+#include "simulation/closed_loop.hpp"
+
+namespace ladrc::simulation {
+
+class TraceRecorder {
+ public:
+  // Columns, in order: t, the 12 states, w1..w4, alpha1..alpha4, <channel>_ref, the inner
+  // setpoints, <state>_meas, U1..U4 (the commands sent to the mixer, DESIGN.md section 4:
+  // the fault processor's U_A when it is on), then with `with_observer_estimates` the nine
+  // LADRC total-disturbance estimates f_<loop>, and last Uc1..Uc4, the cascade's commands
+  // before the fault processor (equal to U1..U4 when it is off).
+  TraceRecorder(int steps, bool with_observer_estimates);
+
+  const std::vector<std::string>& columns() const { return columns_; }
+  const std::vector<double>& values() const { return values_; }  // row-major
+  int rows() const { return static_cast<int>(values_.size() / columns_.size()); }
+
+  template <class State>
+  void record(const PeriodRecord<State>& r) {
+    push(r.t);
+    for (int i = 0; i < plant::kStateSize; ++i) push(r.state[i]);
+    for (int i = 0; i < 4; ++i) push(r.rotor_speeds[i]);
+    for (int i = 0; i < 4; ++i) push(r.effectiveness[i]);
+    for (int c = 0; c < kChannelCount; ++c) {
+      // phi_ref and theta_ref are the attitude setpoints the angle loops received: the
+      // reference in attitude mode, the rotated tilt command in position mode.
+      if (c == static_cast<int>(Channel::kPhi))
+        push(r.command.phi_ref);
+      else if (c == static_cast<int>(Channel::kTheta))
+        push(r.command.theta_ref);
+      else
+        push(r.references[c]);
+    }
+    push(r.command.vx_ref);
+    push(r.command.vy_ref);
+    push(r.command.vz_ref);
+    push(r.command.ux);
+    push(r.command.uy);
+    for (int i = 0; i < plant::kStateSize; ++i) push(r.measurement[i]);
+    for (int i = 0; i < 4; ++i) push(r.mixer_command[i]);
+    if constexpr (std::is_same_v<State, control::LadrcCascade<double>::State>) {
+      if (with_estimates_) {
+        for (control::Loop l : control::kAllLoops)
+          push(control::LadrcCascade<double>::disturbance_estimate(r.controller_state, l));
+      }
+    }
+    for (int i = 0; i < 4; ++i) push(r.command.U[i]);
+  }
+
+ private:
+  void push(double v) { values_.push_back(v); }
+
+  std::vector<std::string> columns_;
+  std::vector<double> values_;
+  bool with_estimates_;
+};
+
+}  // namespace ladrc::simulation

@@ -1,0 +1,43 @@
+#include "tuning/evaluation_log.hpp"
+
+#include <bit>
+#include <cstring>
+
+namespace ladrc::tuning {
+
+std::uint64_t hash_points(const Eigen::MatrixXd& points) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  auto mix = [&](std::uint64_t word) {
+    for (int i = 0; i < 8; ++i) {
+      h ^= (word >> (8 * i)) & 0xff;
+      h *= 0x100000001b3ULL;
+    }
+  };
+  mix(static_cast<std::uint64_t>(points.rows()));
+  mix(static_cast<std::uint64_t>(points.cols()));
+  for (Eigen::Index i = 0; i < points.size(); ++i) mix(std::bit_cast<std::uint64_t>(points.data()[i]));
+  return h;
+}
+
+config::Json batches_to_json(const std::vector<BatchRecord>& batches) {
+  config::Json list = config::Json::array();
+  for (const BatchRecord& b : batches) {
+    config::Json costs = config::Json::array();
+    for (double c : b.costs) costs.push_back(std::bit_cast<std::uint64_t>(c));
+    list.push_back({{"points_hash", b.points_hash}, {"cost_bits", costs}});
+  }
+  return list;
+}
+
+std::vector<BatchRecord> batches_from_json(const config::Json& json) {
+  std::vector<BatchRecord> batches;
+  for (const config::Json& b : json) {
+    BatchRecord r;
+    r.points_hash = b.at("points_hash").get<std::uint64_t>();
+    for (const config::Json& c : b.at("cost_bits")) r.costs.push_back(std::bit_cast<double>(c.get<std::uint64_t>()));
+    batches.push_back(std::move(r));
+  }
+  return batches;
+}
+
+}  // namespace ladrc::tuning

@@ -1,0 +1,241 @@
+#include "tuning/tune_outputs.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "objectives/cost.hpp"
+#include "optimizer/enums.hpp"
+#include "output/atomic_file.hpp"
+#include "output/metrics_json.hpp"
+#include "output/number_format.hpp"
+#include "output/version.hpp"
+
+namespace ladrc::tuning {
+namespace {
+
+std::string number(double v) {
+  std::string s;
+  output::append_number(s, v);
+  return s;
+}
+
+// Text from a job that lands in a generated comment: printable ASCII only, no comment
+// terminators, so a job name can never close the comment or the line.
+std::string comment_safe(const std::string& text) {
+  std::string out;
+  for (char c : text) out += (c >= 32 && c < 127 && c != '\\') ? c : '?';
+  std::size_t at;
+  while ((at = out.find("*/")) != std::string::npos) out.replace(at, 2, "* /");
+  return out;
+}
+
+config::Json loop_json(control::Loop l, const control::LadrcGains<double>& g) {
+  return {{"order", control::loop_order(l)}, {"b0", g.b0}, {"w0", g.w0}, {"wc", g.wc}};
+}
+
+}  // namespace
+
+config::Json gains_json(const config::Job& job, const TuneOutcome& outcome) {
+  config::Json controllers = config::Json::object(), fixed = config::Json::object();
+  for (control::Loop l : control::kAllLoops) {
+    const int i = control::loop_index(l);
+    config::Json entry = loop_json(l, outcome.gains[i]);
+    if (!outcome.tuned_by[i].empty()) {
+      entry["cascade"] = outcome.tuned_by[i];
+      controllers[control::loop_name(l)] = entry;
+    } else {
+      fixed[control::loop_name(l)] = entry;
+    }
+  }
+  config::Json stages = config::Json::array();
+  for (const StageOutcome& s : outcome.stages) {
+    stages.push_back({{"name", s.name},
+                      {"cost_before", s.cost_before},
+                      {"cost_after", s.cost_after},
+                      {"improved", s.improved},
+                      {"evaluations", s.summary.evaluations},
+                      {"iterations", s.summary.iterations},
+                      {"stop_reason", optimizer::to_string(s.summary.stop_reason)},
+                      {"seed", s.seed}});
+  }
+  const config::StageSpec& first = job.stages.front();
+  return {{"format", "ladrc-gains"},
+          {"version", 1},
+          {"controllers", controllers},
+          {"fixed", fixed},
+          {"cost",
+           {{"criterion", objectives::criterion_name(first.cost.criterion)},
+            {"ensemble", objectives::aggregate_name(first.ensemble.aggregate)},
+            {"stages", stages}}},
+          {"optimizer",
+           {{"name", first.optimizer.optimizer},
+            {"swarm_size", first.optimizer.pso.swarm_size},
+            {"iterations", first.optimizer.stop.max_iterations},
+            {"budget", first.optimizer.stop.max_evaluations},
+            {"c1", first.optimizer.pso.c1},
+            {"c2", first.optimizer.pso.c2},
+            {"initial_step", first.optimizer.sd.initial_step}}},
+          {"job",
+           {{"name", job.name},
+            {"source", job.source},
+            {"sample_time", job.plant.sample_time},
+            {"eso", job.eso == control::EsoDiscretisation::kEuler ? "euler" : "zoh"},
+            {"initial_gains", job.initial_gains_source}}},
+          {"provenance",
+           {{"tool_version", output::kToolVersion},
+            {"seed", job.seed},
+            // The setting, not the count, and no wall time: the file is the result of the
+            // job and seed, byte-identical however many threads or ranks computed it.
+            {"threads", outcome.threads_setting},
+            {"evaluations", outcome.evaluations}}}};
+}
+
+std::string table_markdown(const config::Job& job, const TuneOutcome& outcome) {
+  std::ostringstream out;
+  out << "# Tuned LADRC gains: " << comment_safe(job.name) << "\n\n";
+  out << "| cascade | loop | order | b0 | w0 [rad/s] | wc [rad/s] | stage cost before | stage cost after |\n";
+  out << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: |\n";
+  char line[512];
+  for (const StageOutcome& s : outcome.stages) {
+    for (control::Loop l : s.loops) {
+      const auto& g = s.after[control::loop_index(l)];
+      std::snprintf(line, sizeof line, "| %s | %s | %d | %.4g | %.4g | %.4g | %.6g | %.6g%s |\n", s.name.c_str(),
+                    control::loop_name(l), control::loop_order(l), g.b0, g.w0, g.wc, s.cost_before, s.cost_after,
+                    s.improved ? "" : " (no improvement: kept)");
+      out << line;
+    }
+  }
+  out << "\n" << outcome.evaluations << " evaluations on ";
+  if (outcome.ranks > 1) {
+    out << outcome.layout;
+  } else {
+    out << outcome.threads << " thread(s)";
+  }
+  out << " in ";
+  std::snprintf(line, sizeof line, "%.2f", outcome.wall_seconds);
+  out << line << " s; seed " << job.seed << "; ladrc-tune " << output::kToolVersion << ".\n";
+  return out.str();
+}
+
+std::string table_csv(const TuneOutcome& outcome) {
+  std::string out = "cascade,loop,order,b0,w0,wc,stage_cost_before,stage_cost_after\n";
+  for (const StageOutcome& s : outcome.stages) {
+    for (control::Loop l : s.loops) {
+      const auto& g = s.after[control::loop_index(l)];
+      out += s.name + "," + control::loop_name(l) + "," + std::to_string(control::loop_order(l)) + "," + number(g.b0) +
+             "," + number(g.w0) + "," + number(g.wc) + "," + number(s.cost_before) + "," + number(s.cost_after) + "\n";
+    }
+  }
+  return out;
+}
+
+std::string gains_header(const config::Job& job, const TuneOutcome& outcome) {
+  // Every identifier below is either fixed here, a loop name from control/loops.hpp, or the
+  // job's header_namespace, which the job loader accepts only as a C++ identifier. The
+  // header includes nothing, so any build can read it; kTuned has the shape the runtime's
+  // control/tuned_cascade.hpp configures a cascade from (docs/integration.md).
+  const plant::QuadrotorParams& p = job.plant;
+  const bool euler = job.eso == control::EsoDiscretisation::kEuler;
+  std::ostringstream out;
+  out << "// Generated by ladrc-tune " << output::kToolVersion << " from job \"" << comment_safe(job.name)
+      << "\" (seed " << job.seed << "). Regenerate rather than edit.\n"
+      << "// Gains were tuned for the sample time kSampleTime; see docs/integration.md before running at another "
+         "rate.\n"
+      << "// Configure the runtime with ladrc::control::configure_tuned(cascade, " << job.header_namespace
+      << "::kTuned).\n"
+      << "#pragma once\n\n"
+      << "namespace " << job.header_namespace << " {\n\n"
+      << "struct LadrcLoopGains {\n"
+      << "  int order;  // plant order the loop was designed for (1 or 2)\n"
+      << "  double b0;  // input gain estimate\n"
+      << "  double w0;  // observer bandwidth [rad/s]\n"
+      << "  double wc;  // controller bandwidth [rad/s]\n"
+      << "};\n\n"
+      << "// The nominal model the job tuned against: limits, hover thrust and mixer come from it.\n"
+      << "struct Airframe {\n"
+      << "  double mass;             // m [kg]\n"
+      << "  double gravity;          // g [m/s^2]\n"
+      << "  double arm_length;       // l [m]\n"
+      << "  double thrust_coeff;     // C_T [N s^2/rad^2]\n"
+      << "  double torque_coeff;     // C_M [N m s^2/rad^2]\n"
+      << "  double inertia_x;        // Jx [kg m^2]\n"
+      << "  double inertia_y;        // Jy [kg m^2]\n"
+      << "  double inertia_z;        // Jz [kg m^2]\n"
+      << "  double rotor_speed_max;  // w_max [rad/s]\n"
+      << "};\n\n"
+      << "inline constexpr double kSampleTime = " << number(p.sample_time) << ";  // [s]\n"
+      << "inline constexpr bool kEulerObserver = " << (euler ? "true" : "false")
+      << ";  // false: exact zero-order-hold ESO\n"
+      << "inline constexpr Airframe kAirframe{" << number(p.mass) << ", " << number(p.gravity) << ", "
+      << number(p.arm_length) << ", " << number(p.thrust_coeff) << ", " << number(p.torque_coeff) << ", "
+      << number(p.inertia_x) << ", " << number(p.inertia_y) << ", " << number(p.inertia_z) << ", "
+      << number(p.max_rotor_speed()) << "};\n\n";
+  for (control::Loop l : control::kAllLoops) {
+    const int i = control::loop_index(l);
+    const auto& g = outcome.gains[i];
+    out << "inline constexpr LadrcLoopGains " << control::loop_name(l) << "{" << control::loop_order(l) << ", "
+        << number(g.b0) << ", " << number(g.w0) << ", " << number(g.wc) << "};  // "
+        << (outcome.tuned_by[i].empty() ? std::string("fixed (not tuned)") : "tuned in stage " + outcome.tuned_by[i])
+        << "\n";
+  }
+  out << "\n// In ladrc::control::Loop order: x, y, z, vx, vy, vz, theta, phi, psi.\n"
+      << "inline constexpr LadrcLoopGains kAllLoops[9] = {x, y, z, vx, vy, vz, theta, phi, psi};\n\n"
+      << "// Everything the runtime needs, in one object.\n"
+      << "struct TunedController {\n"
+      << "  double sample_time;  // [s]\n"
+      << "  bool euler_observer;\n"
+      << "  Airframe airframe;\n"
+      << "  LadrcLoopGains loops[9];  // kAllLoops\n"
+      << "};\n"
+      << "inline constexpr TunedController kTuned{kSampleTime, kEulerObserver, kAirframe,\n"
+      << "                                        {x, y, z, vx, vy, vz, theta, phi, psi}};\n\n"
+      << "}  // namespace " << job.header_namespace << "\n";
+  return out.str();
+}
+
+std::string history_csv(const TuneOutcome& outcome) {
+  std::string out = "stage,iteration,evaluations,best,mean,wall_seconds\n";
+  for (const StageOutcome& s : outcome.stages) {
+    for (const optimizer::IterationRecord& r : s.summary.history) {
+      out += s.name + "," + std::to_string(r.iteration) + "," + std::to_string(r.evaluations) + "," +
+             number(r.best_cost) + "," + number(r.mean_cost) + "," + number(r.wall_seconds) + "\n";
+    }
+  }
+  return out;
+}
+
+config::Json metrics_json(const TuneOutcome& outcome) {
+  config::Json stages = config::Json::array();
+  for (const StageOutcome& s : outcome.stages) {
+    config::Json scenarios = config::Json::array();
+    for (std::size_t i = 0; i < s.scenario_names.size(); ++i) {
+      simulation::Scenario named;
+      named.name = s.scenario_names[i];
+      scenarios.push_back(
+          {{"scenario", s.scenario_names[i]},
+           {"weight", s.scenario_weights[i]},
+           {"job_initial", output::metrics_to_json(s.metrics_job_initial[i], named, s.scenario_costs_job_initial[i])},
+           {"stage_entry", output::metrics_to_json(s.metrics_before[i], named, s.scenario_costs_before[i])},
+           {"stage_tuned", output::metrics_to_json(s.metrics_after[i], named, s.scenario_costs_after[i])},
+           {"final", output::metrics_to_json(s.metrics_final[i], named, s.scenario_costs_final[i])}});
+    }
+    stages.push_back({{"stage", s.name},
+                      {"cost_job_initial", s.cost_job_initial},
+                      {"cost_before", s.cost_before},
+                      {"cost_after", s.cost_after},
+                      {"cost_final", s.cost_final},
+                      {"scenarios", scenarios}});
+  }
+  return {{"stages", stages}};
+}
+
+void write_tune_outputs(const std::string& dir, const config::Job& job, const TuneOutcome& outcome) {
+  output::write_file_atomically(dir + "/gains.json", gains_json(job, outcome).dump(2) + "\n");
+  output::write_file_atomically(dir + "/table.md", table_markdown(job, outcome));
+  output::write_file_atomically(dir + "/table.csv", table_csv(outcome));
+  output::write_file_atomically(dir + "/gains.hpp", gains_header(job, outcome));
+  output::write_file_atomically(dir + "/history.csv", history_csv(outcome));
+  output::write_file_atomically(dir + "/metrics.json", metrics_json(outcome).dump(2) + "\n");
+}
+
+}  // namespace ladrc::tuning
