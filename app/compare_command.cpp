@@ -25,6 +25,7 @@
 #include "optimizer/optimizer_registry.hpp"
 #include "optimizer/test_functions.hpp"
 #include "output/atomic_file.hpp"
+#include "output/gnuplot.hpp"
 #include "output/number_format.hpp"
 #include "tuning/stage_setup.hpp"
 
@@ -69,7 +70,6 @@ std::string cell(double v, const char* format = "%.6g") {
 
 // Early costs can be divergence penalties (1e6) next to final costs of order one: show the
 // last decade of improvement, on a log axis only when the curves span more than that.
-bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 int run(const CompareOptions& o) {
   if (o.seeds < 1 || o.seeds > 1000)
@@ -78,12 +78,6 @@ int run(const CompareOptions& o) {
     throw config::InputError("--budget: must be in [1, 1e8], got " + std::to_string(o.budget));
   if (o.threads < 0) throw config::InputError("--threads: must be >= 0, got " + std::to_string(o.threads));
   if (!std::isnan(o.target) && !std::isfinite(o.target)) throw config::InputError("--target: must be finite");
-  // --out is spliced into the gnuplot script ('...' strings) and the shell command that runs
-  // it: a quote would end the string and the rest would run as gnuplot or shell commands.
-  if (std::any_of(o.out.begin(), o.out.end(),
-                  [](char c) { return c == '\'' || c == '\\' || static_cast<unsigned char>(c) < 0x20; }))
-    throw config::InputError(
-        "--out " + o.out + ": must not contain a quote, a backslash or a control character (it is passed to gnuplot)");
   const std::vector<std::string> names = split_names(o.optimizers);
   // The problem: one stage of a job, or a standard test function (--problem).
   std::optional<config::Job> job;
@@ -260,21 +254,22 @@ int run(const CompareOptions& o) {
   output::write_file_atomically(o.out + "/compare.json", report.dump(2) + "\n");
   output::write_file_atomically(o.out + "/convergence.csv", csv);
   bool plotted = false;
-  if (have_gnuplot()) {
+  if (output::gnuplot_available("gnuplot", nullptr)) {
     std::ostringstream gp;
-    gp << "set terminal pngcairo size 1000,560 noenhanced\nset output '" << o.out << "/convergence.png.tmp'\n"
+    // gnuplot runs in --out, so the script names its files relative to it.
+    gp << "set terminal pngcairo size 1000,560 noenhanced\nset output 'convergence.png.tmp'\n"
        << "set datafile separator ','\nset grid\nset key outside right top\n"
        << compare::convergence_y_axis(curves) << "set title 'Median best cost over " << o.seeds << " seeds, " << label
        << "'\n"
        << "set xlabel 'evaluations'\nset ylabel 'best cost'\nplot ";
     for (std::size_t i = 0; i < names.size(); ++i) {
-      gp << (i ? ", " : "") << "'" << o.out << "/convergence.csv' using 1:" << i + 2 << " with lines lw 2 lc "
-         << i % 8 + 1 << " dt " << i / 8 + 1 << " title '" << names[i] << "'";
+      gp << (i ? ", " : "") << "'convergence.csv' using 1:" << i + 2 << " with lines lw 2 lc " << i % 8 + 1 << " dt "
+         << i / 8 + 1 << " title '" << names[i] << "'";
     }
     gp << "\n";
     output::write_file_atomically(o.out + "/convergence.gp", gp.str());
-    plotted = std::system(("gnuplot '" + o.out + "/convergence.gp' 2>/dev/null").c_str()) == 0 &&
-              std::rename((o.out + "/convergence.png.tmp").c_str(), (o.out + "/convergence.png").c_str()) == 0;
+    plotted =
+        output::run_gnuplot("gnuplot", o.out, "convergence.gp", "convergence.png.tmp", "convergence.png", "").drawn;
   }
   md << "\n"
      << (plotted ? "![convergence](convergence.png)\n"

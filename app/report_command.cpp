@@ -17,6 +17,7 @@
 #include "config/input_error.hpp"
 #include "config/job_loader.hpp"
 #include "output/atomic_file.hpp"
+#include "output/gnuplot.hpp"
 #include "output/version.hpp"
 #include "report/report_experiments.hpp"
 #include "report/report_history.hpp"
@@ -230,15 +231,15 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
 
   // Then the pictures.
   std::string gnuplot_version;
-  const bool have_gnuplot = report::gnuplot_available(o.gnuplot, &gnuplot_version);
-  std::vector<report::PlotRun> runs(content.figures.size());
+  const bool have_gnuplot = output::gnuplot_available(o.gnuplot, &gnuplot_version);
+  std::vector<output::PlotRun> runs(content.figures.size());
   for (std::size_t i = 0; i < content.figures.size() && have_gnuplot; ++i) {
     const std::string& stem = content.figures[i].figure.stem;
-    runs[i] = report::run_gnuplot(o.gnuplot, (out / "plots").string(), stem + ".gp", "../" + stem + ".png.tmp",
+    runs[i] = output::run_gnuplot(o.gnuplot, (out / "plots").string(), stem + ".gp", "../" + stem + ".png.tmp",
                                   "../" + stem + ".png", stem + ".log");
   }
   int drawn = 0;
-  for (const report::PlotRun& r : runs) drawn += r.drawn;
+  for (const output::PlotRun& r : runs) drawn += r.drawn;
 
   std::ostringstream md;
   md << "# Reproduction of the paper's section 4 (Figures 6-13)\n\n"

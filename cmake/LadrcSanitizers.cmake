@@ -55,7 +55,7 @@ if(LADRC_FUZZ)
   endif()
   if(NOT LADRC_SANITIZE)
     # The sanitizer runtime both finds the bugs and defines the coverage callbacks that the
-    # instrumented app library calls from every executable linking it.
+    # instrumented config library calls from every executable linking it.
     message(FATAL_ERROR "LADRC_FUZZ needs LADRC_SANITIZE (e.g. -DLADRC_SANITIZE=address,undefined)")
   endif()
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${PROJECT_BINARY_DIR}/tests/fuzz)

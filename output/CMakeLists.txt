@@ -4,6 +4,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/output/versi
 ladrc_library(output
   SOURCES
   atomic_file.cpp
+  gnuplot.cpp
   trace_csv.cpp
   metrics_json.cpp
   progress.cpp

@@ -52,17 +52,4 @@ std::string figure_data(const Figure& f);
 // them from the directory it runs in).
 std::string figure_script(const Figure& f, const std::string& data_file, const std::string& png_file);
 
-struct PlotRun {
-  bool drawn = false;
-  std::string message;  // why not, when not drawn (gnuplot missing, its error)
-};
-
-// Runs `gnuplot script` in `directory`, its stderr to `log_file`; on success renames
-// `temporary_png` to `final_png` (both relative to `directory`).
-PlotRun run_gnuplot(const std::string& gnuplot, const std::string& directory, const std::string& script,
-                    const std::string& temporary_png, const std::string& final_png, const std::string& log_file);
-
-// Whether `gnuplot` can be started at all (exec of `gnuplot --version` succeeds).
-bool gnuplot_available(const std::string& gnuplot, std::string* version);
-
 }  // namespace ladrc::report

@@ -9,10 +9,16 @@
 #      exceptions, with the controller in float and in double;
 #   5. fly the hover and fail unless the final position error is below LADRC_CONSUMER_TOL
 #      (default 0.01 m).
-# Usage: scripts/consumer_check.sh [BUILD_DIR]   (default: $LADRC_BUILD_DIR or build/)
+# Usage: scripts/consumer_check.sh [BUILD_DIR]: installs from a build tree that already has
+# ladrc-tune built (test.sh passes its own); without one, builds the consumer preset of
+# CMakePresets.json (the package alone, no tests or benches) in build-consumer/ first.
 set -euo pipefail
 LADRC_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-BUILD_DIR="${1:-${LADRC_BUILD_DIR:-$LADRC_ROOT/build}}"
+BUILD_DIR="${1:-${LADRC_BUILD_DIR:-}}"
+if [ -z "$BUILD_DIR" ]; then
+  (cd "$LADRC_ROOT" && cmake --preset consumer >/dev/null && cmake --build --preset consumer -j"$(nproc)" >/dev/null)
+  BUILD_DIR="$LADRC_ROOT/build-consumer"
+fi
 TOL="${LADRC_CONSUMER_TOL:-0.01}"
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/ladrc-consumer-XXXXXX")"
 trap 'rm -rf "$WORK"' EXIT

@@ -40,6 +40,7 @@ ladrc_install_missing() {
 ladrc_build() {
   local build_dir="$1"
   shift
-  cmake -S "$LADRC_ROOT" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  # The release preset of CMakePresets.json, in the folder asked for.
+  (cd "$LADRC_ROOT" && cmake --preset release -B "$build_dir" "$@" >/dev/null)
   cmake --build "$build_dir" -j"$(nproc)"
 }

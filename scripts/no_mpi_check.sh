@@ -6,8 +6,7 @@
 set -euo pipefail
 LADRC_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${1:-$LADRC_ROOT/build-nompi}"
-cmake -S "$LADRC_ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DLADRC_WITH_MPI=OFF -DLADRC_WITH_PAGMO=OFF \
-  -DLADRC_BUILD_TESTS=OFF -DLADRC_BUILD_BENCH=OFF >/dev/null
+(cd "$LADRC_ROOT" && cmake --preset no-mpi -B "$BUILD_DIR" >/dev/null)  # CMakePresets.json
 cmake --build "$BUILD_DIR" -j"$(nproc)" --target ladrc-tune >/dev/null
 tool="$BUILD_DIR/bin/ladrc-tune"
 out="$(mktemp -d)"

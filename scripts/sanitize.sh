@@ -58,9 +58,8 @@ targets=()
 [[ " $PARTS " == *" fuzz "* ]] && targets+=(fuzz_job fuzz_scenario fuzz_gains)
 [ ${#targets[@]} -gt 0 ] || fail "LADRC_SANITIZE_PARTS='$PARTS' names no part (use: test, fuzz)"
 echo "== sanitize: clang ASan+UBSan build in $SAN_DIR (${targets[*]})" >&2
-cmake -S "$LADRC_ROOT" -B "$SAN_DIR" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
-  -DLADRC_BUILD_BENCH=OFF -DLADRC_WARNINGS_AS_ERRORS=ON -DLADRC_WITH_MPI=OFF -DLADRC_WITH_PAGMO=OFF \
-  -DLADRC_SANITIZE=address,undefined -DLADRC_FUZZ=ON ${LADRC_SAN_CMAKE_ARGS:-} >"$SAN_DIR/configure.log" 2>&1 || {
+# The sanitize preset of CMakePresets.json, in SAN_DIR.
+(cd "$LADRC_ROOT" && cmake --preset sanitize -B "$SAN_DIR" ${LADRC_SAN_CMAKE_ARGS:-}) >"$SAN_DIR/configure.log" 2>&1 || {
   cat "$SAN_DIR/configure.log" >&2
   fail "configuring the clang ASan+UBSan build in $SAN_DIR (log above)"
 }

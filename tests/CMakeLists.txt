@@ -18,7 +18,32 @@ if(LADRC_MPI_TESTS)
 endif()
 ladrc_target_defaults(ladrc_tests)
 add_dependencies(ladrc_tests ladrc-tune)
-gtest_discover_tests(ladrc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# Labels (README "Building and testing by hand"): `unit` runs no process of ours (seconds:
+# `ctest -L unit`), `cli` runs ladrc-tune as a user would, `mpi` runs it under mpirun, and
+# `-slow` marks the suites whose tests take several seconds each. ctest -L takes a regular
+# expression, so `-L cli` includes cli-slow, `-L slow` is every slow one and `-LE slow` the
+# rest. One label per test: gtest_discover_tests flattens a list of labels. One discovery
+# per label, filtering by suite name.
+set(LADRC_CLI_SUITES "Cli*:BadInputCli*:OutputSafety*:TraceReplay*:TuneClusterCli*")
+set(LADRC_SLOW_CLI_SUITES "BadInputCli*:CliTune*:CliReport*:CliSimulate*")
+gtest_discover_tests(ladrc_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*-${LADRC_CLI_SUITES}:Mpi*"
+                     PROPERTIES TIMEOUT 300 LABELS unit)
+gtest_discover_tests(ladrc_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${LADRC_CLI_SUITES}-${LADRC_SLOW_CLI_SUITES}"
+                     PROPERTIES TIMEOUT 300 LABELS cli)
+gtest_discover_tests(ladrc_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${LADRC_SLOW_CLI_SUITES}"
+                     PROPERTIES TIMEOUT 300 LABELS cli-slow)
+if(LADRC_MPI_TESTS)
+  gtest_discover_tests(ladrc_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Mpi*" PROPERTIES TIMEOUT 300 LABELS mpi-slow)
+endif()
+if(LADRC_MPI_TESTS AND LADRC_BUILD_BENCH)
+  # The farm bench (bench/mpi_farm_bench.cpp) checks every item of every batch; 13 items over
+  # 3 ranks with rank 0 taking over queued chunks exercises the guided chunks and the late
+  # answers it drops.
+  add_test(NAME MpiFarm.EveryItemComesBackRightOnThreeRanks
+           COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 3
+                   $<TARGET_FILE:ladrc_mpi_farm_bench> --items 13 --batches 300 --item-us 20)
+  set_tests_properties(MpiFarm.EveryItemComesBackRightOnThreeRanks PROPERTIES TIMEOUT 120 LABELS mpi)
+endif()
 
 # The layout's one-way dependencies on the sources' includes (the links are checked when
 # CMake configures, cmake/LadrcLayering.cmake).
@@ -26,4 +51,5 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME Layout.SourcesIncludeOnlyTheFoldersBelowThem
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/layering_check.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Layout.SourcesIncludeOnlyTheFoldersBelowThem PROPERTIES LABELS unit)
 endif()

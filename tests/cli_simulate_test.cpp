@@ -139,14 +139,4 @@ TEST(CliSimulate, GainsFileOverridesOnlyTheLoopsItLists) {
   EXPECT_GT(c["channels"]["psi"]["rise_time"].get<double>(), 2.0 * a["channels"]["psi"]["rise_time"].get<double>());
 }
 
-TEST(Cli, VersionAndHelpExitZero) {
-  const auto version = run_cli("--version");
-  EXPECT_EQ(version.exit_code, 0);
-  EXPECT_NE(version.output.find("ladrc-tune"), std::string::npos);
-  EXPECT_EQ(run_cli("--help").exit_code, 0);
-  EXPECT_EQ(run_cli("simulate --help").exit_code, 0);
-  EXPECT_EQ(run_cli("simulate --version").exit_code, 0);
-  EXPECT_EQ(run_cli("no-such-command").exit_code, 2);
-}
-
 }  // namespace

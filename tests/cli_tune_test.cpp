@@ -54,6 +54,13 @@ std::string quick_job() {
 #endif
 }
 
+// configs/quick.json, to be mutated and written back with write_job.
+Json paper_job() { return Json::parse(read_text(source_path("configs/quick.json"))); }
+
+std::string write_job(const TempDir& dir, const Json& job) {
+  return ladrc::testing::write_job_beside_shipped_scenarios(dir, job.dump(2));
+}
+
 TEST(CliTune, QuickJobWritesEveryOutput) {
   TempDir dir;
   const auto r = run_cli("tune " + quick_job() + " --out " + dir.file("out") + " --threads 2");
@@ -227,78 +234,6 @@ TEST(CliTune, ResumeOfAMissingOrForeignCheckpointExitsTwo) {
   const auto r = run_cli("tune --resume " + dir.file("foreign"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("checkpoint"), std::string::npos) << r.output;
-}
-
-TEST(CliValidate, ShippedJobsAreValid) {
-  for (const char* job : {"configs/paper.json", "configs/quick.json"}) {
-    const auto r = run_cli("validate " + source_path(job));
-    EXPECT_EQ(r.exit_code, 0) << job << "\n" << r.output;
-  }
-}
-
-Json paper_job() { return Json::parse(read_text(source_path("configs/quick.json"))); }
-
-// Writes a mutated quick job next to the shipped scenarios so relative paths resolve.
-std::string write_job(const TempDir& dir, const Json& job) {
-  std::filesystem::create_directories(dir.file("configs"));
-  std::filesystem::copy(source_path("configs/scenarios"), dir.file("configs/scenarios"),
-                        std::filesystem::copy_options::recursive | std::filesystem::copy_options::skip_existing);
-  return dir.write("configs/job.json", job.dump(2));
-}
-
-TEST(CliValidate, ReportsEveryProblemWithItsJsonPointer) {
-  TempDir dir;
-  Json job = paper_job();
-  job["stages"][0]["optimizer"] = {{"swarm_size", -3}};
-  job["stages"][1]["loops"][0] = "tehta";
-  job["stages"][2]["scenarios"][0] = "scenarios/paper_hover_nosie.json";
-  job["stages"][3]["bounds"] = {{"psi", {{"wc", {50, 5}}}}};
-  job["optimizer"]["name"] = "hpos";
-  job["cots"] = {};
-  const std::string path = write_job(dir, job);
-  const auto r = run_cli("validate " + path);
-  EXPECT_EQ(r.exit_code, 2);
-  for (const char* expected :
-       {"/stages/0/optimizer/swarm_size: must be an integer in [2, 100000], got -3", "/stages/1/loops/0",
-        "did you mean \"theta\"", "/stages/2/scenarios/0", "paper_hover_noise.json", "/stages/3/bounds/psi/wc",
-        "inverted", "/optimizer/name", "did you mean \"hpso\"", "/cots", "did you mean \"cost\""}) {
-    EXPECT_NE(r.output.find(expected), std::string::npos) << "missing: " << expected << "\n" << r.output;
-  }
-}
-
-TEST(CliValidate, TuneWritesNothingForABadJob) {
-  TempDir dir;
-  Json job = paper_job();
-  job["stages"][0]["loops"] = Json::array();
-  const std::string path = write_job(dir, job);
-  const auto r = run_cli("tune " + path + " --out " + dir.file("out"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("/stages/0/loops"), std::string::npos) << r.output;
-  EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
-}
-
-TEST(CliValidate, ScenarioProblemsNameTheScenarioFile) {
-  TempDir dir;
-  Json job = paper_job();
-  const std::string path = write_job(dir, job);
-  dir.write("configs/scenarios/paper_mass_plus30.json", R"({"duration": "long"})");
-  const auto r = run_cli("validate " + path);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("paper_mass_plus30.json"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("/duration"), std::string::npos) << r.output;
-}
-
-}  // namespace
-
-namespace {
-
-TEST(CliValidate, HeaderNamespaceMustBeAnIdentifier) {
-  TempDir dir;
-  Json job = paper_job();
-  job["header_namespace"] = "g; int evil() { return 1; } namespace x";
-  const auto r = run_cli("validate " + write_job(dir, job));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("/header_namespace"), std::string::npos) << r.output;
 }
 
 TEST(CliTune, VariantsExpandIntoAnEnsembleAndLogJsonlRecordsProgress) {

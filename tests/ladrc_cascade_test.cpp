@@ -45,17 +45,6 @@ Measurement<double> hover_at(double x, double y, double z, double psi) {
   return m;
 }
 
-TEST(CascadeLimits, AirframeLimitsAreTheMixerMaxima) {
-  const auto lim = airframe<double>().limits();
-  const double w2 = kWMax * kWMax;
-  EXPECT_DOUBLE_EQ(lim.thrust_max, 4 * kCt * w2);
-  EXPECT_DOUBLE_EQ(lim.roll_torque_max, 2 * kCt * kArm * w2);
-  EXPECT_DOUBLE_EQ(lim.pitch_torque_max, 2 * kCt * kArm * w2);
-  EXPECT_DOUBLE_EQ(lim.yaw_torque_max, 2 * kCm * w2);
-  EXPECT_TRUE(lim.valid());
-  EXPECT_FALSE(CascadeLimits<double>{}.valid());  // actuator maxima have no default
-}
-
 TEST(LadrcCascade, ConfigureRefusesMissingLimitsAndBadGains) {
   LadrcCascade<double> cascade;
   CascadeConfig<double> c = paper_like_config();

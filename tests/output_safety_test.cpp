@@ -62,15 +62,18 @@ TEST(OutputSafety, StageNamesThatCouldBePathsAreRefused) {
   }
 }
 
-TEST(OutputSafety, CompareRefusesAnOutFolderThatWouldBreakOutOfTheGnuplotScript) {
+// gnuplot runs in --out with a script that names its files relative to it, started without
+// a shell: a folder name that would end a quoted string and run a command is just a name.
+TEST(OutputSafety, CompareOutFolderNamedLikeAnInjectionIsOnlyAName) {
   TempDir dir;
   const std::string job = dir.write("job.json", small_job(dir).dump(2));
   const std::string marker = dir.file("INJECTED");
   const std::string out = dir.file("x'; system 'touch " + marker + "'; '");
   const auto r = run_cli("compare " + job + " --quiet --seeds 1 --budget 16 --optimizers pso --out \"" + out + "\"");
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out + "/compare.md"));
+  const std::string script = read_text(out + "/convergence.gp");
+  EXPECT_EQ(script.find(marker), std::string::npos) << script;
   EXPECT_FALSE(fs::exists(marker));
 }
 

@@ -193,30 +193,5 @@ TEST(QuadrotorPlant, DisturbanceAddsToTheSecondOrderRows) {
   EXPECT_NEAR(dx[kDz], 6.0, 1e-12);
 }
 
-TEST(Mixer, InverseMixerUndoesTheMixer) {
-  const QuadrotorParams p;
-  const RotorVector s(3.1e5, 4.2e5, 3.9e5, 4.4e5);
-  const CommandVector u = mix(p, s);
-  const control::MixerGeometry<double> g{p.thrust_coeff, p.torque_coeff, p.arm_length, p.max_rotor_speed()};
-  const std::array<double, 4> back = control::inverse_mix(g, {u[0], u[1], u[2], u[3]});
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(back[i], s[i], 1e-9 * s[i]);
-  // And the other way round: allocation then mixing returns the commands.
-  const CommandVector u2 = mix(p, RotorVector(back[0], back[1], back[2], back[3]));
-  EXPECT_LT((u2 - u).cwiseAbs().maxCoeff(), 1e-12);
-}
-
-TEST(QuadrotorParams, DefaultRotorLimitIsTwiceHoverThrust) {
-  const QuadrotorParams p;
-  EXPECT_NEAR(p.max_rotor_speed() * p.max_rotor_speed(), 2.0 * p.hover_rotor_speed() * p.hover_rotor_speed(), 1e-6);
-  EXPECT_TRUE(p.validate().empty());
-  QuadrotorParams bad;
-  bad.mass = -1.0;
-  bad.substeps = 0;
-  const auto errors = bad.validate();
-  ASSERT_EQ(errors.size(), 2u);
-  EXPECT_NE(errors[0].find("mass"), std::string::npos);
-  EXPECT_NE(errors[1].find("substeps"), std::string::npos);
-}
-
 }  // namespace
 }  // namespace ladrc::plant

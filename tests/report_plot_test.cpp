@@ -1,5 +1,5 @@
-// The gnuplot writer: data blocks line up with the plot clauses, references are dashed,
-// labels are quoted safely, and a missing gnuplot is reported rather than thrown.
+// The gnuplot writer: data blocks line up with the plot clauses, references are dashed and
+// labels are quoted safely (starting gnuplot: gnuplot_test.cpp).
 
 #include "report/report_plot.hpp"
 
@@ -51,16 +51,6 @@ TEST(ReportPlot, ScriptDrawsReferencesDashedAndEscapesLabels) {
   EXPECT_NE(script.find("a \\\"quoted\\\" title"), std::string::npos) << script;
   EXPECT_NE(script.find("back\\\\slash"), std::string::npos) << script;
   EXPECT_NE(script.find("set xlabel \"t [s]\""), std::string::npos);
-}
-
-TEST(ReportPlot, MissingGnuplotIsReportedNotThrown) {
-  ladrc::testing::TempDir dir;
-  EXPECT_FALSE(gnuplot_available("/nonexistent/gnuplot", nullptr));
-  const PlotRun run =
-      run_gnuplot("/nonexistent/gnuplot", dir.path().string(), "fig.gp", "fig.png.tmp", "fig.png", "fig.log");
-  EXPECT_FALSE(run.drawn);
-  EXPECT_NE(run.message.find("could not be started"), std::string::npos) << run.message;
-  EXPECT_FALSE(std::filesystem::exists(dir.file("fig.png")));
 }
 
 }  // namespace

@@ -59,4 +59,13 @@ inline std::string read_text(const std::string& path) {
   return s.str();
 }
 
+// Writes a job next to copies of the shipped scenarios, so that its relative scenario paths
+// resolve as they do for configs/*.json; returns the job file's path.
+inline std::string write_job_beside_shipped_scenarios(const TempDir& dir, const std::string& job_text) {
+  std::filesystem::create_directories(dir.file("configs"));
+  std::filesystem::copy(source_path("configs/scenarios"), dir.file("configs/scenarios"),
+                        std::filesystem::copy_options::recursive | std::filesystem::copy_options::skip_existing);
+  return dir.write("configs/job.json", job_text);
+}
+
 }  // namespace ladrc::testing
