@@ -85,17 +85,8 @@ std::vector<double> distance_series(const std::vector<double>& ax, const std::ve
 }
 
 const char* verdict_name(Verdict v) {
-  switch (v) {
-    case Verdict::kReproduced:
-      return "reproduced";
-    case Verdict::kPartly:
-      return "partly";
-    case Verdict::kNotReproduced:
-      return "not reproduced";
-    case Verdict::kNotTested:
-      return "not tested";
-  }
-  return "";
+  constexpr const char* kNames[] = {"reproduced", "partly", "not reproduced", "not tested"};  // by Verdict
+  return kNames[static_cast<std::size_t>(v)];
 }
 
 Verdict at_most(double ours, double limit, double slack) {
@@ -110,6 +101,10 @@ Verdict matches_or_below(double ours, double paper, double tolerance) {
   if (std::fabs(ours - paper) <= tolerance) return Verdict::kReproduced;
   if (ours < paper) return Verdict::kPartly;
   return Verdict::kNotReproduced;
+}
+
+Verdict both_or_one(bool first, bool second) {
+  return first && second ? Verdict::kReproduced : (first || second ? Verdict::kPartly : Verdict::kNotReproduced);
 }
 
 namespace {

@@ -48,16 +48,17 @@ const char* verdict_name(Verdict v);
 
 // One row: the paper's statement and number, our measurement per controller, the verdict
 // and the reason. `rule` says how the verdict follows from the numbers.
+// Every field has a default, so that a designated initializer names only what it sets.
 struct ClaimRow {
-  std::string figure;     // "Fig. 7"
-  std::string claim;      // what the paper says
-  std::string paper;      // its number, as printed
-  std::string ladrc_tdc;  // ours: LADRC + fault processor (the paper's controller)
-  std::string ladrc;      // ours: LADRC alone
-  std::string pid;        // ours: the PID baseline
+  std::string figure{};     // "Fig. 7"
+  std::string claim{};      // what the paper says
+  std::string paper{};      // its number, as printed
+  std::string ladrc_tdc{};  // ours: LADRC + fault processor (the paper's controller)
+  std::string ladrc{};      // ours: LADRC alone
+  std::string pid{};        // ours: the PID baseline
   Verdict verdict = Verdict::kNotTested;
-  std::string rule;  // how the verdict was decided
-  std::string note;  // where we differ, by how much and why we think so
+  std::string rule{};  // how the verdict was decided
+  std::string note{};  // where we differ, by how much and why we think so
 };
 
 // Verdict for a "ours at most `limit`" claim (a bound the paper states): reproduced when
@@ -67,6 +68,10 @@ Verdict at_most(double ours, double limit, double slack);
 // `tolerance`; partly when ours is below the paper's (the qualitative claim "small
 // overshoot" holds, the number does not); not reproduced when above by more.
 Verdict matches_or_below(double ours, double paper, double tolerance);
+
+// Verdict for a claim of two conditions ("faster and calmer"): reproduced when both hold,
+// partly when one does, not reproduced when neither does.
+Verdict both_or_one(bool first, bool second);
 
 std::string claims_markdown(const std::vector<ClaimRow>& rows);
 std::string claims_csv(const std::vector<ClaimRow>& rows);

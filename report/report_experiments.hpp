@@ -1,7 +1,8 @@
 #pragma once
 // The section-4 experiments of the paper (Figures 6-13) as `ladrc-tune report` runs them:
-// which flights, which figure each becomes, and the claims table computed from the same
-// flights. No I/O here: app/report_command.cpp writes what this returns.
+// flies the experiment table's flights (report/report_experiment_table.hpp), draws each figure
+// (one file per figure, report/report_fig*.cpp) and gathers the claims table computed from the
+// same flights. No I/O here: app/report_command.cpp writes what this returns.
 
 #include <string>
 #include <vector>
@@ -41,18 +42,5 @@ struct ReportContent {
 // Flies every flight (about 30, well under a second) and builds figures and claims.
 // Throws InputError for bad scenarios or gains.
 ReportContent build_report(const ReportInputs& inputs);
-
-// The "true" total disturbance of the yaw loop, in the ESO's model ddpsi = f + b0 u:
-// f_true(k) = (dpsi(k+1) - dpsi(k)) / Ts - b0 u(k), from the true states of the trace (the
-// mean yaw acceleration over period k, exact for the held input) and the command u(k) the
-// loop issued (Uc4). One value per period; the last period has none (NaN).
-std::vector<double> true_total_disturbance(const std::vector<double>& rate, const std::vector<double>& command,
-                                           double b0, double ts);
-
-// What an exact ESO with all poles at w0 reports of a total disturbance f: f through
-// w0^3/(s + w0)^3 (the observer's transfer from f to z_{n+1}), discretised with the ZOH
-// pole exp(-w0 Ts) and one period late (z(k) has seen the period ending at k). NaNs in f
-// hold the last value.
-std::vector<double> observer_view(const std::vector<double>& f, double w0, double ts);
 
 }  // namespace ladrc::report

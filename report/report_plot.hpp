@@ -23,26 +23,28 @@ struct Series {
   SeriesStyle style;
 };
 
+// Every field has a default ({} for the empty ones), so that a designated initializer names
+// only what it sets.
 struct Panel {
-  std::string title;
-  std::string xlabel, ylabel;  // with units, e.g. "t [s]", "ψ [rad]"
-  std::vector<Series> series;
+  std::string title{};
+  std::string xlabel{}, ylabel{};  // with units, e.g. "t [s]", "ψ [rad]"
+  std::vector<Series> series{};
   // Grid cell and span; panels with span > 1 are drawn across columns.
   int row = 0, column = 0, column_span = 1;
   bool equal_axes = false;  // x and y on the same scale (a flight path)
   bool log_y = false;
-  double xmin = 0.0, xmax = 0.0;         // xmin < xmax: fixed x range, else autoscale
-  double ymin = 0.0, ymax = 0.0;         // ymin < ymax: fixed y range
-  std::string key = "top right";         // gnuplot `set key` position
-  std::vector<double> vertical_markers;  // dashed grey lines at these x (a fault, a deadline)
+  double xmin = 0.0, xmax = 0.0;           // xmin < xmax: fixed x range, else autoscale
+  double ymin = 0.0, ymax = 0.0;           // ymin < ymax: fixed y range
+  std::string key = "top right";           // gnuplot `set key` position
+  std::vector<double> vertical_markers{};  // dashed grey lines at these x (a fault, a deadline)
 };
 
 struct Figure {
-  std::string stem;   // file name without extension: fig07_attitude_steps
-  std::string title;  // above the panels
+  std::string stem{};   // file name without extension: fig07_attitude_steps
+  std::string title{};  // above the panels
   int rows = 1, columns = 1;
   int width = 1100, height = 700;  // pixels
-  std::vector<Panel> panels;
+  std::vector<Panel> panels{};
 };
 
 // The data file: every series of every panel as an index block "x y" (6 significant digits:
