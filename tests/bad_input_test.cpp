@@ -29,11 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using config::Json;
-using testing::CommandResult;
-using testing::read_text;
-using testing::run_cli;
-using testing::source_path;
-using testing::TempDir;
+using namespace ladrc::testing;
 
 // ---------------------------------------------------------------------------------------
 // Mutations

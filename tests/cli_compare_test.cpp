@@ -15,10 +15,7 @@
 
 namespace {
 
-using ladrc::testing::read_text;
-using ladrc::testing::run_cli;
-using ladrc::testing::source_path;
-using ladrc::testing::TempDir;
+using namespace ladrc::testing;
 
 TEST(CliCompare, WritesStatisticsForEveryOptimiserAtEqualBudget) {
   TempDir dir;

@@ -9,10 +9,7 @@
 
 namespace {
 
-using ladrc::testing::read_text;
-using ladrc::testing::run_cli;
-using ladrc::testing::source_path;
-using ladrc::testing::TempDir;
+using namespace ladrc::testing;
 
 const char* kHover = R"({"duration": 3, "initial_state": {"z": 1}, "references": {"z": 1},
   "faults": [{"rotor": 2, "alpha": 0.8, "start": 1.0}], "fault_processor": {"enabled": true, "filter_tau": 0.2}})";

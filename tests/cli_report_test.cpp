@@ -10,10 +10,7 @@
 
 namespace {
 
-using ladrc::testing::read_text;
-using ladrc::testing::run_cli;
-using ladrc::testing::source_path;
-using ladrc::testing::TempDir;
+using namespace ladrc::testing;
 namespace fs = std::filesystem;
 
 const char* kFigures[] = {"fig06_yaw_optimisation", "fig07_attitude_steps",       "fig08_hover_noise",

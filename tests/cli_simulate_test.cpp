@@ -10,9 +10,7 @@
 
 namespace {
 
-using ladrc::testing::run_cli;
-using ladrc::testing::source_path;
-using ladrc::testing::TempDir;
+using namespace ladrc::testing;
 
 TEST(CliSimulate, EveryShippedScenarioRunsWithBothControllers) {
   int count = 0;

@@ -21,10 +21,7 @@
 
 namespace {
 
-using ladrc::testing::read_text;
-using ladrc::testing::run_cli;
-using ladrc::testing::source_path;
-using ladrc::testing::TempDir;
+using namespace ladrc::testing;
 using Json = nlohmann::json;
 
 // The job these tests tune: configs/quick.json. Under the sanitizers (LADRC_TESTS_SANITIZED, set

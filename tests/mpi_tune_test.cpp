@@ -22,10 +22,7 @@
 
 namespace {
 
-using ladrc::testing::read_text;
-using ladrc::testing::run_cli;
-using ladrc::testing::source_path;
-using ladrc::testing::TempDir;
+using namespace ladrc::testing;
 using Json = nlohmann::json;
 
 std::string quick_job() { return source_path("configs/quick.json"); }

@@ -16,10 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using testing::read_text;
-using testing::run_cli;
-using testing::source_path;
-using testing::TempDir;
+using namespace ladrc::testing;
 
 // quick.json's yaw stage alone on a small budget, in `dir` with the scenarios beside it.
 json small_job(const TempDir& dir) {

@@ -10,10 +10,7 @@
 
 namespace {
 
-using ladrc::testing::read_text;
-using ladrc::testing::run_cli;
-using ladrc::testing::source_path;
-using ladrc::testing::TempDir;
+using namespace ladrc::testing;
 using Json = nlohmann::json;
 
 TEST(TuneClusterCli, GainsJsonRecordsTheThreadsSettingAndNoWallTime) {
