@@ -15,9 +15,12 @@
 #include "optimizer/optimizer_registry.hpp"
 #include "optimizer/pso.hpp"
 #include "optimizer/test_functions.hpp"
+#include "optimizer_test_support.hpp"
 
 namespace ladrc::optimizer {
 namespace {
+
+using testing::budget_only;
 
 double distance(const std::vector<double>& a, const std::vector<double>& b) {
   double s = 0.0;
@@ -28,13 +31,6 @@ double distance(const std::vector<double>& a, const std::vector<double>& b) {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-StoppingCriteria budget_only(std::size_t budget) {
-  StoppingCriteria stop;
-  stop.max_iterations = 0;
-  stop.max_evaluations = budget;
-  return stop;
 }
 
 TEST(Hpso, ReachesTheSphereOptimumWhenGivenFiveThousandEvaluations) {

@@ -15,16 +15,12 @@
 #include "optimizer/optimizer_registry.hpp"
 #include "optimizer/pso.hpp"
 #include "optimizer/test_functions.hpp"
+#include "optimizer_test_support.hpp"
 
 namespace ladrc::optimizer {
 namespace {
 
-StoppingCriteria budget_only(std::size_t budget) {
-  StoppingCriteria stop;
-  stop.max_iterations = 0;
-  stop.max_evaluations = budget;
-  return stop;
-}
+using testing::budget_only;
 
 TEST(Pso, ReachesTheSphereOptimumWhenTheTopologyIsARing) {
   for (SwarmTopology topology : {SwarmTopology::kRing, SwarmTopology::kGrowingRing}) {

@@ -15,16 +15,12 @@
 #include "optimizer/optimizer_registry.hpp"
 #include "optimizer/pso.hpp"
 #include "optimizer/test_functions.hpp"
+#include "optimizer_test_support.hpp"
 
 namespace ladrc::optimizer {
 namespace {
 
-StoppingCriteria budget_only(std::size_t budget) {
-  StoppingCriteria stop;
-  stop.max_iterations = 0;
-  stop.max_evaluations = budget;
-  return stop;
-}
+using testing::budget_only;
 
 // An objective that records every point it is handed outside the user's box. The minimum
 // is the upper corner, so the swarm keeps hitting the walls; two dimensions are log-scaled.
