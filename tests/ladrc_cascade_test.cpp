@@ -9,61 +9,35 @@
 #include <limits>
 #include <numbers>
 
+#include "cascade_test_support.hpp"
+#include "control/airframe_config.hpp"
 #include "table1_constants.hpp"
 
 namespace ladrc::control {
 namespace {
 
+using namespace ladrc::testing;
 using namespace ladrc::testing::table1;
-
-CascadeConfig<double> paper_like_config() {
-  CascadeConfig<double> c;
-  const auto set = [&](Loop l, double b0, double w0, double wc) { c.gains[loop_index(l)] = {b0, w0, wc}; };
-  // Outer observers stay below the inner loops' bandwidth: a vx observer at w0 = 20 against
-  // an attitude loop at wc = 15 chases the attitude lag as a disturbance and limit-cycles.
-  set(Loop::kX, 1.0, 3.0, 0.6);
-  set(Loop::kY, 1.0, 3.0, 0.6);
-  set(Loop::kZ, 1.0, 10.0, 2.0);
-  set(Loop::kVx, kG, 6.0, 2.0);
-  set(Loop::kVy, kG, 6.0, 2.0);
-  set(Loop::kVz, 1.0 / kMass, 40.0, 8.0);
-  set(Loop::kTheta, 1.0 / kJy, 100.0, 15.0);
-  set(Loop::kPhi, 1.0 / kJx, 100.0, 15.0);
-  set(Loop::kPsi, 1.0 / kJz, 60.0, 8.0);
-  c.limits = airframe<double>().limits();
-  c.sample_time = kTs;
-  c.hover_thrust = kMass * kG;
-  return c;
-}
-
-Measurement<double> hover_at(double x, double y, double z, double psi) {
-  Measurement<double> m{};
-  m[kX] = x;
-  m[kY] = y;
-  m[kZ] = z;
-  m[kPsi] = psi;
-  return m;
-}
 
 TEST(LadrcCascade, ConfigureRefusesMissingLimitsAndBadGains) {
   LadrcCascade<double> cascade;
-  CascadeConfig<double> c = paper_like_config();
+  CascadeConfig<double> c = paper_like_ladrc_config();
   c.limits = CascadeLimits<double>{};
   EXPECT_FALSE(cascade.configure(c));
-  c = paper_like_config();
+  c = paper_like_ladrc_config();
   c.gains[loop_index(Loop::kPsi)].w0 = -1.0;
   EXPECT_FALSE(cascade.configure(c));
-  c = paper_like_config();
+  c = paper_like_ladrc_config();
   c.hover_thrust = 2 * c.limits.thrust_max;
   EXPECT_FALSE(cascade.configure(c));
   EXPECT_FALSE(cascade.configured());
-  EXPECT_TRUE(cascade.configure(paper_like_config()));
+  EXPECT_TRUE(cascade.configure(paper_like_ladrc_config()));
 }
 
 TEST(LadrcCascade, HoverAtReferenceGivesHoverThrustAndZeroTorquesIndefinitely) {
   for (const auto disc : {EsoDiscretisation::kZeroOrderHold, EsoDiscretisation::kEuler}) {
     LadrcCascade<double> cascade;
-    CascadeConfig<double> c = paper_like_config();
+    CascadeConfig<double> c = paper_like_ladrc_config();
     c.discretisation = disc;
     ASSERT_TRUE(cascade.configure(c));
     const Measurement<double> y = hover_at(1.0, -2.0, 10.0, 0.3);
@@ -83,10 +57,8 @@ TEST(LadrcCascade, HoverAtReferenceGivesHoverThrustAndZeroTorquesIndefinitely) {
 
 TEST(LadrcCascade, PositiveXErrorPitchesForwardAtZeroYaw) {
   LadrcCascade<double> cascade;
-  ASSERT_TRUE(cascade.configure(paper_like_config()));
-  const Measurement<double> y = hover_at(0.0, 0.0, 1.0, 0.0);
-  auto s = cascade.initial_state(y);
-  const CascadeCommand<double> cmd = cascade.step(s, y, {1.0, 0.0, 1.0, 0.0});
+  ASSERT_TRUE(cascade.configure(paper_like_ladrc_config()));
+  const CascadeCommand<double> cmd = first_command(cascade, hover_at(0.0, 0.0, 1.0, 0.0), {1.0, 0.0, 1.0, 0.0});
   EXPECT_GT(cmd.vx_ref, 0.0);
   EXPECT_GT(cmd.ux, 0.0);
   EXPECT_GT(cmd.theta_ref, 0.0);
@@ -98,10 +70,8 @@ TEST(LadrcCascade, PositiveXErrorPitchesForwardAtZeroYaw) {
 
 TEST(LadrcCascade, PositiveYErrorRollsNegativeAtZeroYaw) {
   LadrcCascade<double> cascade;
-  ASSERT_TRUE(cascade.configure(paper_like_config()));
-  const Measurement<double> y = hover_at(0.0, 0.0, 1.0, 0.0);
-  auto s = cascade.initial_state(y);
-  const CascadeCommand<double> cmd = cascade.step(s, y, {0.0, 1.0, 1.0, 0.0});
+  ASSERT_TRUE(cascade.configure(paper_like_ladrc_config()));
+  const CascadeCommand<double> cmd = first_command(cascade, hover_at(0.0, 0.0, 1.0, 0.0), {0.0, 1.0, 1.0, 0.0});
   EXPECT_GT(cmd.vy_ref, 0.0);
   EXPECT_GT(cmd.uy, 0.0);
   EXPECT_LT(cmd.phi_ref, 0.0);  // ddy ~ -g phi at psi = 0
@@ -111,11 +81,9 @@ TEST(LadrcCascade, PositiveYErrorRollsNegativeAtZeroYaw) {
 
 TEST(LadrcCascade, XErrorAtQuarterTurnYawRollsTowardPlusX) {
   LadrcCascade<double> cascade;
-  ASSERT_TRUE(cascade.configure(paper_like_config()));
+  ASSERT_TRUE(cascade.configure(paper_like_ladrc_config()));
   const double psi = std::numbers::pi / 2;
-  const Measurement<double> y = hover_at(0.0, 0.0, 1.0, psi);
-  auto s = cascade.initial_state(y);
-  const CascadeCommand<double> cmd = cascade.step(s, y, {1.0, 0.0, 1.0, psi});
+  const CascadeCommand<double> cmd = first_command(cascade, hover_at(0.0, 0.0, 1.0, psi), {1.0, 0.0, 1.0, psi});
   EXPECT_GT(cmd.phi_ref, 0.0);
   EXPECT_LT(std::abs(cmd.theta_ref), 1e-12 * cmd.phi_ref);
   // Small-angle plant: ddx ~ g (th cos psi + phi sin psi), ddy ~ g (th sin psi - phi cos psi).
@@ -137,30 +105,17 @@ TEST(LadrcCascade, YawRotationDeliversWorldTiltAtAnyYaw) {
 
 TEST(LadrcCascade, EveryLoopRespectsItsClampUnderHugeErrors) {
   LadrcCascade<double> cascade;
-  const CascadeConfig<double> c = paper_like_config();
+  const CascadeConfig<double> c = paper_like_ladrc_config();
   ASSERT_TRUE(cascade.configure(c));
   const CascadeLimits<double>& lim = c.limits;
-  Measurement<double> y = hover_at(0.0, 0.0, 0.0, 0.0);
-  auto s = cascade.initial_state(y);
+  auto s = cascade.initial_state(hover_at(0.0, 0.0, 0.0, 0.0));
   bool hit_top[4] = {false, false, false, false};
   for (int k = 0; k < 400; ++k) {
-    // Wild measurements swinging both ways and huge references.
-    const double sign = (k / 50) % 2 == 0 ? 1.0 : -1.0;
-    for (int i = 0; i < 12; ++i) y[i] = sign * 1e3 * (1 + i);
-    const Setpoint<double> r{-sign * 1e6, sign * 1e6, -sign * 1e6, sign * 1e3};
-    const CascadeCommand<double> cmd = cascade.step(s, y, r);
-    EXPECT_LE(std::abs(cmd.vx_ref), lim.horizontal_speed_max);
-    EXPECT_LE(std::abs(cmd.vy_ref), lim.horizontal_speed_max);
-    EXPECT_LE(std::abs(cmd.vz_ref), lim.vertical_speed_max);
-    EXPECT_LE(std::abs(cmd.ux), lim.tilt_max);
-    EXPECT_LE(std::abs(cmd.uy), lim.tilt_max);
+    const HugeErrorPeriod p = huge_error_period(k);
+    const CascadeCommand<double> cmd = cascade.step(s, p.y, p.r);
+    expect_within_limits(cmd, lim);
     // The rotation preserves the norm of (u_x, u_y).
     EXPECT_LE(std::hypot(cmd.theta_ref, cmd.phi_ref), std::sqrt(2.0) * lim.tilt_max + 1e-15);
-    EXPECT_GE(cmd.U[0], 0.0);
-    EXPECT_LE(cmd.U[0], lim.thrust_max);
-    EXPECT_LE(std::abs(cmd.U[1]), lim.roll_torque_max);
-    EXPECT_LE(std::abs(cmd.U[2]), lim.pitch_torque_max);
-    EXPECT_LE(std::abs(cmd.U[3]), lim.yaw_torque_max);
     hit_top[0] = hit_top[0] || cmd.U[0] == lim.thrust_max || cmd.U[0] == 0.0;
     hit_top[1] = hit_top[1] || std::abs(cmd.U[1]) == lim.roll_torque_max;
     hit_top[2] = hit_top[2] || std::abs(cmd.U[2]) == lim.pitch_torque_max;
@@ -171,17 +126,13 @@ TEST(LadrcCascade, EveryLoopRespectsItsClampUnderHugeErrors) {
 
 TEST(LadrcCascade, AttitudeModePassesReferencesStraightToAngleLoops) {
   LadrcCascade<double> cascade;
-  ASSERT_TRUE(cascade.configure(paper_like_config()));
+  ASSERT_TRUE(cascade.configure(paper_like_ladrc_config()));
   Measurement<double> y = hover_at(0.5, -0.5, 1.0, 0.2);
   auto s = cascade.initial_state(y);
   y[kX] = 3.0;  // a position error the x loop would act on, were it stepped
   const auto x_before = s.translation[loop_index(Loop::kX)];
   const auto vx_before = s.translation[loop_index(Loop::kVx)];
-  Setpoint<double> r{0.0, 0.0, 1.0, 0.2};
-  r.attitude_mode = true;
-  r.theta = 0.1;
-  r.phi = -0.2;
-  const CascadeCommand<double> cmd = cascade.step(s, y, r);
+  const CascadeCommand<double> cmd = cascade.step(s, y, attitude_setpoint(0.0, 0.0, 1.0, 0.2, 0.1, -0.2));
   EXPECT_EQ(cmd.theta_ref, 0.1);
   EXPECT_EQ(cmd.phi_ref, -0.2);
   EXPECT_GT(cmd.U[2], 0.0);
@@ -194,7 +145,7 @@ TEST(LadrcCascade, AttitudeModePassesReferencesStraightToAngleLoops) {
 
 TEST(LadrcCascade, NonFiniteMeasurementIsRefusedLoopByLoop) {
   LadrcCascade<double> cascade;
-  ASSERT_TRUE(cascade.configure(paper_like_config()));
+  ASSERT_TRUE(cascade.configure(paper_like_ladrc_config()));
   const Measurement<double> y = hover_at(0.0, 0.0, 1.0, 0.0);
   auto s = cascade.initial_state(y);
   const CascadeCommand<double> good = cascade.step(s, y, {0.2, 0.0, 1.0, 0.0});
@@ -217,7 +168,7 @@ TEST(LadrcCascade, NonFiniteMeasurementIsRefusedLoopByLoop) {
 // the 0.5 rad yaw.
 TEST(LadrcCascade, SmallAngleModelSettlesOnPositionAndYawSteps) {
   LadrcCascade<double> cascade;
-  ASSERT_TRUE(cascade.configure(paper_like_config()));
+  ASSERT_TRUE(cascade.configure(paper_like_ladrc_config()));
   Measurement<double> y = hover_at(0.0, 0.0, 0.0, 0.0);
   auto s = cascade.initial_state(y);
   const Setpoint<double> r{1.0, -1.0, 2.0, 0.5};
@@ -244,15 +195,8 @@ TEST(LadrcCascade, SmallAngleModelSettlesOnPositionAndYawSteps) {
 
 TEST(LadrcCascade, FloatInstantiationHoversLikeTheDoubleOne) {
   // The firmware build: the same header with T = float.
-  CascadeConfig<float> c;
-  const CascadeConfig<double> d = paper_like_config();
-  for (int i = 0; i < kLoopCount; ++i) {
-    c.gains[i] = {static_cast<float>(d.gains[i].b0), static_cast<float>(d.gains[i].w0),
-                  static_cast<float>(d.gains[i].wc)};
-  }
-  c.limits = airframe<float>().limits();
-  c.sample_time = 0.01f;
-  c.hover_thrust = 1.731f * 9.7913f;
+  const CascadeConfig<float> c =
+      ladrc_cascade_config(airframe<float>(), in_float(paper_like_ladrc_config().gains), 0.01f);
   LadrcCascade<float> cascade;
   ASSERT_TRUE(cascade.configure(c));
   Measurement<float> y{};

@@ -9,59 +9,34 @@
 #include <limits>
 #include <numbers>
 
+#include "cascade_test_support.hpp"
+#include "control/airframe_config.hpp"
 #include "table1_constants.hpp"
 
 namespace ladrc::control {
 namespace {
 
+using namespace ladrc::testing;
 using namespace ladrc::testing::table1;
-
-PidCascadeConfig<double> config() {
-  PidCascadeConfig<double> c;
-  const auto set = [&](Loop l, double kp, double ki, double kd) { c.gains[loop_index(l)] = {kp, ki, kd}; };
-  // Roughly pole-placed on the nominal model: angle loops J (wn^2, 2 wn) at wn = 15, etc.
-  set(Loop::kX, 0.6, 0.05, 0.0);
-  set(Loop::kY, 0.6, 0.05, 0.0);
-  set(Loop::kZ, 1.5, 0.1, 0.0);
-  set(Loop::kVx, 2.0 / kG, 0.4 / kG, 0.02 / kG);
-  set(Loop::kVy, 2.0 / kG, 0.4 / kG, 0.02 / kG);
-  set(Loop::kVz, 4.0 * kMass, 1.0 * kMass, 0.02 * kMass);
-  set(Loop::kTheta, 225.0 * kJy, 20.0 * kJy, 30.0 * kJy);
-  set(Loop::kPhi, 225.0 * kJx, 20.0 * kJx, 30.0 * kJx);
-  set(Loop::kPsi, 64.0 * kJz, 5.0 * kJz, 16.0 * kJz);
-  c.limits = airframe<double>().limits();
-  c.sample_time = kTs;
-  c.hover_thrust = kMass * kG;
-  return c;
-}
-
-Measurement<double> hover_at(double x, double y, double z, double psi) {
-  Measurement<double> m{};
-  m[kX] = x;
-  m[kY] = y;
-  m[kZ] = z;
-  m[kPsi] = psi;
-  return m;
-}
 
 TEST(PidCascade, ConfigureRefusesNegativeGainsAndMissingLimits) {
   PidCascade<double> pid;
-  PidCascadeConfig<double> c = config();
+  PidCascadeConfig<double> c = paper_like_pid_config();
   c.gains[loop_index(Loop::kVz)].ki = -1.0;
   EXPECT_FALSE(pid.configure(c));
-  c = config();
+  c = paper_like_pid_config();
   c.limits.thrust_max = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(pid.configure(c));
-  c = config();
+  c = paper_like_pid_config();
   c.derivative_filter_tau = 0.0;
   EXPECT_FALSE(pid.configure(c));
   EXPECT_FALSE(pid.configured());
-  EXPECT_TRUE(pid.configure(config()));
+  EXPECT_TRUE(pid.configure(paper_like_pid_config()));
 }
 
 TEST(PidCascade, HoverAtReferenceGivesHoverThrustAndZeroTorquesIndefinitely) {
   PidCascade<double> pid;
-  ASSERT_TRUE(pid.configure(config()));
+  ASSERT_TRUE(pid.configure(paper_like_pid_config()));
   const Measurement<double> y = hover_at(1.0, -2.0, 10.0, 0.3);
   auto s = pid.initial_state(y);
   for (int k = 0; k < 2000; ++k) {
@@ -73,29 +48,23 @@ TEST(PidCascade, HoverAtReferenceGivesHoverThrustAndZeroTorquesIndefinitely) {
 
 TEST(PidCascade, SignsMatchTheLadrcCascadeThroughTheYawRotation) {
   PidCascade<double> pid;
-  ASSERT_TRUE(pid.configure(config()));
+  ASSERT_TRUE(pid.configure(paper_like_pid_config()));
   {  // +x error at psi = 0: pitch forward
-    const Measurement<double> y = hover_at(0.0, 0.0, 1.0, 0.0);
-    auto s = pid.initial_state(y);
-    const CascadeCommand<double> cmd = pid.step(s, y, {1.0, 0.0, 1.0, 0.0});
+    const CascadeCommand<double> cmd = first_command(pid, hover_at(0.0, 0.0, 1.0, 0.0), {1.0, 0.0, 1.0, 0.0});
     EXPECT_GT(cmd.vx_ref, 0.0);
     EXPECT_GT(cmd.ux, 0.0);
     EXPECT_GT(cmd.theta_ref, 0.0);
     EXPECT_GT(cmd.U[2], 0.0);
   }
   {  // +y error at psi = 0: negative roll
-    const Measurement<double> y = hover_at(0.0, 0.0, 1.0, 0.0);
-    auto s = pid.initial_state(y);
-    const CascadeCommand<double> cmd = pid.step(s, y, {0.0, 1.0, 1.0, 0.0});
+    const CascadeCommand<double> cmd = first_command(pid, hover_at(0.0, 0.0, 1.0, 0.0), {0.0, 1.0, 1.0, 0.0});
     EXPECT_GT(cmd.uy, 0.0);
     EXPECT_LT(cmd.phi_ref, 0.0);
     EXPECT_LT(cmd.U[1], 0.0);
   }
   {  // +x error at psi = pi/2: positive roll, which accelerates toward +x
     const double psi = std::numbers::pi / 2;
-    const Measurement<double> y = hover_at(0.0, 0.0, 1.0, psi);
-    auto s = pid.initial_state(y);
-    const CascadeCommand<double> cmd = pid.step(s, y, {1.0, 0.0, 1.0, psi});
+    const CascadeCommand<double> cmd = first_command(pid, hover_at(0.0, 0.0, 1.0, psi), {1.0, 0.0, 1.0, psi});
     EXPECT_GT(cmd.phi_ref, 0.0);
     EXPECT_LT(std::abs(cmd.theta_ref), 1e-12 * cmd.phi_ref);
     EXPECT_GT(kG * (cmd.theta_ref * std::cos(psi) + cmd.phi_ref * std::sin(psi)), 0.0);
@@ -104,7 +73,7 @@ TEST(PidCascade, SignsMatchTheLadrcCascadeThroughTheYawRotation) {
 
 TEST(PidCascade, IntegratorHoldsWhileSaturatedAndUnwindsWhenErrorReverses) {
   PidCascade<double> pid;
-  const PidCascadeConfig<double> c = config();
+  const PidCascadeConfig<double> c = paper_like_pid_config();
   ASSERT_TRUE(pid.configure(c));
   const Measurement<double> y = hover_at(0.0, 0.0, 0.0, 0.0);
   auto s = pid.initial_state(y);
@@ -130,7 +99,7 @@ TEST(PidCascade, VelocityLoopDerivativeIsFilteredBackwardDifference) {
   // Only kd on vx; a velocity step of dv at one period gives raw = dv / Ts, then the first-
   // order low-pass (tau = 5 Ts by default, a = 1 - e^{-1/5}) decays it geometrically:
   //   u(k) = -kd a (1 - a)^k dv / Ts.
-  PidCascadeConfig<double> c = config();
+  PidCascadeConfig<double> c = paper_like_pid_config();
   c.gains[loop_index(Loop::kX)] = {0.0, 0.0, 0.0};  // vx_ref = 0
   c.gains[loop_index(Loop::kVx)] = {0.0, 0.0, 0.01};
   PidCascade<double> pid;
@@ -155,37 +124,21 @@ TEST(PidCascade, VelocityLoopDerivativeIsFilteredBackwardDifference) {
 
 TEST(PidCascade, EveryLoopRespectsItsClampUnderHugeErrors) {
   PidCascade<double> pid;
-  const PidCascadeConfig<double> c = config();
+  const PidCascadeConfig<double> c = paper_like_pid_config();
   ASSERT_TRUE(pid.configure(c));
-  const CascadeLimits<double>& lim = c.limits;
-  Measurement<double> y = hover_at(0.0, 0.0, 0.0, 0.0);
-  auto s = pid.initial_state(y);
+  auto s = pid.initial_state(hover_at(0.0, 0.0, 0.0, 0.0));
   for (int k = 0; k < 400; ++k) {
-    const double sign = (k / 50) % 2 == 0 ? 1.0 : -1.0;
-    for (int i = 0; i < 12; ++i) y[i] = sign * 1e3 * (1 + i);
-    const CascadeCommand<double> cmd = pid.step(s, y, {-sign * 1e6, sign * 1e6, -sign * 1e6, sign * 1e3});
-    EXPECT_LE(std::abs(cmd.vx_ref), lim.horizontal_speed_max);
-    EXPECT_LE(std::abs(cmd.vy_ref), lim.horizontal_speed_max);
-    EXPECT_LE(std::abs(cmd.vz_ref), lim.vertical_speed_max);
-    EXPECT_LE(std::abs(cmd.ux), lim.tilt_max);
-    EXPECT_LE(std::abs(cmd.uy), lim.tilt_max);
-    EXPECT_GE(cmd.U[0], 0.0);
-    EXPECT_LE(cmd.U[0], lim.thrust_max);
-    EXPECT_LE(std::abs(cmd.U[1]), lim.roll_torque_max);
-    EXPECT_LE(std::abs(cmd.U[2]), lim.pitch_torque_max);
-    EXPECT_LE(std::abs(cmd.U[3]), lim.yaw_torque_max);
+    const HugeErrorPeriod p = huge_error_period(k);
+    expect_within_limits(pid.step(s, p.y, p.r), c.limits);
   }
 }
 
 TEST(PidCascade, AttitudeModeAndNonFiniteInputs) {
   PidCascade<double> pid;
-  ASSERT_TRUE(pid.configure(config()));
+  ASSERT_TRUE(pid.configure(paper_like_pid_config()));
   Measurement<double> y = hover_at(0.0, 0.0, 1.0, 0.0);
   auto s = pid.initial_state(y);
-  Setpoint<double> r{5.0, 5.0, 1.0, 0.0};
-  r.attitude_mode = true;
-  r.theta = 0.1;
-  r.phi = -0.2;
+  const Setpoint<double> r = attitude_setpoint(5.0, 5.0, 1.0, 0.0, 0.1, -0.2);
   const CascadeCommand<double> cmd = pid.step(s, y, r);
   EXPECT_EQ(cmd.theta_ref, 0.1);
   EXPECT_EQ(cmd.phi_ref, -0.2);
@@ -204,15 +157,8 @@ TEST(PidCascade, AttitudeModeAndNonFiniteInputs) {
 }
 
 TEST(PidCascade, FloatInstantiationHovers) {
-  PidCascadeConfig<float> c;
-  const PidCascadeConfig<double> d = config();
-  for (int i = 0; i < kLoopCount; ++i) {
-    c.gains[i] = {static_cast<float>(d.gains[i].kp), static_cast<float>(d.gains[i].ki),
-                  static_cast<float>(d.gains[i].kd)};
-  }
-  c.limits = airframe<float>().limits();
-  c.sample_time = 0.01f;
-  c.hover_thrust = 1.731f * 9.7913f;
+  const PidCascadeConfig<float> c =
+      pid_cascade_config(airframe<float>(), in_float(paper_like_pid_config().gains), 0.01f);
   PidCascade<float> pid;
   ASSERT_TRUE(pid.configure(c));
   Measurement<float> y{};
