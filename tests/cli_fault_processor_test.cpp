@@ -60,37 +60,22 @@ TEST(CliFaultProcessor, SweepPrintsTheLargestLossPerRotor) {
 TEST(CliFaultProcessor, BadInputExitsTwoNamingTheFieldOrFlag) {
   TempDir dir;
   const std::string typo = dir.write("typo.json", R"({"fault_processor": {"enabled": true, "filter_tua": 0.1}})");
-  auto r = run_cli("simulate " + typo);
+  const auto r = run_cli("simulate " + typo);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("/fault_processor/filter_tua"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("did you mean \"filter_tau\""), std::string::npos) << r.output;
 
-  const std::string type = dir.write("type.json", R"({"fault_processor": {"enabled": "yes"}})");
-  r = run_cli("simulate " + type);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("/fault_processor/enabled: must be true or false"), std::string::npos) << r.output;
-
-  const std::string tau = dir.write("tau.json", R"({"fault_processor": {"filter_tau": -1}})");
-  r = run_cli("simulate " + tau);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("/fault_processor/filter_tau"), std::string::npos) << r.output;
+  expect_refused("simulate " + dir.write("type.json", R"({"fault_processor": {"enabled": "yes"}})"),
+                 "/fault_processor/enabled: must be true or false");
+  expect_refused("simulate " + dir.write("tau.json", R"({"fault_processor": {"filter_tau": -1}})"),
+                 "/fault_processor/filter_tau");
 
   const std::string ok = source_path("configs/scenarios/paper_rotor_fault.json");
-  r = run_cli("simulate " + ok + " --fault-processor maybe");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--fault-processor"), std::string::npos) << r.output;
-  r = run_cli("simulate " + ok + " --filter-tau -2");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--filter-tau"), std::string::npos) << r.output;
-  r = run_cli("simulate " + ok + " --sweep-step 5");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--sweep-step: only with --fault-sweep"), std::string::npos) << r.output;
-  r = run_cli("simulate " + ok + " --fault-sweep --sweep-step 0");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--sweep-step"), std::string::npos) << r.output;
-  r = run_cli("simulate " + ok + " --fault-sweep --fault-time 99");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--fault-time"), std::string::npos) << r.output;
+  expect_refused("simulate " + ok + " --fault-processor maybe", "--fault-processor");
+  expect_refused("simulate " + ok + " --filter-tau -2", "--filter-tau");
+  expect_refused("simulate " + ok + " --sweep-step 5", "--sweep-step: only with --fault-sweep");
+  expect_refused("simulate " + ok + " --fault-sweep --sweep-step 0", "--sweep-step");
+  expect_refused("simulate " + ok + " --fault-sweep --fault-time 99", "--fault-time");
 }
 
 }  // namespace

@@ -32,6 +32,14 @@ CliRun run_cli(const std::string& args) {
   return r;
 }
 
+// `ladrc-tune optimize ARGS` refused as bad input: exit code 2, and `named` (the argument at
+// fault) in what it prints.
+void expect_refused(const std::string& args, const std::string& named) {
+  const CliRun r = run_cli("optimize " + args);
+  EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
+  EXPECT_NE(r.out.find(named), std::string::npos) << args << ": " << r.out;
+}
+
 TEST(CliOptimize, PrintsSummaryJsonWhenAskedForJson) {
   const CliRun r =
       run_cli("optimize --problem rastrigin --dim 4 --optimizer hpso --budget 3000 --seed 1 --threads 2 --json");
@@ -62,24 +70,12 @@ TEST(CliOptimize, GivesTheSameBestXWhenRunOnOneAndTwoThreads) {
 }
 
 TEST(CliOptimize, ExitsWithTwoAndNamesTheArgumentWhenArgumentsAreBad) {
-  CliRun r = run_cli("optimize --problem himmelblau --dim 3");
-  EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("--problem"), std::string::npos) << r.out;
-  r = run_cli("optimize --problem sphere --swarm-size 1 --budget 100");
-  EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("--swarm-size"), std::string::npos) << r.out;
-  r = run_cli("optimize --problem sphere --optimizer nlopt:XX_NOPE");
-  EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("--optimizer"), std::string::npos) << r.out;
-  r = run_cli("optimize --problem rosenbrock --dim 1");
-  EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("--dim"), std::string::npos) << r.out;
-  r = run_cli("optimize --problem sphere --seed -1 --budget 100");  // no silent wrap to 2^64 - 1
-  EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("--seed"), std::string::npos) << r.out;
-  r = run_cli("optimize --problem sphere --budget -5");
-  EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("--budget"), std::string::npos) << r.out;
+  expect_refused("--problem himmelblau --dim 3", "--problem");
+  expect_refused("--problem sphere --swarm-size 1 --budget 100", "--swarm-size");
+  expect_refused("--problem sphere --optimizer nlopt:XX_NOPE", "--optimizer");
+  expect_refused("--problem rosenbrock --dim 1", "--dim");
+  expect_refused("--problem sphere --seed -1 --budget 100", "--seed");  // no silent wrap to 2^64 - 1
+  expect_refused("--problem sphere --budget -5", "--budget");
 }
 
 TEST(CliOptimize, PrintsAHumanSummaryWhenJsonIsNotAsked) {
@@ -97,38 +93,26 @@ TEST(CliOptimize, ExitsWithTwoWhenAnIntegerOverflowsOrIsNotAnInteger) {
        {"--budget 99999999999999999999999", "--budget 1e12", "--iterations 99999999999999999999999", "--dim 1.5",
         "--dim 99999999999999999999", "--threads 1x", "--stall -2", "--swarm-size 5.5", "--shift \"\""}) {
     const std::string flag = std::string(args).substr(0, std::string(args).find(' '));
-    const CliRun r = run_cli(std::string("optimize --problem sphere ") + args);
-    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
-    EXPECT_NE(r.out.find(flag), std::string::npos) << args << ": " << r.out;
+    expect_refused(std::string("--problem sphere ") + args, flag);
   }
 }
 
 TEST(CliOptimize, ExitsWithTwoInsteadOfRunningOutOfMemoryWhenDimOrSwarmIsHuge) {
   // --dim 100000 passed and hpso's gradient batch (2 d points of d coordinates, 160 GB) died
   // with std::bad_alloc (exit 1); a swarm of 10^9 particles did the same.
-  CliRun r = run_cli("optimize --problem sphere --dim 100000");
-  EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("--dim"), std::string::npos) << r.out;
-  r = run_cli("optimize --problem sphere --swarm-size 1000000000");
-  EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("--swarm-size"), std::string::npos) << r.out;
-  r = run_cli("optimize --problem sphere --dim 1000 --swarm-size 20000");
-  EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("--swarm-size"), std::string::npos) << r.out;
-  r = run_cli("optimize --problem sphere --dim 1000 --optimizer hpso --budget 4500 --threads 2 --json");
+  expect_refused("--problem sphere --dim 100000", "--dim");
+  expect_refused("--problem sphere --swarm-size 1000000000", "--swarm-size");
+  expect_refused("--problem sphere --dim 1000 --swarm-size 20000", "--swarm-size");
+  const CliRun r = run_cli("optimize --problem sphere --dim 1000 --optimizer hpso --budget 4500 --threads 2 --json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(nlohmann::json::parse(r.out)["evaluations"].get<int>(), 4500);
 }
 
 TEST(CliOptimize, ExitsWithTwoAndNamesTheOptimizerWhenNloptRefusesTheProblem) {
   // LN_NEWUOA needs d >= 2; it used to exit 0 with "best_cost": null and an empty best_x.
-  CliRun r = run_cli("optimize --problem sphere --dim 1 --optimizer nlopt:LN_NEWUOA --budget 100 --json");
-  EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("--optimizer"), std::string::npos) << r.out;
+  expect_refused("--problem sphere --dim 1 --optimizer nlopt:LN_NEWUOA --budget 100 --json", "--optimizer");
   // LN_NEWUOA_BOUND hung (NLopt's MMA subproblem); refused up front.
-  r = run_cli("optimize --problem rosenbrock --dim 10 --optimizer nlopt:LN_NEWUOA_BOUND --budget 2000");
-  EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("LN_NEWUOA_BOUND"), std::string::npos) << r.out;
+  expect_refused("--problem rosenbrock --dim 10 --optimizer nlopt:LN_NEWUOA_BOUND --budget 2000", "LN_NEWUOA_BOUND");
 }
 
 TEST(CliOptimize, PrintsAFiniteBestCostForEveryOptimiserWhenTheBudgetIsTiny) {

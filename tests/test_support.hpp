@@ -1,7 +1,10 @@
 #pragma once
-// Helpers shared by the tests: paths into the source tree, running the CLI, temp folders.
+// Helpers shared by the tests: paths into the source tree, running the CLI and checking that
+// it refuses bad input, temp folders.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -29,6 +32,14 @@ inline CommandResult run_cli(const std::string& arguments) {
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+// Runs ladrc-tune with `arguments` and checks what refused input gives: exit code 2 and
+// `named` (the file, flag or JSON pointer at fault) in what it prints.
+inline void expect_refused(const std::string& arguments, const std::string& named) {
+  const CommandResult r = run_cli(arguments);
+  EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.output;
+  EXPECT_NE(r.output.find(named), std::string::npos) << arguments << "\n" << r.output;
 }
 
 class TempDir {
