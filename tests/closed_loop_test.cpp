@@ -28,22 +28,22 @@ simulation::Scenario hover_at(double z, double duration) {
   return s;
 }
 
-TEST(ClosedLoop, LadrcHoverAtTheReferenceStaysExactlyStill) {
+// Ten seconds of hover at the reference at 1 m: no channel leaves it by more than 1e-9.
+template <class Cascade>
+void expect_hover_stays_still(const Cascade& cascade) {
   const simulation::PreparedScenario p = simulation::prepare_scenario(hover_at(1.0, 10.0), kNominal);
-  const auto cascade = make_ladrc_cascade(kNominal, config::hand_picked_gains().ladrc);
   const simulation::RolloutMetrics m = simulation::fly(p, cascade);
   EXPECT_FALSE(m.diverged);
   for (int c = 0; c < simulation::kChannelCount; ++c)
     EXPECT_LT(m.channels[c].max_abs_error, 1e-9) << simulation::kChannelNames[c];
 }
 
+TEST(ClosedLoop, LadrcHoverAtTheReferenceStaysExactlyStill) {
+  expect_hover_stays_still(make_ladrc_cascade(kNominal, config::hand_picked_gains().ladrc));
+}
+
 TEST(ClosedLoop, PidHoverAtTheReferenceStaysExactlyStill) {
-  const simulation::PreparedScenario p = simulation::prepare_scenario(hover_at(1.0, 10.0), kNominal);
-  const auto cascade = make_pid_cascade(kNominal, config::hand_picked_gains().pid);
-  const simulation::RolloutMetrics m = simulation::fly(p, cascade);
-  EXPECT_FALSE(m.diverged);
-  for (int c = 0; c < simulation::kChannelCount; ++c)
-    EXPECT_LT(m.channels[c].max_abs_error, 1e-9) << simulation::kChannelNames[c];
+  expect_hover_stays_still(make_pid_cascade(kNominal, config::hand_picked_gains().pid));
 }
 
 TEST(ClosedLoop, SameNoiseSeedGivesIdenticalFlightsAndAnotherSeedDoesNot) {
