@@ -43,27 +43,28 @@ simulation::PreparedScenario prepared(const std::string& name, bool fault_proces
 std::vector<LadrcGainSet> gain_sets() {
   const LadrcGainSet base = config::hand_picked_gains().ladrc;
   std::vector<LadrcGainSet> sets(simulation::kRolloutLanes, base);
-  auto scale = [&](int set, Loop l, double b0, double w0, double wc) {
-    auto& g = sets[static_cast<std::size_t>(set)][loop_index(l)];
-    g.b0 *= b0;
-    g.w0 *= w0;
-    g.wc *= wc;
+  // Set k's changes: each loop named with the factors on its b0, w0 and wc; set 0 is the base.
+  struct Scaled {
+    Loop loop;
+    double b0, w0, wc;
   };
-  scale(1, Loop::kTheta, 1.2, 1.5, 1.3);
-  scale(1, Loop::kPhi, 0.9, 1.2, 1.1);
-  scale(2, Loop::kX, 1.0, 0.7, 1.4);
-  scale(2, Loop::kY, 1.0, 0.8, 1.3);
-  scale(2, Loop::kPsi, 1.1, 2.0, 1.5);
-  scale(3, Loop::kZ, 1.0, 1.5, 2.0);
-  scale(3, Loop::kVz, 0.8, 1.5, 1.2);
+  auto scale = [&](int set, std::initializer_list<Scaled> loops) {
+    for (const Scaled& s : loops) {
+      auto& g = sets[static_cast<std::size_t>(set)][loop_index(s.loop)];
+      g.b0 *= s.b0;
+      g.w0 *= s.w0;
+      g.wc *= s.wc;
+    }
+  };
+  scale(1, {{Loop::kTheta, 1.2, 1.5, 1.3}, {Loop::kPhi, 0.9, 1.2, 1.1}});
+  scale(2, {{Loop::kX, 1.0, 0.7, 1.4}, {Loop::kY, 1.0, 0.8, 1.3}, {Loop::kPsi, 1.1, 2.0, 1.5}});
+  scale(3, {{Loop::kZ, 1.0, 1.5, 2.0}, {Loop::kVz, 0.8, 1.5, 1.2}});
   // Slow observers under fast, high-gain laws: these diverge, at times from 0.3 s to 21 s
   // depending on the scenario (and some hold in some scenarios).
-  scale(4, Loop::kTheta, 0.1, 0.3, 1.5);
-  scale(4, Loop::kPhi, 0.1, 0.3, 1.5);
-  scale(5, Loop::kPsi, 0.2, 0.5, 2.0);
-  scale(6, Loop::kTheta, 0.2, 0.3, 2.0);
-  scale(6, Loop::kPhi, 0.2, 0.3, 2.0);
-  scale(7, Loop::kPsi, 0.15, 0.4, 2.5);
+  scale(4, {{Loop::kTheta, 0.1, 0.3, 1.5}, {Loop::kPhi, 0.1, 0.3, 1.5}});
+  scale(5, {{Loop::kPsi, 0.2, 0.5, 2.0}});
+  scale(6, {{Loop::kTheta, 0.2, 0.3, 2.0}, {Loop::kPhi, 0.2, 0.3, 2.0}});
+  scale(7, {{Loop::kPsi, 0.15, 0.4, 2.5}});
   return sets;
 }
 
