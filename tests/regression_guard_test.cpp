@@ -9,8 +9,7 @@
 #include <limits>
 
 #include "config/gains_file.hpp"
-#include "config/scenario_loader.hpp"
-#include "test_support.hpp"
+#include "stage_test_support.hpp"
 
 namespace ladrc::objectives {
 namespace {
@@ -19,16 +18,8 @@ using control::Loop;
 
 // A yaw stage (psi's three gains) whose flights also serve as the guarded ones.
 StageObjective make_yaw_stage(int threads) {
-  std::vector<StageScenario> scenarios;
-  for (const char* name : {"paper_attitude_steps", "paper_mass_plus30"}) {
-    const auto loaded = config::load_scenario(testing::source_path(std::string("configs/scenarios/") + name + ".json"));
-    scenarios.push_back({name, simulation::prepare_scenario(loaded.scenario, loaded.plant), 1.0});
-  }
-  std::vector<TunedGain> tuned;
-  for (int f = 0; f < 3; ++f) tuned.push_back({Loop::kPsi, static_cast<GainField>(f)});
-  return StageObjective(plant::QuadrotorParams{}, config::hand_picked_gains().ladrc, tuned, std::move(scenarios),
-                        CostSpec{}, EnsembleSpec{}, StageConstraints{}, control::EsoDiscretisation::kZeroOrderHold,
-                        threads);
+  return testing::stage_over({"paper_attitude_steps", "paper_mass_plus30"}, testing::yaw_gains(), StageConstraints{},
+                             threads);
 }
 
 RegressionGuard make_guard(const StageObjective& stage, double weight, int threads) {

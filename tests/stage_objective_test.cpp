@@ -9,25 +9,18 @@
 #include <cstdint>
 
 #include "config/gains_file.hpp"
-#include "config/scenario_loader.hpp"
-#include "test_support.hpp"
+#include "stage_test_support.hpp"
 
 namespace ladrc::objectives {
 namespace {
 
 using control::Loop;
 
+// psi's three gains and theta's wc over two flights.
 StageObjective make_stage(int threads, StageConstraints constraints = {}) {
-  std::vector<StageScenario> scenarios;
-  for (const char* name : {"paper_mass_plus30", "paper_attitude_steps"}) {
-    const auto loaded = config::load_scenario(testing::source_path(std::string("configs/scenarios/") + name + ".json"));
-    scenarios.push_back({name, simulation::prepare_scenario(loaded.scenario, loaded.plant), 1.0});
-  }
-  std::vector<TunedGain> tuned;
-  for (int f = 0; f < 3; ++f) tuned.push_back({Loop::kPsi, static_cast<GainField>(f)});
+  std::vector<TunedGain> tuned = testing::yaw_gains();
   tuned.push_back({Loop::kTheta, GainField::kWc});
-  return StageObjective(plant::QuadrotorParams{}, config::hand_picked_gains().ladrc, tuned, std::move(scenarios),
-                        CostSpec{}, EnsembleSpec{}, constraints, control::EsoDiscretisation::kZeroOrderHold, threads);
+  return testing::stage_over({"paper_mass_plus30", "paper_attitude_steps"}, std::move(tuned), constraints, threads);
 }
 
 TEST(StageObjective, PointMapsOntoTheTunedGainsOnly) {
