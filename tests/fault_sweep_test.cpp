@@ -8,6 +8,7 @@
 #include "config/gains_file.hpp"
 #include "objectives/controller_setup.hpp"
 #include "simulation/closed_loop.hpp"
+#include "test_support.hpp"
 
 namespace ladrc::app {
 namespace {
@@ -85,10 +86,7 @@ TEST(FaultSweep, RefusesOptionsNamingTheFlag) {
   simulation::FaultSweepOptions o;
   o.loss_step = 0.0;
   o.fault_time = 99.0;
-  const auto errors = simulation::validate_fault_sweep(o, short_hover());
-  ASSERT_EQ(errors.size(), 2u);
-  EXPECT_NE(errors[0].find("--sweep-step"), std::string::npos);
-  EXPECT_NE(errors[1].find("--fault-time"), std::string::npos);
+  testing::expect_messages_name(simulation::validate_fault_sweep(o, short_hover()), {"--sweep-step", "--fault-time"});
   EXPECT_THROW(simulation::run_fault_sweep(short_hover(), kNominal, ladrc_flight(), o), std::invalid_argument);
 }
 

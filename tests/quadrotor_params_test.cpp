@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "test_support.hpp"
+
 namespace ladrc::plant {
 namespace {
 
@@ -16,10 +18,7 @@ TEST(QuadrotorParams, DefaultRotorLimitIsTwiceHoverThrust) {
   QuadrotorParams bad;
   bad.mass = -1.0;
   bad.substeps = 0;
-  const auto errors = bad.validate();
-  ASSERT_EQ(errors.size(), 2u);
-  EXPECT_NE(errors[0].find("mass"), std::string::npos);
-  EXPECT_NE(errors[1].find("substeps"), std::string::npos);
+  testing::expect_messages_name(bad.validate(), {"mass", "substeps"});
 }
 
 }  // namespace

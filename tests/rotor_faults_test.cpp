@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "test_support.hpp"
+
 namespace ladrc::plant {
 namespace {
 
@@ -21,10 +23,7 @@ TEST(RotorFaultSchedule, ValidateNamesTheBadField) {
   RotorFaultSchedule faults;
   faults.add({5, 0.8, 1.0});
   faults.add({2, 1.5, 1.0});
-  const auto errors = faults.validate();
-  ASSERT_EQ(errors.size(), 2u);
-  EXPECT_NE(errors[0].find("rotor"), std::string::npos);
-  EXPECT_NE(errors[1].find("alpha"), std::string::npos);
+  testing::expect_messages_name(faults.validate(), {"rotor", "alpha"});
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
 // Helpers shared by the tests: paths into the source tree, running the CLI and checking that
-// it refuses bad input, temp folders.
+// it refuses bad input, validation messages, temp folders.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace ladrc::testing {
 
@@ -40,6 +41,14 @@ inline void expect_refused(const std::string& arguments, const std::string& name
   const CommandResult r = run_cli(arguments);
   EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.output;
   EXPECT_NE(r.output.find(named), std::string::npos) << arguments << "\n" << r.output;
+}
+
+// Checks what a validate() returns: one message per name in `names`, in that order, each
+// naming its field.
+inline void expect_messages_name(const std::vector<std::string>& messages, const std::vector<std::string>& names) {
+  ASSERT_EQ(messages.size(), names.size());
+  for (std::size_t i = 0; i < names.size(); ++i)
+    EXPECT_NE(messages[i].find(names[i]), std::string::npos) << messages[i];
 }
 
 class TempDir {
