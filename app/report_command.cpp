@@ -5,8 +5,6 @@
 // figure (gnuplot) and the claims table. Everything computed is written before gnuplot runs,
 // so a missing or failing gnuplot costs the pictures only, and the report says so.
 
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +16,7 @@
 #include "config/job_loader.hpp"
 #include "output/atomic_file.hpp"
 #include "output/gnuplot.hpp"
+#include "output/output_directory.hpp"
 #include "output/version.hpp"
 #include "report/report_experiments.hpp"
 #include "report/report_history.hpp"
@@ -70,15 +69,6 @@ std::string default_history_for(const std::string& gains) {
   return "";
 }
 
-void prepare_dir(const std::string& dir, const std::string& flag) {
-  std::error_code error;
-  if (fs::exists(dir, error) && !fs::is_directory(dir, error))
-    throw config::InputError(flag + " " + dir + ": exists and is not a directory");
-  fs::create_directories(dir, error);
-  if (error) throw config::InputError(flag + " " + dir + ": cannot create (" + error.message() + ")");
-  if (::access(dir.c_str(), W_OK) != 0) throw config::InputError(flag + " " + dir + ": directory is not writable");
-}
-
 std::string provenance_line(const config::GainsFile& g) {
   if (!g.provenance.is_object()) return "no provenance recorded";
   std::ostringstream s;
@@ -111,7 +101,7 @@ std::string command_line(const ReportOptions& o, bool gains_given, bool history_
 // when interrupted (the checkpoint is written; the caller exits 130 as `tune` does).
 std::string retune(const ReportOptions& o) {
   const std::string dir = (fs::path(o.out) / "tune").string();
-  prepare_dir(dir, "--out");
+  output::prepare_output_directory(dir, "--out");
   const config::Job job = config::builtin_job();
   tuning::Checkpoint checkpoint;
   checkpoint.job_text = job.text;
@@ -176,7 +166,7 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   }
   const report::ScenarioSource scenarios(scenarios_given ? o.scenarios : "");
   scenarios.check_all();
-  prepare_dir(o.out, "--out");
+  output::prepare_output_directory(o.out, "--out");
   if (o.retune) {
     gains_path = retune(o);
     if (gains_path.empty()) return config::kExitInterrupted;
@@ -199,8 +189,8 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
 
   // The computed results first: tables, figure data and scripts, traces.
   const fs::path out(o.out);
-  prepare_dir((out / "data").string(), "--out");
-  prepare_dir((out / "plots").string(), "--out");
+  output::prepare_output_directory((out / "data").string(), "--out");
+  output::prepare_output_directory((out / "plots").string(), "--out");
   output::write_file_atomically((out / "claims.csv").string(), report::claims_csv(content.claims));
   output::write_file_atomically((out / "claims.md").string(), report::claims_markdown(content.claims));
   for (const report::FigureSection& s : content.figures) {
@@ -210,7 +200,7 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
         report::figure_script(s.figure, "../data/" + s.figure.stem + ".dat", "../" + s.figure.stem + ".png.tmp"));
   }
   if (o.traces) {
-    prepare_dir((out / "traces").string(), "--out");
+    output::prepare_output_directory((out / "traces").string(), "--out");
     for (const report::Flight& f : content.flights) {
       std::string name = f.spec.id;
       for (char& c : name) c = c == '/' ? '_' : c;

@@ -15,6 +15,7 @@
 #include "cluster/tune_cluster.hpp"
 #include "config/input_error.hpp"
 #include "config/job_loader.hpp"
+#include "output/output_directory.hpp"
 #include "output/progress.hpp"
 #include "tuning/checkpoint.hpp"
 #include "tuning/tune_outputs.hpp"
@@ -33,16 +34,6 @@ struct TuneOptions {
   double rank_timeout = 60.0;
   bool quiet = false;
 };
-
-void prepare_out_dir(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  if (fs::exists(dir, error) && !fs::is_directory(dir, error))
-    throw config::InputError("--out " + dir + ": exists and is not a directory");
-  fs::create_directories(dir, error);
-  if (error) throw config::InputError("--out " + dir + ": cannot create (" + error.message() + ")");
-  if (::access(dir.c_str(), W_OK) != 0) throw config::InputError("--out " + dir + ": directory is not writable");
-}
 
 // Said in one write before the checkpoint is saved, and saved without fsync: after a rank
 // ends, mpirun kills the others 1 s after its SIGTERM and may drop what they print late
@@ -95,7 +86,7 @@ int run(const TuneOptions& o) {
       throw config::InputError("--stage " + only_stage + ": no such stage in " + job.source + "; stages are" + names);
     }
   }
-  prepare_out_dir(out_dir);
+  output::prepare_output_directory(out_dir, "--out");
   if (cluster) cluster->share_job(checkpoint, job, o.threads);
 
   const bool terminal = !o.quiet && ::isatty(STDERR_FILENO);
