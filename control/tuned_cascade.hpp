@@ -34,6 +34,18 @@
 
 namespace ladrc::control {
 
+namespace detail {
+
+// `config` when a fresh `Block` accepts it, so that nullopt means "this block would refuse it".
+template <class Block, class Config>
+std::optional<Config> accepted_by(const Config& config) {
+  Block probe;
+  if (!probe.configure(config)) return std::nullopt;
+  return config;
+}
+
+}  // namespace detail
+
 // The cascade configuration at the target's own sample time [s]. nullopt when a loop's
 // order is not the one control::loop_order expects (a header from another layout), the
 // airframe or the sample time is not finite and > 0, or a gain is refused by the cascade.
@@ -50,10 +62,7 @@ std::optional<CascadeConfig<T>> tuned_cascade_config(const Tuned& tuned, T sampl
   const CascadeConfig<T> config =
       ladrc_cascade_config(airframe, gains, sample_time,
                            tuned.euler_observer ? EsoDiscretisation::kEuler : EsoDiscretisation::kZeroOrderHold);
-  // Validate here too, so that nullopt means "this cascade would refuse it".
-  LadrcCascade<T> probe;
-  if (!probe.configure(config)) return std::nullopt;
-  return config;
+  return detail::accepted_by<LadrcCascade<T>>(config);  // validated here too
 }
 
 // At the sample time the gains were tuned for.
@@ -86,10 +95,7 @@ MixerGeometry<T> tuned_mixer(const Tuned& tuned) {
 // filter, at the sample time given; nullopt when the processor refuses it.
 template <class T, class Tuned>
 std::optional<FaultProcessorConfig<T>> tuned_fault_processor_config(const Tuned& tuned, T sample_time) {
-  const FaultProcessorConfig<T> c = fault_processor_config(Airframe<T>::from(tuned.airframe), sample_time);
-  FaultProcessor<T> probe;
-  if (!probe.configure(c)) return std::nullopt;
-  return c;
+  return detail::accepted_by<FaultProcessor<T>>(fault_processor_config(Airframe<T>::from(tuned.airframe), sample_time));
 }
 
 template <class T, class Tuned>
