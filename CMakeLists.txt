@@ -67,7 +67,8 @@ include(cmake/LadrcWarnings.cmake)
 # One target per folder, dependencies pointing one way (README "Layout"): the runtime, the
 # plant and the generic optimisers at the bottom; the simulator, the objectives; the input
 # (config) and output layers; the tuner, its MPI cluster, the report and the optimiser
-# comparison; the command line on top.
+# comparison; the command line on top. Below them all, the one parallel loop every folder uses.
+add_subdirectory(parallel)
 add_subdirectory(control)
 add_subdirectory(plant)
 add_subdirectory(optimizer)

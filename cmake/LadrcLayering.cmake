@@ -46,6 +46,10 @@ endfunction()
 
 set(_ladrc_quadrotor ladrc_control ladrc_plant ladrc_simulation ladrc_objectives ladrc_config ladrc_output
     ladrc_tuning ladrc_cluster ladrc_report ladrc_compare)
+# parallel/ is the bottom layer, which every folder may link (the installed runtime, control/,
+# needs nothing but the standard library and links nothing): it links no folder of its own.
+ladrc_forbid_links(ladrc_parallel ${_ladrc_quadrotor} ladrc_optimizer ladrc_distributed)
+ladrc_forbid_links(ladrc_control ladrc_parallel)
 ladrc_forbid_links(ladrc_optimizer ${_ladrc_quadrotor} ladrc_distributed)
 ladrc_forbid_links(ladrc_simulation ladrc_objectives ladrc_config ladrc_output ladrc_tuning ladrc_report)
 ladrc_forbid_links(ladrc_objectives ladrc_config ladrc_output ladrc_tuning ladrc_report ladrc_distributed)

@@ -9,4 +9,4 @@ ladrc_library(objectives
   lane_group_cost.cpp
   stage_objective.cpp
   regression_guard.cpp
-  LINKS ladrc::simulation ladrc::plant ladrc::control OpenMP::OpenMP_CXX)
+  LINKS ladrc::simulation ladrc::plant ladrc::control ladrc::parallel)

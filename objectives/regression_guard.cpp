@@ -1,12 +1,10 @@
 #include "objectives/regression_guard.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
-#include <exception>
-#include <limits>
 #include <stdexcept>
+
+#include "parallel/parallel_for.hpp"
 
 namespace ladrc::objectives {
 
@@ -27,7 +25,7 @@ double regression_penalty(std::span<const double> costs, std::span<const double>
 }
 
 RegressionGuard::RegressionGuard(std::vector<GuardedFlight> flights, double weight, int threads)
-    : flights_(std::move(flights)), weight_(weight), threads_(threads > 0 ? threads : omp_get_max_threads()) {
+    : flights_(std::move(flights)), weight_(weight), threads_(parallel::thread_count(threads)) {
   if (!std::isfinite(weight) || weight < 0.0)
     throw std::invalid_argument("regression guard weight must be finite and >= 0");
   for (const GuardedFlight& f : flights_) {
@@ -52,25 +50,11 @@ double RegressionGuard::penalty(const LadrcGainSet& gains, double scale) const {
 }
 
 double RegressionGuard::parallel_penalty(const LadrcGainSet& gains, double scale) const {
-  const long tasks = static_cast<long>(flights_.size());
   std::vector<double> excess(flights_.size(), 0.0);
-  std::exception_ptr failure;
-  long failed_task = tasks;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
-  for (long task = 0; task < tasks; ++task) {
-    const GuardedFlight& f = flights_[static_cast<std::size_t>(task)];
-    try {
-      excess[static_cast<std::size_t>(task)] =
-          relative_regression(f.objective->scenario_cost(gains, f.scenario), f.reference);
-    } catch (...) {
-#pragma omp critical(ladrc_guard_failure)
-      if (task < failed_task) {
-        failed_task = task;
-        failure = std::current_exception();
-      }
-    }
-  }
-  if (failure) std::rethrow_exception(failure);
+  parallel::parallel_for(flights_.size(), threads_, [&](std::size_t task) {
+    const GuardedFlight& f = flights_[task];
+    excess[task] = relative_regression(f.objective->scenario_cost(gains, f.scenario), f.reference);
+  });
   // Summed in flight order after the loop, so the result does not depend on the threads.
   double sum = 0.0;
   for (double e : excess) sum += e;

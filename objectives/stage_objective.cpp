@@ -1,14 +1,12 @@
 #include "objectives/stage_objective.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <sstream>
 #include <stdexcept>
 
 #include "objectives/lane_group_cost.hpp"
+#include "parallel/parallel_for.hpp"
 #include "simulation/batched_rollout.hpp"
 #include "simulation/closed_loop.hpp"
 
@@ -72,7 +70,7 @@ StageObjective::StageObjective(plant::QuadrotorParams nominal, LadrcGainSet base
       ensemble_(ensemble),
       constraints_(constraints),
       eso_(eso),
-      threads_(threads > 0 ? threads : omp_get_max_threads()) {
+      threads_(parallel::thread_count(threads)) {
   if (tuned_.empty()) throw std::invalid_argument("stage tunes no gain");
   if (scenarios_.empty()) throw std::invalid_argument("stage has no scenario");
   for (const StageScenario& s : scenarios_) weights_.push_back(s.weight);
@@ -199,32 +197,17 @@ void StageObjective::fly_pairs(const Eigen::MatrixXd& points, std::size_t first,
       open = (open + 1) % lanes;
     }
   }
-  const long tasks = static_cast<long>(groups.size());
-  std::exception_ptr failure;
-  long failed_task = tasks;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
-  for (long task = 0; task < tasks; ++task) {
-    const Group& g = groups[static_cast<std::size_t>(task)];
-    try {
-      const LadrcGainSet* group[simulation::kRolloutLanes];
-      double group_costs[simulation::kRolloutLanes];
-      for (std::size_t i = 0; i < g.count; ++i) group[i] = &candidates[members[g.begin + i]];
-      lane_group_costs(scenarios_[g.scenario].prepared, std::span<const LadrcGainSet* const>(group, g.count), eso_,
-                       cost_, group_costs);
-      for (std::size_t i = 0; i < g.count; ++i) {
-        out[(first_candidate + members[g.begin + i]) * scenario_count + g.scenario - first] = group_costs[i];
-      }
-    } catch (...) {
-      // Exceptions never leave the parallel region: keep the first by task index, so the
-      // error reported does not depend on thread timing.
-#pragma omp critical(ladrc_stage_failure)
-      if (task < failed_task) {
-        failed_task = task;
-        failure = std::current_exception();
-      }
+  parallel::parallel_for(groups.size(), threads_, [&](std::size_t task) {
+    const Group& g = groups[task];
+    const LadrcGainSet* group[simulation::kRolloutLanes];
+    double group_costs[simulation::kRolloutLanes];
+    for (std::size_t i = 0; i < g.count; ++i) group[i] = &candidates[members[g.begin + i]];
+    lane_group_costs(scenarios_[g.scenario].prepared, std::span<const LadrcGainSet* const>(group, g.count), eso_, cost_,
+                     group_costs);
+    for (std::size_t i = 0; i < g.count; ++i) {
+      out[(first_candidate + members[g.begin + i]) * scenario_count + g.scenario - first] = group_costs[i];
     }
-  }
-  if (failure) std::rethrow_exception(failure);
+  });
 }
 
 void StageObjective::aggregate(const Eigen::MatrixXd& points, std::span<const double> pair_costs,

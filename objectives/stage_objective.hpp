@@ -1,8 +1,8 @@
 #pragma once
 // The objective of one tuning stage: a vector of the stage's LADRC gains in, the aggregated
 // cost of flying every scenario of the stage out. It is the batch evaluator of the tuner:
-// a batch of candidate gain sets is flown as (candidate x scenario) rollouts in parallel,
-// dynamically scheduled because diverging rollouts end early.
+// a batch of candidate gain sets is flown as (candidate x scenario) rollouts in parallel
+// (parallel/parallel_for.hpp, dynamically scheduled because diverging rollouts end early).
 //
 // Determinism: every rollout is a pure function of (gains, prepared scenario) — noise is
 // realised before the first rollout — and per-scenario costs are aggregated in a fixed
@@ -84,7 +84,7 @@ class StageObjective {
   // points is (candidate p / S, scenario p % S), S = scenarios().size(): the layout of
   // scenario_costs_out. fly_pairs writes the rollout cost of pairs [first, last) to
   // out[0 .. last - first), in parallel (0 for a candidate that breaks a constraint: it is
-  // not flown); the exception of the lowest failing pair is rethrown after the parallel loop.
+  // not flown); the exception of the lowest failing rollout task is rethrown after the loop.
   void fly_pairs(const Eigen::MatrixXd& points, std::size_t first, std::size_t last, std::span<double> out) const;
   // The n batch costs from all n * S pair costs, in a fixed order.
   void aggregate(const Eigen::MatrixXd& points, std::span<const double> pair_costs, std::span<double> costs) const;

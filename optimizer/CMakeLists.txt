@@ -17,4 +17,4 @@ ladrc_library(optimizer
   steepest_descent.cpp
   summary.cpp
   test_functions.cpp
-  LINKS Eigen3::Eigen OpenMP::OpenMP_CXX NLopt::nlopt)
+  LINKS Eigen3::Eigen ladrc::parallel NLopt::nlopt)

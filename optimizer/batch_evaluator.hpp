@@ -10,9 +10,9 @@
 // Costs depend only on the point, never on which thread computed it, so a run's result is
 // independent of the thread count.
 //
-// Exceptions: a throw inside the OpenMP region would terminate the program, so every call is
-// wrapped; the exception of the lowest-index failing point is rethrown after the region
-// (the lowest index, not the first in time, so the error reported is deterministic too).
+// Exceptions: the OpenMP evaluator is parallel::parallel_for, which keeps them inside the
+// OpenMP region and rethrows the lowest-index failing point's after it (the lowest index, not
+// the first in time, so the error reported is deterministic too).
 
 #include <cstddef>
 #include <functional>
@@ -47,8 +47,9 @@ class SerialEvaluator final : public BatchEvaluator {
   int threads() const override { return 1; }
 };
 
-// OpenMP parallel for with schedule(dynamic, 1): rollouts stop early on divergence, so costs
-// of one batch are very uneven and a static split would leave threads idle.
+// parallel::parallel_for over the points (schedule(dynamic, 1): rollouts stop early on
+// divergence, so costs of one batch are very uneven); a batch of one point runs on the
+// calling thread.
 class OpenMpEvaluator final : public BatchEvaluator {
  public:
   // threads == 0: OpenMP's default (omp_get_max_threads()). Throws std::invalid_argument if < 0.

@@ -7,22 +7,27 @@ import pathlib
 import re
 import sys
 
+# parallel/ (the one parallel loop) is the bottom layer: every folder may include it except
+# control/, the installed runtime, which uses the standard library only.
+BOTTOM = {"parallel"}
+
 # folder -> folders its sources may include (besides its own). One way only: no folder lists
 # a folder above it.
 ALLOWED = {
+    "parallel": set(),
     "control": set(),
-    "plant": {"control"},
-    "optimizer": set(),
-    "distributed": set(),
-    "simulation": {"plant", "control"},
-    "objectives": {"simulation", "plant", "control"},
-    "config": {"objectives", "simulation", "optimizer", "plant", "control"},
-    "output": {"config", "simulation", "plant", "control"},
-    "tuning": {"config", "output", "objectives", "simulation", "optimizer", "plant", "control"},
+    "plant": {"control"} | BOTTOM,
+    "optimizer": BOTTOM,
+    "distributed": BOTTOM,
+    "simulation": {"plant", "control"} | BOTTOM,
+    "objectives": {"simulation", "plant", "control"} | BOTTOM,
+    "config": {"objectives", "simulation", "optimizer", "plant", "control"} | BOTTOM,
+    "output": {"config", "simulation", "plant", "control"} | BOTTOM,
+    "tuning": {"config", "output", "objectives", "simulation", "optimizer", "plant", "control"} | BOTTOM,
     "cluster": {"tuning", "config", "output", "objectives", "simulation", "optimizer", "plant", "control",
-                "distributed"},
-    "report": {"config", "output", "objectives", "simulation", "plant", "control"},
-    "compare": {"config", "optimizer"},
+                "distributed"} | BOTTOM,
+    "report": {"config", "output", "objectives", "simulation", "plant", "control"} | BOTTOM,
+    "compare": {"config", "optimizer"} | BOTTOM,
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/')
 

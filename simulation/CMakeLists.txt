@@ -12,7 +12,7 @@ ladrc_library(simulation
   batched_rollout.cpp
   fault_recovery.cpp
   fault_sweep.cpp
-  LINKS ladrc::plant ladrc::control OpenMP::OpenMP_CXX)
+  LINKS ladrc::plant ladrc::control ladrc::parallel)
 # The lanes' square roots (of clamped squares, >= 0) need no errno: without it they compile to
 # the square-root instruction instead of a checked library call. -Wno-psabi: GCC notes that
 # 64-byte vector values would pass differently with AVX-512; the lane functions are internal to

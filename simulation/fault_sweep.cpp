@@ -3,9 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include "parallel/parallel_for.hpp"
 
 namespace ladrc::simulation {
 
@@ -32,23 +30,15 @@ FaultSweepResult run_fault_sweep(const simulation::Scenario& base, const plant::
   for (int i = 0; i < count; ++i) result.losses.push_back(i * o.loss_step);
   const int cells = 4 * count * 2;
   result.cells.resize(cells);
-  std::vector<std::string> errors(cells);
 
-  const int threads =
-#ifdef _OPENMP
-      o.threads > 0 ? o.threads : omp_get_max_threads();
-#else
-      1;
-#endif
-  // Exceptions never cross the parallel region: each cell stores its own error message.
-#pragma omp parallel for schedule(dynamic) num_threads(threads)
-  for (int i = 0; i < cells; ++i) {
-    FaultSweepCell& cell = result.cells[i];
-    cell.processor = i % 2 == 1;
-    const int loss_index = (i / 2) % count;
-    cell.rotor = i / (2 * count) + 1;
-    cell.loss = result.losses[loss_index];
-    try {
+  // Every cell is flown even when one fails; the lowest failing cell's error is reported.
+  try {
+    parallel::parallel_for(static_cast<std::size_t>(cells), o.threads, [&](std::size_t i) {
+      FaultSweepCell& cell = result.cells[i];
+      cell.processor = i % 2 == 1;
+      const int loss_index = static_cast<int>(i / 2) % count;
+      cell.rotor = static_cast<int>(i) / (2 * count) + 1;
+      cell.loss = result.losses[static_cast<std::size_t>(loss_index)];
       simulation::Scenario s = base;
       s.faults = {};
       s.faults.add({cell.rotor, 1.0 - cell.loss, o.fault_time});
@@ -58,12 +48,9 @@ FaultSweepResult run_fault_sweep(const simulation::Scenario& base, const plant::
       PositionErrorRecorder record(p.steps, s.attitude_mode);
       cell.metrics = fly(p, record);
       cell.recovery = analyse_fault_recovery(record, o.fault_time, s.duration, nominal.sample_time);
-    } catch (const std::exception& e) {
-      errors[i] = e.what();
-    }
-  }
-  for (const std::string& e : errors) {
-    if (!e.empty()) throw std::invalid_argument(e);
+    });
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(e.what());
   }
 
   for (int rotor = 1; rotor <= 4; ++rotor) {
