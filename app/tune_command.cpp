@@ -96,7 +96,7 @@ int run(const TuneOptions& o) {
   settings.threads = o.threads;
   settings.only_stage = only_stage;
   settings.progress = &progress;
-  settings.distributor = cluster ? cluster->distributor() : nullptr;
+  settings.evaluator = cluster ? cluster->evaluator() : nullptr;
   tuning::install_stop_handlers();
   tuning::TuneOutcome outcome;
   try {

@@ -1,7 +1,8 @@
 // join_tune_cluster with MPI: the ranks of one `tune` run (tune_cluster.hpp,
-// docs/distributed.md). Rank 0 runs the tuner; its StageDistributor spreads every live
-// batch's (candidate, scenario) rollouts over all ranks with distributed::Farm and
-// aggregates them with StageObjective::aggregate, exactly as a single process does.
+// docs/distributed.md). Rank 0 runs the tuner; its StageEvaluator (tuning/stage_evaluator.hpp)
+// spreads every live batch's (candidate, scenario) rollouts over all ranks with
+// distributed::Farm and aggregates them with StageObjective::aggregate, exactly as a single
+// process does.
 //
 // Commands rank 0 sends (the first word of a kCommand body):
 //   kLoadJob    {job text, source, base dir}  -> reply {tool build, threads, host}
@@ -11,7 +12,6 @@
 // differ from rank 0's would fly other rollouts, and the costs of the base gains show it
 // before any of them reaches the optimiser.
 
-#include <omp.h>
 #include <time.h>
 
 #include <algorithm>
@@ -31,7 +31,7 @@
 #include "distributed/mpi_runtime.hpp"
 #include "distributed/work_farm.hpp"
 #include "output/version.hpp"
-#include "tuning/stage_distributor.hpp"
+#include "tuning/stage_evaluator.hpp"
 #include "tuning/stage_setup.hpp"
 #include "tuning/tuner.hpp"
 
@@ -47,12 +47,6 @@ constexpr std::uint64_t kBadInputFailure = 1;  // failure kind: the worker threw
 // The build every rank must run: one tool version from one compiler, so that a rollout's
 // floating-point result is the same wherever it is flown.
 std::string build_id() { return std::string(output::kToolVersion) + " / " + __VERSION__; }
-
-// As run_tune resolves them: the option, else the job's setting, else every core.
-int resolve_threads(int option, const config::Job& job) {
-  if (option > 0) return option;
-  return job.threads > 0 ? job.threads : omp_get_max_threads();
-}
 
 double process_cpu_seconds() {
   timespec t{};
@@ -84,7 +78,7 @@ class TuneWorker final : public dist::FarmHandler {
       case kLoadJob: {
         const std::string text = body.string(), source = body.string(), base_dir = body.string();
         job_ = config::parse_job(text, source, base_dir);
-        threads_ = resolve_threads(threads_option_, *job_);
+        threads_ = tuning::resolve_threads(threads_option_, *job_);
         dist::Packet reply;
         reply.put_string(build_id()).put_u64(static_cast<std::uint64_t>(threads_)).put_string(host_);
         return reply;
@@ -148,18 +142,17 @@ class TuneWorker final : public dist::FarmHandler {
   }
 }
 
-class MpiStageDistributor final : public tuning::StageDistributor {
+class MpiStageEvaluator final : public tuning::StageEvaluator {
  public:
-  MpiStageDistributor(dist::Farm& farm, const std::vector<std::string>& hosts) : farm_(farm), hosts_(hosts) {}
+  MpiStageEvaluator(dist::Farm& farm, const std::vector<std::string>& hosts) : farm_(farm), hosts_(hosts) {}
   void set_job(const config::Job& job, int threads) {
     job_ = &job;
     threads_ = threads;
   }
 
-  void begin_stage(std::size_t stage_index, const objectives::LadrcGainSet& base,
-                   const objectives::StageObjective&) override {
+  void begin_stage(std::size_t stage_index, const objectives::StageObjective& objective) override {
     stage_index_ = stage_index;
-    base_ = base;
+    base_ = objective.base();
     stage_sent_ = false;  // sent with the first live batch: a replayed stage needs no worker
     stage_batches_ = 0;
   }
@@ -288,7 +281,7 @@ std::vector<dist::FarmWorker> all_workers(int size) {
 class MpiTuneCluster final : public TuneCluster {
  public:
   explicit MpiTuneCluster(double rank_timeout_seconds)
-      : link_(rank_timeout_seconds), farm_(link_, all_workers(runtime_.size())), distributor_(farm_, hosts_) {}
+      : link_(rank_timeout_seconds), farm_(link_, all_workers(runtime_.size())), evaluator_(farm_, hosts_) {}
 
   ~MpiTuneCluster() override {
     if (runtime_.rank() != 0) return;
@@ -316,8 +309,8 @@ class MpiTuneCluster final : public TuneCluster {
   }
 
   void share_job(const tuning::Checkpoint& checkpoint, const config::Job& job, int threads_option) override {
-    local_threads_ = resolve_threads(threads_option, job);
-    distributor_.set_job(job, local_threads_);
+    local_threads_ = tuning::resolve_threads(threads_option, job);
+    evaluator_.set_job(job, local_threads_);
     dist::Packet load;
     load.put_u64(kLoadJob)
         .put_string(checkpoint.job_text)
@@ -344,7 +337,7 @@ class MpiTuneCluster final : public TuneCluster {
     }
   }
 
-  tuning::StageDistributor* distributor() override { return runtime_.size() > 1 ? &distributor_ : nullptr; }
+  tuning::StageEvaluator* evaluator() override { return runtime_.size() > 1 ? &evaluator_ : nullptr; }
 
   std::string layout() const override {
     int threads = local_threads_;
@@ -357,7 +350,7 @@ class MpiTuneCluster final : public TuneCluster {
            std::to_string(hosts.size()) + " host(s)";
   }
 
-  std::string statistics(double wall_seconds) const override { return distributor_.statistics(wall_seconds); }
+  std::string statistics(double wall_seconds) const override { return evaluator_.statistics(wall_seconds); }
 
   [[noreturn]] void abort(int exit_code) override { runtime_.abort(exit_code); }
 
@@ -368,7 +361,7 @@ class MpiTuneCluster final : public TuneCluster {
   std::vector<std::string> hosts_;
   std::vector<int> threads_;  // per worker
   int local_threads_ = 1;
-  MpiStageDistributor distributor_;
+  MpiStageEvaluator evaluator_;
 };
 
 }  // namespace

@@ -14,7 +14,7 @@
 #include "tuning/checkpoint.hpp"
 
 namespace ladrc::tuning {
-class StageDistributor;
+class StageEvaluator;
 }
 
 namespace ladrc::cluster {
@@ -41,8 +41,9 @@ class TuneCluster {
   // `job` is the checkpoint's job as rank 0 parsed it (it must outlive the run);
   // threads_option is rank 0's --threads.
   virtual void share_job(const tuning::Checkpoint& checkpoint, const config::Job& job, int threads_option) = 0;
-  // Rank 0: what the tuner hands its batches to; null when this is the only rank.
-  virtual tuning::StageDistributor* distributor() = 0;
+  // Rank 0: the evaluator that spreads the tuner's batches over every rank
+  // (TuneSettings::evaluator); null when this is the only rank.
+  virtual tuning::StageEvaluator* evaluator() = 0;
   // Rank 0, after share_job: the ranks, threads and hosts in a few words, for the outputs.
   virtual std::string layout() const = 0;
   // Rank 0, after the run: where the time went (batches, rollouts, rank 0's share and cost

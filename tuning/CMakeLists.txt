@@ -8,4 +8,4 @@ ladrc_library(tuning
   stage_setup.cpp
   tuner.cpp
   tune_outputs.cpp
-  LINKS ladrc::config ladrc::output ladrc::objectives ladrc::optimizer Eigen3::Eigen)
+  LINKS ladrc::config ladrc::output ladrc::objectives ladrc::optimizer ladrc::parallel Eigen3::Eigen)

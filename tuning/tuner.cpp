@@ -1,7 +1,5 @@
 #include "tuning/tuner.hpp"
 
-#include <omp.h>
-
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -12,8 +10,9 @@
 #include "objectives/stage_objective.hpp"
 #include "optimizer/optimizer_registry.hpp"
 #include "output/progress.hpp"
+#include "parallel/parallel_for.hpp"
 #include "simulation/noise_table.hpp"
-#include "tuning/stage_distributor.hpp"
+#include "tuning/stage_evaluator.hpp"
 #include "tuning/stage_setup.hpp"
 
 namespace ladrc::tuning {
@@ -41,11 +40,15 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+int resolve_threads(int threads_option, const config::Job& job) {
+  return threads_option > 0 ? threads_option : parallel::thread_count(job.threads);
+}
+
 TuneOutcome run_tune(const config::Job& job, const TuneSettings& settings, Checkpoint& checkpoint) {
   const auto start = std::chrono::steady_clock::now();
   TuneOutcome outcome;
   outcome.gains = job.initial_gains;
-  const int threads = settings.threads > 0 ? settings.threads : (job.threads > 0 ? job.threads : omp_get_max_threads());
+  const int threads = resolve_threads(settings.threads, job);
   outcome.threads = threads;
   outcome.threads_setting = settings.threads > 0 ? settings.threads : job.threads;
 
@@ -79,6 +82,9 @@ TuneOutcome run_tune(const config::Job& job, const TuneSettings& settings, Check
   }
   outcome.guarded_flights = flights.size();
 
+  // Every batch's costs come from one evaluator: this process's, or the MPI cluster's.
+  LocalStageEvaluator local;
+  StageEvaluator& evaluator = settings.evaluator ? *settings.evaluator : local;
   std::vector<std::unique_ptr<objectives::StageObjective>> objectives;
   auto last_save = std::chrono::steady_clock::now();
   for (std::size_t position = 0; position < stage_indices.size(); ++position) {
@@ -87,7 +93,7 @@ TuneOutcome run_tune(const config::Job& job, const TuneSettings& settings, Check
 
     objectives.push_back(make_stage_objective(job, spec, outcome.gains, threads));
     const objectives::StageObjective& objective = *objectives.back();
-    if (settings.distributor) settings.distributor->begin_stage(index, outcome.gains, objective);
+    evaluator.begin_stage(index, objective);
 
     StageOutcome stage;
     stage.name = spec.name;
@@ -135,14 +141,6 @@ TuneOutcome run_tune(const config::Job& job, const TuneSettings& settings, Check
       settings.progress->begin_stage(spec.name, static_cast<int>(position), static_cast<int>(stage_indices.size()),
                                      expected_evaluations(spec.optimizer));
 
-    // In this process, or spread over MPI ranks (tuning/stage_distributor.hpp): the same costs.
-    auto evaluate = [&](const Eigen::MatrixXd& points, std::span<double> costs, std::span<double> per_flight) {
-      if (settings.distributor) {
-        settings.distributor->evaluate(objective, points, costs, per_flight);
-      } else {
-        objective.evaluate(points, costs, per_flight);
-      }
-    };
     const optimizer::BatchObjective batch = [&](const Eigen::MatrixXd& points, std::span<double> costs) {
       const std::uint64_t hash = hash_points(points);
       const bool replaying = replay_position < replay_length;
@@ -161,11 +159,11 @@ TuneOutcome run_tune(const config::Job& job, const TuneSettings& settings, Check
                             " evaluations");
         }
         if (own_references.empty()) {
-          evaluate(points, costs, {});
+          evaluator.evaluate(objective, points, costs, {});
         } else {
           const std::size_t per_candidate = objective.scenarios().size();
           flight_costs.resize(costs.size() * per_candidate);
-          evaluate(points, costs, flight_costs);
+          evaluator.evaluate(objective, points, costs, flight_costs);
           for (std::size_t j = 0; j < costs.size(); ++j)
             costs[j] += own_penalty(std::span<const double>(flight_costs.data() + j * per_candidate, per_candidate));
         }

@@ -20,7 +20,7 @@ class Progress;
 
 namespace ladrc::tuning {
 
-class StageDistributor;
+class StageEvaluator;
 
 // Raised at a batch boundary after SIGINT or SIGTERM, once the checkpoint is written.
 class Interrupted : public std::runtime_error {
@@ -74,8 +74,13 @@ struct TuneSettings {
   int threads = 0;         // 0: the job's value (whose 0 means every core)
   std::string only_stage;  // run this stage alone, from the job's initial gains
   output::Progress* progress = nullptr;
-  StageDistributor* distributor = nullptr;  // spreads batches over processes; null: this one alone
+  // Flies the batches (stage_evaluator.hpp); null: a LocalStageEvaluator, this process alone.
+  StageEvaluator* evaluator = nullptr;
 };
+
+// The threads a run uses per process: `threads_option` (--threads) when > 0, else the job's
+// `threads`, whose 0 means every core.
+int resolve_threads(int threads_option, const config::Job& job);
 
 // `checkpoint` holds the logs to replay (empty for a fresh run) and receives the new ones.
 TuneOutcome run_tune(const config::Job& job, const TuneSettings& settings, Checkpoint& checkpoint);
