@@ -6,6 +6,8 @@ ladrc_library(tuning
   evaluation_log.cpp
   checkpoint.cpp
   stage_setup.cpp
+  stage_guard.cpp
+  stage_batches.cpp
   tuner.cpp
   tune_outputs.cpp
   LINKS ladrc::config ladrc::output ladrc::objectives ladrc::optimizer ladrc::parallel Eigen3::Eigen)

@@ -34,4 +34,19 @@ Checkpoint Checkpoint::load(const std::string& dir) {
   return c;
 }
 
+CheckpointWriter::CheckpointWriter(const Checkpoint& checkpoint, std::string dir, int every)
+    : checkpoint_(checkpoint),
+      dir_(std::move(dir)),
+      every_(static_cast<std::size_t>(every > 0 ? every : 1)),
+      last_save_(std::chrono::steady_clock::now()) {}
+
+void CheckpointWriter::save() {
+  if (!dir_.empty()) checkpoint_.save(dir_);
+  last_save_ = std::chrono::steady_clock::now();
+}
+
+void CheckpointWriter::after_live_batch(std::size_t live_batches) {
+  if (live_batches % every_ == 0 && std::chrono::steady_clock::now() - last_save_ >= std::chrono::seconds(1)) save();
+}
+
 }  // namespace ladrc::tuning

@@ -1,5 +1,6 @@
 #include "tuning/evaluation_log.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
@@ -38,6 +39,27 @@ std::vector<BatchRecord> batches_from_json(const config::Json& json) {
     batches.push_back(std::move(r));
   }
   return batches;
+}
+
+BatchReplay::BatchReplay(std::vector<BatchRecord>& log, std::string stage)
+    : log_(log), stage_(std::move(stage)), logged_(log.size()) {}
+
+bool BatchReplay::replay(const Eigen::MatrixXd& points, std::span<double> costs) {
+  if (position_ >= logged_) return false;
+  const BatchRecord& record = log_[position_];
+  if (record.points_hash != hash_points(points) || record.costs.size() != costs.size()) {
+    throw ReplayMismatch("checkpoint does not match this run at stage " + stage_ + ", batch " +
+                         std::to_string(position_) +
+                         ": the job, a scenario file or the tool changed since it was written");
+  }
+  std::copy(record.costs.begin(), record.costs.end(), costs.begin());
+  ++position_;
+  return true;
+}
+
+void BatchReplay::record(const Eigen::MatrixXd& points, std::span<const double> costs) {
+  log_.push_back({hash_points(points), std::vector<double>(costs.begin(), costs.end())});
+  ++position_;
 }
 
 }  // namespace ladrc::tuning

@@ -6,7 +6,9 @@
 // then carries on live. No optimiser internals are serialised, and a checkpoint written at
 // any batch boundary (periodic, on SIGINT, or the last one before a kill -9) resumes.
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,5 +37,25 @@ std::uint64_t hash_points(const Eigen::MatrixXd& points);
 // Costs as their IEEE bit patterns, so the round trip through JSON is exact.
 config::Json batches_to_json(const std::vector<BatchRecord>& batches);
 std::vector<BatchRecord> batches_from_json(const config::Json& json);
+
+// One stage's log as a run uses it: the batches it holds are replayed in order, then every
+// live batch is appended to it.
+class BatchReplay {
+ public:
+  // `log` outlives this; `stage` names the stage in a mismatch.
+  BatchReplay(std::vector<BatchRecord>& log, std::string stage);
+  // While logged batches are left: copies the next one's costs into `costs` and returns
+  // true, or throws ReplayMismatch when `points` are not the points it was logged for.
+  // Afterwards: returns false and leaves `costs` alone.
+  bool replay(const Eigen::MatrixXd& points, std::span<double> costs);
+  // Appends a live batch to the log.
+  void record(const Eigen::MatrixXd& points, std::span<const double> costs);
+
+ private:
+  std::vector<BatchRecord>& log_;
+  std::string stage_;
+  std::size_t logged_;        // batches the log held at the start
+  std::size_t position_ = 0;  // batches asked for so far, replayed or live
+};
 
 }  // namespace ladrc::tuning

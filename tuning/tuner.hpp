@@ -1,7 +1,26 @@
 #pragma once
-// Runs a job's stages in order, each an optimisation over its loops' gains scored by an
-// objectives::StageObjective, feeding each stage's tuned gains to the next. Writes
-// checkpoints as it goes and resumes from one bit for bit (evaluation_log.hpp).
+// The tuner as a library: a job in, tuned gains and the metrics behind them out.
+//
+//   in:  a config::Job (config/job_loader.hpp reads one, or build it in C++), TuneSettings
+//        (threads, one stage alone, progress, where checkpoints go, who flies the batches)
+//        and a Checkpoint: empty for a fresh run, or one loaded to resume.
+//   out: a TuneOutcome: the final gains, which stage tuned each loop, and per stage its
+//        costs and per-scenario metrics before and after it, with the job's initial gains
+//        and with the final gains, and the optimiser's summary. tune_outputs.hpp turns it
+//        into the files `tune` writes; the tuner itself writes only checkpoints.
+//
+// The run, step by step (tuner.cpp): the no-regression guard flies every guarded flight with
+// the initial gains (stage_guard.hpp); then the stage loop runs each stage in job order from
+// the gains the previous one left: it flies the stage's scenarios with its starting gains,
+// minimises over the stage's gains with the stage's optimiser, replaying the checkpoint's
+// batches of the stage first and flying the rest (stage_batches.hpp), and keeps the optimum
+// only if its guarded cost beats the start's. Last, every stage's scenarios are flown with the
+// job's initial and final gains. The checkpoint is written at every stage's end, now and
+// then during a stage, on a stop request and at the end.
+//
+// Deterministic: the outcome depends on the job (with its seed) alone, never on the thread
+// count, the StageEvaluator, or whether the run was interrupted and resumed — a resumed run
+// replays its logged batches bit for bit (evaluation_log.hpp). tests/tuner_test.cpp.
 
 #include <array>
 #include <csignal>
@@ -28,7 +47,8 @@ class Interrupted : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Set by the signal handlers that `tune` installs; read between batches.
+// Set by the signal handlers that `tune` installs (or by anyone who wants the run to stop);
+// read before every live batch.
 extern volatile std::sig_atomic_t g_stop_requested;
 void install_stop_handlers();
 
@@ -70,7 +90,7 @@ struct TuneOutcome {
 };
 
 struct TuneSettings {
-  std::string out_dir = "out";
+  std::string out_dir;     // where checkpoint.json is written; empty: nowhere
   int threads = 0;         // 0: the job's value (whose 0 means every core)
   std::string only_stage;  // run this stage alone, from the job's initial gains
   output::Progress* progress = nullptr;
@@ -82,7 +102,10 @@ struct TuneSettings {
 // `threads`, whose 0 means every core.
 int resolve_threads(int threads_option, const config::Job& job);
 
-// `checkpoint` holds the logs to replay (empty for a fresh run) and receives the new ones.
+// Runs the job. `checkpoint` holds the logs to replay (empty for a fresh run) and receives
+// the new ones; its job fields are only written to the checkpoint file. Throws InputError
+// for an unknown only_stage or a bad stage, ReplayMismatch when the checkpoint is not this
+// run's, Interrupted after a stop request, and whatever the evaluator throws.
 TuneOutcome run_tune(const config::Job& job, const TuneSettings& settings, Checkpoint& checkpoint);
 
 }  // namespace ladrc::tuning

@@ -1,0 +1,244 @@
+// The tuner as a library (tuning/tuner.hpp), without the command line: a job built in C++
+// in, gains and metrics out. The same job and seed give the same gains on any thread count
+// and after an interruption and resume; the outcome holds what `tune` writes; bad stage
+// names and foreign checkpoints are refused.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "config/input_error.hpp"
+#include "config/job_loader.hpp"
+#include "test_support.hpp"
+#include "tuning/checkpoint.hpp"
+#include "tuning/stage_evaluator.hpp"
+#include "tuning/stage_setup.hpp"
+#include "tuning/tune_outputs.hpp"
+#include "tuning/tuner.hpp"
+
+namespace ladrc::tuning {
+namespace {
+
+using namespace ladrc::testing;
+using Json = nlohmann::json;
+
+// configs/quick.json (four stages, the guard, HPSO) on a budget of a second or two: the
+// same stages, scenarios and code paths, a few dozen evaluations per stage. Built by
+// editing the job's JSON, whose keys are the stable interface, and parsed as `tune` does.
+config::Job tiny_job(std::uint64_t seed = 1) {
+  Json job = Json::parse(read_text(source_path("configs/quick.json")));
+  job["seed"] = seed;
+  job["optimizer"]["swarm_size"] = 6;
+  job["optimizer"]["iterations"] = 3;
+  job["optimizer"]["budget"] = 120;
+  return config::parse_job(job.dump(), "tiny quick.json", source_path("configs"));
+}
+
+// A fresh checkpoint for `job`, as `tune JOB` starts one.
+Checkpoint fresh_checkpoint(const config::Job& job) {
+  Checkpoint c;
+  c.job_text = job.text;
+  c.job_source = job.source;
+  c.job_base_dir = source_path("configs");
+  return c;
+}
+
+TuneOutcome tune(const config::Job& job, int threads, Checkpoint& checkpoint, StageEvaluator* evaluator = nullptr) {
+  TuneSettings settings;
+  settings.threads = threads;
+  settings.evaluator = evaluator;
+  return run_tune(job, settings, checkpoint);
+}
+
+// Bit for bit: == on doubles.
+void expect_same_gains(const objectives::LadrcGainSet& a, const objectives::LadrcGainSet& b) {
+  for (control::Loop l : control::kAllLoops) {
+    const int i = control::loop_index(l);
+    EXPECT_EQ(a[i].b0, b[i].b0) << control::loop_name(l);
+    EXPECT_EQ(a[i].w0, b[i].w0) << control::loop_name(l);
+    EXPECT_EQ(a[i].wc, b[i].wc) << control::loop_name(l);
+  }
+}
+
+// Flies every batch locally, and after `stop_after` live batches requests a stop, as
+// SIGINT would: the tuner must write its checkpoint and throw Interrupted at the next one.
+class StoppingEvaluator final : public StageEvaluator {
+ public:
+  explicit StoppingEvaluator(std::size_t stop_after) : stop_after_(stop_after) {}
+  void begin_stage(std::size_t stage_index, const objectives::StageObjective& objective) override {
+    local_.begin_stage(stage_index, objective);
+  }
+  void evaluate(const objectives::StageObjective& objective, const Eigen::MatrixXd& points, std::span<double> costs,
+                std::span<double> per_flight) override {
+    local_.evaluate(objective, points, costs, per_flight);
+    if (++batches_ == stop_after_) g_stop_requested = 1;
+  }
+
+ private:
+  LocalStageEvaluator local_;
+  std::size_t stop_after_;
+  std::size_t batches_ = 0;
+};
+
+TEST(Tuner, SameJobAndSeedGiveBitIdenticalGainsOnOneAndTwoThreads) {
+  const config::Job job = tiny_job();
+  Checkpoint one_log = fresh_checkpoint(job), two_log = fresh_checkpoint(job);
+  const TuneOutcome one = tune(job, 1, one_log);
+  const TuneOutcome two = tune(job, 2, two_log);
+  expect_same_gains(one.gains, two.gains);
+  ASSERT_EQ(one.stages.size(), two.stages.size());
+  for (std::size_t s = 0; s < one.stages.size(); ++s) {
+    EXPECT_EQ(one.stages[s].cost_after, two.stages[s].cost_after) << one.stages[s].name;
+    EXPECT_EQ(one.stages[s].summary.evaluations, two.stages[s].summary.evaluations) << one.stages[s].name;
+  }
+  EXPECT_EQ(one.threads, 1);
+  EXPECT_EQ(two.threads, 2);
+}
+
+TEST(Tuner, ResumeFromACheckpointWrittenHalfWayGivesTheUninterruptedGains) {
+  const config::Job job = tiny_job();
+  Checkpoint uninterrupted_log = fresh_checkpoint(job);
+  const TuneOutcome uninterrupted = tune(job, 2, uninterrupted_log);
+  ASSERT_TRUE(uninterrupted_log.complete);
+  ASSERT_EQ(uninterrupted_log.stage_batches.size(), 4u);
+  // Half-way: in the middle of the second stage.
+  const std::size_t stop_after =
+      uninterrupted_log.stage_batches[0].size() + uninterrupted_log.stage_batches[1].size() / 2;
+
+  TempDir dir;
+  TuneSettings settings;
+  settings.threads = 2;
+  settings.out_dir = dir.path().string();
+  StoppingEvaluator stopping(stop_after);
+  settings.evaluator = &stopping;
+  Checkpoint cut = fresh_checkpoint(job);
+  g_stop_requested = 0;
+  EXPECT_THROW(run_tune(job, settings, cut), Interrupted);
+  g_stop_requested = 0;
+
+  Checkpoint written = Checkpoint::load(settings.out_dir);
+  EXPECT_FALSE(written.complete);
+  ASSERT_EQ(written.stage_batches.size(), 4u);
+  EXPECT_EQ(written.stage_batches[0].size(), uninterrupted_log.stage_batches[0].size());
+  EXPECT_EQ(written.stage_batches[1].size(), uninterrupted_log.stage_batches[1].size() / 2);
+  EXPECT_TRUE(written.stage_batches[2].empty());
+
+  // Resumed on one thread: neither the cut nor the thread count shows in the result.
+  const TuneOutcome resumed = tune(job, 1, written);
+  expect_same_gains(resumed.gains, uninterrupted.gains);
+  EXPECT_TRUE(written.complete);
+  for (std::size_t s = 0; s < 4; ++s) {
+    ASSERT_EQ(written.stage_batches[s].size(), uninterrupted_log.stage_batches[s].size()) << "stage " << s;
+    for (std::size_t b = 0; b < written.stage_batches[s].size(); ++b) {
+      EXPECT_EQ(written.stage_batches[s][b].points_hash, uninterrupted_log.stage_batches[s][b].points_hash);
+      EXPECT_EQ(written.stage_batches[s][b].costs, uninterrupted_log.stage_batches[s][b].costs);
+    }
+  }
+  EXPECT_EQ(resumed.evaluations, uninterrupted.evaluations);
+}
+
+TEST(Tuner, OutcomeHoldsEveryStagesCostsAndMetricsThatTuneWrites) {
+  const config::Job job = tiny_job();
+  Checkpoint log = fresh_checkpoint(job);
+  const TuneOutcome outcome = tune(job, 2, log);
+
+  ASSERT_EQ(outcome.stages.size(), job.stages.size());
+  std::size_t evaluations = 0;
+  objectives::LadrcGainSet entering = job.initial_gains;
+  for (std::size_t s = 0; s < outcome.stages.size(); ++s) {
+    const StageOutcome& stage = outcome.stages[s];
+    const config::StageSpec& spec = job.stages[s];
+    SCOPED_TRACE(spec.name);
+    EXPECT_EQ(stage.name, spec.name);
+    EXPECT_EQ(stage.loops, spec.loops);
+    // Each stage starts where the previous one left, and leaves its start unless it improved.
+    expect_same_gains(stage.before, entering);
+    if (!stage.improved) {
+      expect_same_gains(stage.after, stage.before);
+      EXPECT_EQ(stage.cost_after, stage.cost_before);
+    }
+    entering = stage.after;
+    // One entry per scenario in every table of metrics.json.
+    const std::size_t scenarios = spec.scenarios.size();
+    EXPECT_EQ(stage.scenario_names.size(), scenarios);
+    EXPECT_EQ(stage.scenario_weights.size(), scenarios);
+    for (const auto* metrics :
+         {&stage.metrics_before, &stage.metrics_after, &stage.metrics_job_initial, &stage.metrics_final})
+      EXPECT_EQ(metrics->size(), scenarios);
+    for (const auto* costs : {&stage.scenario_costs_before, &stage.scenario_costs_after,
+                              &stage.scenario_costs_job_initial, &stage.scenario_costs_final})
+      EXPECT_EQ(costs->size(), scenarios);
+    EXPECT_GT(stage.summary.evaluations, 0u);
+    EXPECT_EQ(stage.seed, stage_seed(job.seed, s));
+    evaluations += stage.summary.evaluations;
+    for (control::Loop l : spec.loops) EXPECT_EQ(outcome.tuned_by[control::loop_index(l)], spec.name);
+  }
+  expect_same_gains(outcome.gains, entering);
+  EXPECT_EQ(outcome.evaluations, evaluations);
+  // The job's start and end, flown by the same objectives: the first stage started from the
+  // initial gains, and the last stage's gains are the final ones.
+  EXPECT_EQ(outcome.stages.front().cost_job_initial, outcome.stages.front().cost_before);
+  EXPECT_EQ(outcome.stages.back().cost_final, outcome.stages.back().cost_after);
+  EXPECT_GT(outcome.guarded_flights, 0u);
+
+  // gains.json as `tune` writes it from this outcome.
+  const config::Json gains = gains_json(job, outcome);
+  EXPECT_EQ(gains["cost"]["stages"].size(), job.stages.size());
+  for (const config::StageSpec& spec : job.stages) {
+    for (control::Loop l : spec.loops) {
+      const config::Json& entry = gains["controllers"][control::loop_name(l)];
+      EXPECT_EQ(entry["cascade"], spec.name);
+      EXPECT_EQ(entry["wc"].get<double>(), outcome.gains[control::loop_index(l)].wc);
+    }
+  }
+}
+
+TEST(Tuner, OnlyStageTunesThatStageAloneFromTheInitialGains) {
+  const config::Job job = tiny_job();
+  Checkpoint log = fresh_checkpoint(job);
+  TuneSettings settings;
+  settings.threads = 2;
+  settings.only_stage = "yaw";
+  const TuneOutcome outcome = run_tune(job, settings, log);
+  ASSERT_EQ(outcome.stages.size(), 1u);
+  EXPECT_EQ(outcome.stages[0].name, "yaw");
+  expect_same_gains(outcome.stages[0].before, job.initial_gains);
+  for (control::Loop l : control::kAllLoops)
+    EXPECT_EQ(outcome.tuned_by[control::loop_index(l)], l == control::Loop::kPsi ? "yaw" : "") << control::loop_name(l);
+  // Only that stage's log is filled.
+  EXPECT_TRUE(log.stage_batches[0].empty());
+  EXPECT_FALSE(log.stage_batches[3].empty());
+}
+
+TEST(Tuner, UnknownOnlyStageIsRefusedNamingTheJobsStages) {
+  const config::Job job = tiny_job();
+  Checkpoint log = fresh_checkpoint(job);
+  TuneSettings settings;
+  settings.only_stage = "roll";
+  try {
+    run_tune(job, settings, log);
+    FAIL() << "expected InputError";
+  } catch (const config::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("stages are altitude x y yaw"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Tuner, CheckpointOfAnotherSeedIsRefusedAsAReplayMismatch) {
+  const config::Job seed_one = tiny_job(1);
+  Checkpoint log = fresh_checkpoint(seed_one);
+  TuneSettings settings;
+  settings.threads = 2;
+  settings.only_stage = "yaw";  // the cheapest way to a log
+  run_tune(seed_one, settings, log);
+  try {
+    run_tune(tiny_job(2), settings, log);
+    FAIL() << "expected ReplayMismatch";
+  } catch (const ReplayMismatch& e) {
+    EXPECT_NE(std::string(e.what()).find("stage yaw, batch 0"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ladrc::tuning
