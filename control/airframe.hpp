@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "control/cascade_limits.hpp"
-#include "control/mixer_inverse.hpp"
+#include "control/mixer.hpp"
 
 namespace ladrc::control {
 

@@ -32,12 +32,16 @@
 // eigenvalues 1 - w0 Ts: the observer alone diverges for w0 Ts > 2, and joined to a sampled
 // plant the loop loses stability far earlier (DESIGN.md section 3: w0 Ts ~ 0.86 at wc = 15).
 //
+// The period's law is eso_update, a template over the scalar that the simulator's lane form
+// instantiates too (simulation/lanes.hpp): one text for the runtime and every rollout.
+//
 // Header-only, standard library only, no allocation, no exceptions: firmware compiles it.
 
 #include <array>
 #include <cmath>
 
 #include "control/ladrc_gains.hpp"
+#include "control/scalar_ops.hpp"
 
 namespace ladrc::control {
 
@@ -49,6 +53,70 @@ struct EsoState {
   T y_prev{};                    // y(k-1): last accepted measurement (used by kEuler only)
 };
 
+// Per element m ? a : b (control/scalar_ops.hpp): how a law refuses a period, for a scalar
+// m (one observer) or a mask (one per rollout of a simulator's lanes).
+template <class T, int Order, class M>
+EsoState<T, Order> select(const M& m, const EsoState<T, Order>& a, const EsoState<T, Order>& b) {
+  EsoState<T, Order> r;
+  for (int i = 0; i <= Order; ++i) r.z[i] = select(m, a.z[i], b.z[i]);
+  r.u_prev = select(m, a.u_prev, b.u_prev);
+  r.y_prev = select(m, a.y_prev, b.y_prev);
+  return r;
+}
+
+// The discrete observer as one period needs it: b0, Ts and the correction gains (L for
+// kZeroOrderHold, Ts L_c for kEuler), fixed when the gains are set.
+template <class T, int Order>
+struct EsoCoefficients {
+  T b0{};
+  T sample_time{};
+  std::array<T, Order + 1> correction{};
+  EsoDiscretisation discretisation = EsoDiscretisation::kZeroOrderHold;
+};
+
+// One period of the observer, the law itself: consumes y(k) and s.u_prev = u(k-1);
+// afterwards s.z = zhat(k). Over any T with element-wise arithmetic (float, double, or a
+// simulator's lanes): no branch on a value. The caller checks y for finiteness (Ladrc
+// refuses non-finite input).
+template <class T, int Order>
+void eso_update(const EsoCoefficients<T, Order>& c, EsoState<T, Order>& s, const T& y) {
+  const T& ts = c.sample_time;
+  const T& b0 = c.b0;
+  const std::array<T, Order + 1>& l = c.correction;
+  const T u = s.u_prev;
+  auto& z = s.z;
+  if (c.discretisation == EsoDiscretisation::kZeroOrderHold) {
+    // Phi z + Gamma u in nested form: at an equilibrium (z_{n+1} = -b0 u) the bracket is
+    // exactly zero, so a hovering observer does not drift by rounding.
+    std::array<T, Order + 1> zbar;
+    if constexpr (Order == 1) {
+      zbar[0] = z[0] + ts * (z[1] + b0 * u);
+      zbar[1] = z[1];
+    } else {
+      const T accel = z[2] + b0 * u;
+      zbar[0] = z[0] + ts * (z[1] + T(0.5) * ts * accel);
+      zbar[1] = z[1] + ts * accel;
+      zbar[2] = z[2];
+    }
+    const T innovation = y - zbar[0];
+    for (int i = 0; i <= Order; ++i) z[i] = zbar[i] + l[i] * innovation;
+  } else {
+    const T innovation = s.y_prev - z[0];
+    if constexpr (Order == 1) {
+      const T z0 = z[0] + ts * (z[1] + b0 * u) + l[0] * innovation;
+      z[1] = z[1] + l[1] * innovation;
+      z[0] = z0;
+    } else {
+      const T z0 = z[0] + ts * z[1] + l[0] * innovation;
+      const T z1 = z[1] + ts * (z[2] + b0 * u) + l[1] * innovation;
+      z[2] = z[2] + l[2] * innovation;
+      z[0] = z0;
+      z[1] = z1;
+    }
+  }
+  s.y_prev = y;
+}
+
 template <class T, int Order>
 class Eso {
   static_assert(Order == 1 || Order == 2, "the ESO is implemented for plant orders 1 and 2");
@@ -56,6 +124,7 @@ class Eso {
  public:
   static constexpr int kStates = Order + 1;
   using State = EsoState<T, Order>;
+  using Coefficients = EsoCoefficients<T, Order>;
   using Vector = std::array<T, kStates>;
   using Matrix = std::array<std::array<T, kStates>, kStates>;
 
@@ -87,22 +156,21 @@ class Eso {
     for (const T v : l) {
       if (!std::isfinite(v)) return false;
     }
-    b0_ = b0;
+    c_ = Coefficients{b0, ts, l, discretisation};
     w0_ = w0;
-    ts_ = ts;
-    discretisation_ = discretisation;
-    l_ = l;
     configured_ = true;
     return true;
   }
 
   bool configured() const { return configured_; }
-  T b0() const { return b0_; }
+  T b0() const { return c_.b0; }
   T w0() const { return w0_; }
-  T sample_time() const { return ts_; }
-  EsoDiscretisation discretisation() const { return discretisation_; }
+  T sample_time() const { return c_.sample_time; }
+  EsoDiscretisation discretisation() const { return c_.discretisation; }
   // Discrete correction gains: L for kZeroOrderHold, Ts L_c for kEuler.
-  const Vector& correction_gains() const { return l_; }
+  const Vector& correction_gains() const { return c_.correction; }
+  // Everything step() applies (eso_update above).
+  const Coefficients& coefficients() const { return c_; }
 
   // A state consistent with an equilibrium at output y0, rate dy0 (used for Order 2 only;
   // for Order 1 the rate is not a state) and constant input u_eq: the disturbance estimate is
@@ -115,7 +183,7 @@ class Eso {
       s.z[1] = dy0;
     else
       (void)dy0;
-    s.z[Order] = -b0_ * u_eq;
+    s.z[Order] = -c_.b0 * u_eq;
     s.u_prev = u_eq;
     s.y_prev = y0;
     return s;
@@ -123,40 +191,7 @@ class Eso {
 
   // One period: consumes y(k) and s.u_prev = u(k-1); afterwards s.z = zhat(k). The caller
   // checks y for finiteness (Ladrc refuses non-finite input before calling this).
-  void step(State& s, T y) const {
-    const T u = s.u_prev;
-    auto& z = s.z;
-    if (discretisation_ == EsoDiscretisation::kZeroOrderHold) {
-      // Phi z + Gamma u in nested form: at an equilibrium (z_{n+1} = -b0 u) the bracket is
-      // exactly zero, so a hovering observer does not drift by rounding.
-      Vector zbar;
-      if constexpr (Order == 1) {
-        zbar[0] = z[0] + ts_ * (z[1] + b0_ * u);
-        zbar[1] = z[1];
-      } else {
-        const T accel = z[2] + b0_ * u;
-        zbar[0] = z[0] + ts_ * (z[1] + T(0.5) * ts_ * accel);
-        zbar[1] = z[1] + ts_ * accel;
-        zbar[2] = z[2];
-      }
-      const T innovation = y - zbar[0];
-      for (int i = 0; i < kStates; ++i) z[i] = zbar[i] + l_[i] * innovation;
-    } else {
-      const T innovation = s.y_prev - z[0];
-      if constexpr (Order == 1) {
-        const T z0 = z[0] + ts_ * (z[1] + b0_ * u) + l_[0] * innovation;
-        z[1] = z[1] + l_[1] * innovation;
-        z[0] = z0;
-      } else {
-        const T z0 = z[0] + ts_ * z[1] + l_[0] * innovation;
-        const T z1 = z[1] + ts_ * (z[2] + b0_ * u) + l_[1] * innovation;
-        z[2] = z[2] + l_[2] * innovation;
-        z[0] = z0;
-        z[1] = z1;
-      }
-    }
-    s.y_prev = y;
-  }
+  void step(State& s, T y) const { eso_update(c_, s, y); }
 
   // Same period with u(k-1) given explicitly (for observer-only use).
   void step(State& s, T y, T u_prev) const {
@@ -172,22 +207,23 @@ class Eso {
   // Euler model of the plant). Not for the hot path; for tests and analysis.
   Matrix error_dynamics() const {
     // Phi = e^{A Ts} (entries Ts^(j-i)/(j-i)!) for ZOH, its first-order truncation for Euler.
-    const bool euler = discretisation_ == EsoDiscretisation::kEuler;
+    const bool euler = c_.discretisation == EsoDiscretisation::kEuler;
+    const Vector& l = c_.correction;
     Matrix phi{};
     for (int i = 0; i < kStates; ++i) {
       T term = T(1);
       for (int j = i; j < kStates && !(euler && j > i + 1); ++j) {
         phi[i][j] = term;
-        term = term * ts_ / T(j - i + 1);
+        term = term * c_.sample_time / T(j - i + 1);
       }
     }
     Matrix m{};
     for (int i = 0; i < kStates; ++i) {
       for (int j = 0; j < kStates; ++j) {
         if (!euler) {
-          m[i][j] = phi[i][j] - l_[i] * phi[0][j];
+          m[i][j] = phi[i][j] - l[i] * phi[0][j];
         } else {
-          m[i][j] = phi[i][j] - (j == 0 ? l_[i] : T(0));
+          m[i][j] = phi[i][j] - (j == 0 ? l[i] : T(0));
         }
       }
     }
@@ -197,11 +233,8 @@ class Eso {
  private:
   static bool positive_finite(T v) { return std::isfinite(v) && v > T(0); }
 
-  T b0_{};
+  Coefficients c_{};
   T w0_{};
-  T ts_{};
-  EsoDiscretisation discretisation_ = EsoDiscretisation::kZeroOrderHold;
-  Vector l_{};
   bool configured_ = false;
 };
 

@@ -59,13 +59,13 @@
 //
 // Header-only, standard library only, no allocation, no exceptions, no virtual calls.
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "control/cascade_limits.hpp"
 #include "control/measurement.hpp"
-#include "control/mixer_inverse.hpp"
+#include "control/mixer.hpp"
+#include "control/scalar_ops.hpp"
 #include "control/sin_cos.hpp"
 
 namespace ladrc::control {
@@ -96,15 +96,109 @@ struct FaultProcessorConfig {
   T min_tilt_cosine = T(0.5);
 };
 
-// Everything the processor remembers between periods; plain and copyable.
+// Everything the processor remembers between periods; plain and copyable. MaskOf<T> is bool
+// for float and double (control/scalar_ops.hpp).
 template <class T>
 struct FaultProcessorState {
   Measurement<T> y_prev{};           // y(k-1), the last accepted measurement
   std::array<T, 4> realised_prev{};  // Ubar(k-1): U_A(k-1) as the healthy rotors realise it
   std::array<T, 4> deficit{};        // g_f: filtered deficit estimate [N, N m, N m, N m]
   std::array<T, 4> deficit_raw{};    // graw of the last period (for traces and tests)
-  bool primed = false;               // y_prev and realised_prev describe the last period
+  MaskOf<T> primed{};                // y_prev and realised_prev describe the last period
 };
+
+// The constants a period uses, fixed when the processor is configured: the nominal model
+// of the config, 1/Ts, the filter gain lambda, the coupling coefficients a1, a3, a5 of (2.5),
+// and the bounds on U_A and on |g_f| per axis.
+template <class T>
+struct FaultProcessorLaw {
+  T inverse_sample_time{}, filter_gain{};
+  T mass{}, gravity{}, inertia_x{}, inertia_y{}, inertia_z{};
+  T a1{}, a3{}, a5{};
+  T min_tilt_cosine{};
+  MixerGeometry<T> mixer{};
+  std::array<T, 4> lower{}, upper{}, max_correction{};
+};
+
+// The law of a valid config (what FaultProcessor::configure keeps; a simulator rebuilds it
+// from a FaultProcessor's public config).
+template <class T>
+FaultProcessorLaw<T> fault_processor_law(const FaultProcessorConfig<T>& c) {
+  FaultProcessorLaw<T> law;
+  law.inverse_sample_time = T(1) / c.sample_time;
+  law.filter_gain = c.filter_tau > T(0) ? T(1) - std::exp(-c.sample_time / c.filter_tau) : T(1);
+  law.mass = c.mass;
+  law.gravity = c.gravity;
+  law.inertia_x = c.inertia_x;
+  law.inertia_y = c.inertia_y;
+  law.inertia_z = c.inertia_z;
+  law.a1 = (c.inertia_y - c.inertia_z) / c.inertia_x;
+  law.a3 = (c.inertia_z - c.inertia_x) / c.inertia_y;
+  law.a5 = (c.inertia_x - c.inertia_y) / c.inertia_z;
+  law.min_tilt_cosine = c.min_tilt_cosine;
+  law.mixer = c.mixer;
+  law.upper = {c.limits.thrust_max, c.limits.roll_torque_max, c.limits.pitch_torque_max, c.limits.yaw_torque_max};
+  law.lower = {T(0), -law.upper[1], -law.upper[2], -law.upper[3]};
+  for (int j = 0; j < 4; ++j) law.max_correction[j] = c.max_correction_fraction * law.upper[j];
+  return law;
+}
+
+// Ubar = P_A clamp(P_A^-1 U_A, 0, w_max^2) (2.4): what healthy rotors deliver of U_A.
+template <class T, class V>
+std::array<V, 4> realised_command(const FaultProcessorLaw<T>& law, const std::array<V, 4>& u_a) {
+  return mix(law.mixer, clamp_rotor_squares(law.mixer, inverse_mix(law.mixer, u_a)));
+}
+
+// One period of the processor, the law itself: measurement y(k) and cascade command U(k) ->
+// U_A(k) for the mixer. Over a value type V with the law's constants in T (V = T for the
+// runtime; a simulator's lanes with T = double): no branch on a value, so a refused period
+// (non-finite inputs) and the tilt hold are selects (control/scalar_ops.hpp).
+template <class T, class V>
+std::array<V, 4> fault_processor_update(const FaultProcessorLaw<T>& law, FaultProcessorState<V>& s,
+                                        const Measurement<V>& y, const std::array<V, 4>& u) {
+  using Mask = MaskOf<V>;
+  const Mask accepted = is_finite(u[0]) & is_finite(u[1]) & is_finite(u[2]) & is_finite(u[3]) & is_finite(y[kPhi]) &
+                        is_finite(y[kDphi]) & is_finite(y[kTheta]) & is_finite(y[kDtheta]) & is_finite(y[kDpsi]) &
+                        is_finite(y[kDz]);
+  // The estimate, from the measurement of the last accepted period (kept where not primed).
+  const Mask estimating = accepted & s.primed;
+  const Measurement<V>& p = s.y_prev;
+  const T half = T(0.5);
+  const V dphi_m = half * (y[kDphi] + p[kDphi]);
+  const V dtheta_m = half * (y[kDtheta] + p[kDtheta]);
+  const V dpsi_m = half * (y[kDpsi] + p[kDpsi]);
+  // cos from control/sin_cos.hpp (the C library's for float).
+  const V tilt_cos = sin_cos_of(half * (y[kPhi] + p[kPhi])).cos * sin_cos_of(half * (y[kTheta] + p[kTheta])).cos;
+  // The thrust axis holds when the tilt is beyond the model: raw[0] keeps its last value and
+  // is not re-filtered, so the estimate stays where it was. (tilt_low is not !tilt_ok: both
+  // are false for NaN.)
+  const Mask tilt_ok = tilt_cos >= law.min_tilt_cosine;
+  const Mask tilt_low = tilt_cos < law.min_tilt_cosine;
+  const std::array<V, 4>& ubar = s.realised_prev;
+  const T inv_ts = law.inverse_sample_time;
+  std::array<V, 4> raw;
+  raw[0] =
+      select(tilt_ok, law.mass * ((y[kDz] - p[kDz]) * inv_ts + law.gravity) / tilt_cos - ubar[0], s.deficit_raw[0]);
+  raw[1] = law.inertia_x * ((y[kDphi] - p[kDphi]) * inv_ts - law.a1 * dtheta_m * dpsi_m) - ubar[1];
+  raw[2] = law.inertia_y * ((y[kDtheta] - p[kDtheta]) * inv_ts - law.a3 * dphi_m * dpsi_m) - ubar[2];
+  raw[3] = law.inertia_z * ((y[kDpsi] - p[kDpsi]) * inv_ts - law.a5 * dphi_m * dtheta_m) - ubar[3];
+  for (int j = 0; j < 4; ++j) {
+    V next =
+        clamp(s.deficit[j] + law.filter_gain * (raw[j] - s.deficit[j]), -law.max_correction[j], law.max_correction[j]);
+    if (j == 0) next = select(tilt_low, s.deficit[0], next);
+    s.deficit_raw[j] = select(estimating, raw[j], s.deficit_raw[j]);
+    s.deficit[j] = select(estimating, next, s.deficit[j]);
+  }
+  for (int i = 0; i < 12; ++i) s.y_prev[i] = select(accepted, y[i], s.y_prev[i]);
+  // A refused period re-primes: its difference would span two periods.
+  s.primed = accepted;
+  // U_A = clamp(U - g_f, actuator limits), (3.11) in command units.
+  std::array<V, 4> u_a;
+  for (int j = 0; j < 4; ++j) u_a[j] = clamp(u[j] - s.deficit[j], law.lower[j], law.upper[j]);
+  const std::array<V, 4> realised = realised_command(law, u_a);
+  for (int j = 0; j < 4; ++j) s.realised_prev[j] = select(accepted, realised[j], s.realised_prev[j]);
+  return u_a;
+}
 
 template <class T>
 class FaultProcessor {
@@ -126,14 +220,7 @@ class FaultProcessor {
     if (!(c.max_correction_fraction > T(0) && c.max_correction_fraction <= T(1))) return false;
     if (!(c.min_tilt_cosine > T(0) && c.min_tilt_cosine <= T(1))) return false;
     config_ = c;
-    lambda_ = c.filter_tau > T(0) ? T(1) - std::exp(-c.sample_time / c.filter_tau) : T(1);
-    inv_ts_ = T(1) / c.sample_time;
-    a1_ = (c.inertia_y - c.inertia_z) / c.inertia_x;
-    a3_ = (c.inertia_z - c.inertia_x) / c.inertia_y;
-    a5_ = (c.inertia_x - c.inertia_y) / c.inertia_z;
-    upper_ = {c.limits.thrust_max, c.limits.roll_torque_max, c.limits.pitch_torque_max, c.limits.yaw_torque_max};
-    lower_ = {T(0), -upper_[1], -upper_[2], -upper_[3]};
-    for (int j = 0; j < 4; ++j) max_correction_[j] = c.max_correction_fraction * upper_[j];
+    law_ = fault_processor_law(c);
     configured_ = true;
     return true;
   }
@@ -141,91 +228,28 @@ class FaultProcessor {
   bool configured() const { return configured_; }
   const FaultProcessorConfig<T>& config() const { return config_; }
   // Filter gain per period, 1 - exp(-Ts / filter_tau) (1 when unfiltered).
-  T filter_gain() const { return lambda_; }
-  // The constants step() uses, as configure() precomputed them: 1/Ts, the coupling
-  // coefficients a1, a3, a5 of (2.5), the bounds on U_A and on |g_f| per axis.
-  T inverse_sample_time() const { return inv_ts_; }
-  std::array<T, 3> coupling() const { return {a1_, a3_, a5_}; }
-  const Command& command_upper() const { return upper_; }
-  const Command& command_lower() const { return lower_; }
-  const Command& max_correction() const { return max_correction_; }
+  T filter_gain() const { return law_.filter_gain; }
 
   // A state consistent with an equilibrium at measurement y0 under command u_eq (in hover:
   // (m g, 0, 0, 0)): no deficit, primed, so the first period already estimates.
   State initial_state(const Measurement<T>& y0, const Command& u_eq) const {
     State s;
     s.y_prev = y0;
-    s.realised_prev = realised(u_eq);
+    s.realised_prev = realised_command(law_, u_eq);
     s.primed = true;
     return s;
   }
 
-  // One period: measurement y(k) and cascade command U(k) -> U_A(k) for the mixer.
+  // One period: measurement y(k) and cascade command U(k) -> U_A(k) for the mixer
+  // (fault_processor_update above). An unconfigured processor passes U through.
   Command step(State& s, const Measurement<T>& y, const Command& u) const {
     if (!configured_) return u;
-    bool finite = true;
-    for (const T v : u) finite = finite && std::isfinite(v);
-    for (const int i : {kPhi, kDphi, kTheta, kDtheta, kDpsi, kDz}) finite = finite && std::isfinite(y[i]);
-    if (!finite) {
-      s.primed = false;
-      return apply(s.deficit, u);
-    }
-    if (s.primed) estimate(s, y);
-    s.y_prev = y;
-    s.primed = true;
-    const Command u_a = apply(s.deficit, u);
-    s.realised_prev = realised(u_a);
-    return u_a;
+    return fault_processor_update(law_, s, y, u);
   }
 
  private:
-  void estimate(State& s, const Measurement<T>& y) const {
-    const Measurement<T>& p = s.y_prev;
-    const T half = T(0.5);
-    const T dphi_m = half * (y[kDphi] + p[kDphi]);
-    const T dtheta_m = half * (y[kDtheta] + p[kDtheta]);
-    const T dpsi_m = half * (y[kDpsi] + p[kDpsi]);
-    // cos from control/sin_cos.hpp (the C library's for float).
-    const T tilt_cos = sin_cos_of(half * (y[kPhi] + p[kPhi])).cos * sin_cos_of(half * (y[kTheta] + p[kTheta])).cos;
-    const Command& ubar = s.realised_prev;
-    Command raw = s.deficit_raw;
-    if (tilt_cos >= config_.min_tilt_cosine) {
-      raw[0] = config_.mass * ((y[kDz] - p[kDz]) * inv_ts_ + config_.gravity) / tilt_cos - ubar[0];
-    }
-    raw[1] = config_.inertia_x * ((y[kDphi] - p[kDphi]) * inv_ts_ - a1_ * dtheta_m * dpsi_m) - ubar[1];
-    raw[2] = config_.inertia_y * ((y[kDtheta] - p[kDtheta]) * inv_ts_ - a3_ * dphi_m * dpsi_m) - ubar[2];
-    raw[3] = config_.inertia_z * ((y[kDpsi] - p[kDpsi]) * inv_ts_ - a5_ * dphi_m * dtheta_m) - ubar[3];
-    s.deficit_raw = raw;
-    for (int j = 0; j < 4; ++j) {
-      // The thrust axis holds when the tilt is beyond the model (raw[0] kept from before is
-      // then not re-filtered, so the estimate stays where it was).
-      if (j == 0 && tilt_cos < config_.min_tilt_cosine) continue;
-      const T next = s.deficit[j] + lambda_ * (raw[j] - s.deficit[j]);
-      s.deficit[j] = std::clamp(next, -max_correction_[j], max_correction_[j]);
-    }
-  }
-
-  // U_A = clamp(U - g_f, actuator limits), (3.11) in command units.
-  Command apply(const Command& deficit, const Command& u) const {
-    Command u_a;
-    for (int j = 0; j < 4; ++j) u_a[j] = std::clamp(u[j] - deficit[j], lower_[j], upper_[j]);
-    return u_a;
-  }
-
-  // Ubar = P_A clamp(P_A^-1 U_A, 0, w_max^2) (2.4): what healthy rotors deliver of U_A.
-  Command realised(const Command& u_a) const {
-    const MixerGeometry<T>& g = config_.mixer;
-    const std::array<T, 4> s = clamp_rotor_squares(g, inverse_mix(g, u_a));
-    const T bl = g.thrust_coeff * g.arm_length;
-    return {g.thrust_coeff * (s[0] + s[1] + s[2] + s[3]), bl * (s[0] - s[1] - s[2] + s[3]),
-            bl * (-s[0] - s[1] + s[2] + s[3]), g.torque_coeff * (-s[0] + s[1] - s[2] + s[3])};
-  }
-
   FaultProcessorConfig<T> config_{};
-  T lambda_ = T(1);
-  T inv_ts_{};
-  T a1_{}, a3_{}, a5_{};
-  Command upper_{}, lower_{}, max_correction_{};
+  FaultProcessorLaw<T> law_{};
   bool configured_ = false;
 };
 

@@ -13,21 +13,62 @@
 // Non-finite y or r is refused at the door: the previous u is returned and the state is left
 // untouched (an unconfigured controller does the same).
 //
+// The law is ladrc_update, a template over the scalar that the simulator's lane form
+// instantiates too (simulation/lanes.hpp): one text for the runtime and every rollout.
+//
 // Header-only, standard library only, no allocation, no exceptions, no virtual calls.
 
-#include <algorithm>
 #include <cmath>
 
 #include "control/eso.hpp"
 #include "control/ladrc_gains.hpp"
+#include "control/scalar_ops.hpp"
 
 namespace ladrc::control {
+
+// The law of one loop as a period needs it, fixed when the gains are set: the observer, the
+// factors kp = wc (n = 1) or wc^2 (n = 2), kd = 2 wc, 1/b0, and the output limits.
+template <class T, int Order>
+struct LadrcLaw {
+  EsoCoefficients<T, Order> observer{};
+  T kp{};
+  T kd{};
+  T inverse_b0{};
+  T u_min{};
+  T u_max{};
+};
+
+// The law of a configured observer under gains g and limits [u_min, u_max] (what
+// Ladrc::configure keeps; a simulator rebuilds it from a Ladrc's public configuration).
+template <class T, int Order>
+LadrcLaw<T, Order> ladrc_law(const Eso<T, Order>& observer, const LadrcGains<T>& g, T u_min, T u_max) {
+  return {observer.coefficients(), Order == 1 ? g.wc : g.wc * g.wc, T(2) * g.wc, T(1) / g.b0, u_min, u_max};
+}
+
+// One period of the law: measurement y(k), reference r(k) -> clamped u(k), recorded in
+// s.u_prev. A period with non-finite y or r, or whose u comes out NaN, is refused: s stays
+// as it was and u(k-1) is returned. Written without a branch on a value (the refusal is a
+// select, control/scalar_ops.hpp), so that a simulator's lane type instantiates it too.
+template <class T, int Order>
+T ladrc_update(const LadrcLaw<T, Order>& law, EsoState<T, Order>& s, const T& y, const T& r) {
+  // Work on a copy so that a state which has overflowed upstream cannot be committed.
+  EsoState<T, Order> next = s;
+  eso_update(law.observer, next, y);
+  const auto& z = next.z;
+  T u0 = law.kp * (r - z[0]);
+  if constexpr (Order == 2) u0 -= law.kd * z[1];
+  const T u = clamp((u0 - z[Order]) * law.inverse_b0, law.u_min, law.u_max);
+  next.u_prev = u;
+  s = select(is_finite(y) & is_finite(r) & (u == u), next, s);
+  return s.u_prev;
+}
 
 template <class T, int Order>
 class Ladrc {
  public:
   using Observer = Eso<T, Order>;
   using State = EsoState<T, Order>;
+  using Law = LadrcLaw<T, Order>;
 
   // Returns false, keeping the previous configuration, when a gain or Ts is non-finite or
   // <= 0, or when !(u_min < u_max) (infinite limits are allowed: no clamp on that side).
@@ -39,11 +80,7 @@ class Ladrc {
     if (!eso.configure(gains.b0, gains.w0, sample_time, discretisation)) return false;
     eso_ = eso;
     gains_ = gains;
-    u_min_ = u_min;
-    u_max_ = u_max;
-    inv_b0_ = T(1) / gains.b0;
-    kp_ = Order == 1 ? gains.wc : gains.wc * gains.wc;
-    kd_ = T(2) * gains.wc;
+    law_ = ladrc_law(eso, gains, u_min, u_max);
     configured_ = true;
     return true;
   }
@@ -51,40 +88,23 @@ class Ladrc {
   bool configured() const { return configured_; }
   const Observer& observer() const { return eso_; }
   const LadrcGains<T>& gains() const { return gains_; }
-  T u_min() const { return u_min_; }
-  T u_max() const { return u_max_; }
-  // The law's precomputed factors: kp = wc (n = 1) or wc^2 (n = 2), kd = 2 wc, 1 / b0.
-  T kp() const { return kp_; }
-  T kd() const { return kd_; }
-  T inverse_b0() const { return inv_b0_; }
+  T u_min() const { return law_.u_min; }
+  T u_max() const { return law_.u_max; }
 
   // Observer consistent with an equilibrium at y0 (rate dy0 for Order 2) under input u_eq.
   State initial_state(T y0, T dy0, T u_eq) const { return eso_.initial_state(y0, dy0, u_eq); }
 
-  // One period: measurement y(k), reference r(k) -> clamped u(k), recorded in s.u_prev.
+  // One period: measurement y(k), reference r(k) -> clamped u(k), recorded in s.u_prev
+  // (ladrc_update above). An unconfigured loop returns s.u_prev and keeps s.
   T step(State& s, T y, T r) const {
-    if (!configured_ || !std::isfinite(y) || !std::isfinite(r)) return s.u_prev;
-    // Work on a copy so that a state which has overflowed upstream cannot be committed.
-    State next = s;
-    eso_.step(next, y);
-    const auto& z = next.z;
-    T u0 = kp_ * (r - z[0]);
-    if constexpr (Order == 2) u0 -= kd_ * z[1];
-    const T u = std::clamp((u0 - z[Order]) * inv_b0_, u_min_, u_max_);
-    if (std::isnan(u)) return s.u_prev;
-    Observer::record_input(next, u);
-    s = next;
-    return u;
+    if (!configured_) return s.u_prev;
+    return ladrc_update(law_, s, y, r);
   }
 
  private:
   Observer eso_{};
   LadrcGains<T> gains_{};
-  T u_min_{};
-  T u_max_{};
-  T inv_b0_{};
-  T kp_{};
-  T kd_{};
+  Law law_{};
   bool configured_ = false;
 };
 

@@ -17,18 +17,22 @@
 // Per period: Measurement y(k) (DESIGN.md section 2 order) and Setpoint r(k) -> commands U(k)
 // for the inverse mixer, plus the inner setpoints for traces. Every loop refuses non-finite
 // inputs at its door (returns its previous output, keeps its state); a non-finite measured
-// yaw falls back to the psi observer's yaw estimate for the rotation.
+// yaw falls back to the psi observer's yaw estimate for the rotation. The wiring is
+// ladrc_cascade_update, a template over the scalar and the loops' storage, which the
+// simulator's lane form instantiates too: one text for the runtime and every rollout.
 //
 // Header-only, standard library only, no allocation, no exceptions, no virtual calls.
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "control/cascade_limits.hpp"
 #include "control/ladrc.hpp"
 #include "control/ladrc_gains.hpp"
 #include "control/loops.hpp"
 #include "control/measurement.hpp"
+#include "control/scalar_ops.hpp"
 #include "control/tilt_to_attitude.hpp"
 
 namespace ladrc::control {
@@ -42,6 +46,49 @@ struct CascadeConfig {
   EsoDiscretisation discretisation = EsoDiscretisation::kZeroOrderHold;
 };
 
+// The cascade's observer states, one per loop: translation[loop_index(l)] for l in x..vz,
+// attitude[loop_index(l) - loop_index(Loop::kTheta)] for theta, phi, psi; z[Order] of each
+// is that loop's total-disturbance estimate (see LadrcCascade::disturbance_estimate).
+template <class T>
+struct LadrcCascadeState {
+  std::array<EsoState<T, 1>, 6> translation{};  // x, y, z, vx, vy, vz
+  std::array<EsoState<T, 2>, 3> attitude{};     // theta, phi, psi
+};
+
+// A loop named at compile time, so that a loop storage dispatches on it without a branch.
+template <Loop L>
+using LoopTag = std::integral_constant<Loop, L>;
+
+// One control period of the cascade's wiring (figure 3), over any value type V and any loop
+// storage: step(LoopTag<l>{}, y, r) runs loop l's period (ladrc_update, control/ladrc.hpp)
+// and returns its output. yaw_estimate is the psi observer's z1 before the period, the yaw
+// used for the rotation when the measured one is not finite. In attitude mode vx_ref, vy_ref,
+// ux, uy are reported as 0 and the x, y, vx, vy loops are not stepped.
+template <class V, class StepLoop>
+CascadeCommand<V> ladrc_cascade_update(const Measurement<V>& y, const Setpoint<V>& r, const V& yaw_estimate,
+                                       StepLoop&& step) {
+  CascadeCommand<V> cmd{};
+  if (r.attitude_mode) {
+    cmd.theta_ref = r.theta;
+    cmd.phi_ref = r.phi;
+  } else {
+    cmd.vx_ref = step(LoopTag<Loop::kX>{}, y[kX], r.x);
+    cmd.vy_ref = step(LoopTag<Loop::kY>{}, y[kY], r.y);
+    cmd.ux = step(LoopTag<Loop::kVx>{}, y[kDx], cmd.vx_ref);
+    cmd.uy = step(LoopTag<Loop::kVy>{}, y[kDy], cmd.vy_ref);
+    const V psi = select(is_finite(y[kPsi]), y[kPsi], yaw_estimate);
+    const AttitudeSetpoint<V> a = tilt_to_attitude(cmd.ux, cmd.uy, psi);
+    cmd.theta_ref = a.theta;
+    cmd.phi_ref = a.phi;
+  }
+  cmd.vz_ref = step(LoopTag<Loop::kZ>{}, y[kZ], r.z);
+  cmd.U[0] = step(LoopTag<Loop::kVz>{}, y[kDz], cmd.vz_ref);
+  cmd.U[1] = step(LoopTag<Loop::kPhi>{}, y[kPhi], cmd.phi_ref);
+  cmd.U[2] = step(LoopTag<Loop::kTheta>{}, y[kTheta], cmd.theta_ref);
+  cmd.U[3] = step(LoopTag<Loop::kPsi>{}, y[kPsi], r.psi);
+  return cmd;
+}
+
 template <class T>
 class LadrcCascade {
  public:
@@ -50,13 +97,8 @@ class LadrcCascade {
   static constexpr int kFirstOrderLoops = 6;   // x, y, z, vx, vy, vz
   static constexpr int kSecondOrderLoops = 3;  // theta, phi, psi
 
-  // Copyable per-loop observer states. translation[loop_index(l)] for l in x..vz,
-  // attitude[loop_index(l) - loop_index(Loop::kTheta)] for theta, phi, psi; z[Order] of each
-  // is that loop's total-disturbance estimate (see disturbance_estimate).
-  struct State {
-    std::array<typename FirstOrder::State, kFirstOrderLoops> translation{};
-    std::array<typename SecondOrder::State, kSecondOrderLoops> attitude{};
-  };
+  // Copyable per-loop observer states (LadrcCascadeState above).
+  using State = LadrcCascadeState<T>;
 
   // Configures all nine loops or none: false (previous configuration kept) when a gain,
   // sample_time, a limit or hover_thrust is invalid (hover_thrust must be finite, in
@@ -117,31 +159,16 @@ class LadrcCascade {
     return s;
   }
 
-  // One control period. In attitude mode vx_ref, vy_ref, ux, uy are reported as 0.
+  // One control period (ladrc_cascade_update above, on this cascade's loops).
   CascadeCommand<T> step(State& s, const Measurement<T>& y, const Setpoint<T>& r) const {
-    CascadeCommand<T> cmd{};
-    auto& tr = s.translation;
-    auto& att = s.attitude;
-    const int ipsi = attitude_slot(Loop::kPsi);
-    if (r.attitude_mode) {
-      cmd.theta_ref = r.theta;
-      cmd.phi_ref = r.phi;
-    } else {
-      cmd.vx_ref = loop1(Loop::kX).step(tr[loop_index(Loop::kX)], y[kX], r.x);
-      cmd.vy_ref = loop1(Loop::kY).step(tr[loop_index(Loop::kY)], y[kY], r.y);
-      cmd.ux = loop1(Loop::kVx).step(tr[loop_index(Loop::kVx)], y[kDx], cmd.vx_ref);
-      cmd.uy = loop1(Loop::kVy).step(tr[loop_index(Loop::kVy)], y[kDy], cmd.vy_ref);
-      const T psi = std::isfinite(y[kPsi]) ? y[kPsi] : att[ipsi].z[0];
-      const AttitudeSetpoint<T> a = tilt_to_attitude(cmd.ux, cmd.uy, psi);
-      cmd.theta_ref = a.theta;
-      cmd.phi_ref = a.phi;
-    }
-    cmd.vz_ref = loop1(Loop::kZ).step(tr[loop_index(Loop::kZ)], y[kZ], r.z);
-    cmd.U[0] = loop1(Loop::kVz).step(tr[loop_index(Loop::kVz)], y[kDz], cmd.vz_ref);
-    cmd.U[1] = loop2(Loop::kPhi).step(att[attitude_slot(Loop::kPhi)], y[kPhi], cmd.phi_ref);
-    cmd.U[2] = loop2(Loop::kTheta).step(att[attitude_slot(Loop::kTheta)], y[kTheta], cmd.theta_ref);
-    cmd.U[3] = loop2(Loop::kPsi).step(att[ipsi], y[kPsi], r.psi);
-    return cmd;
+    return ladrc_cascade_update(y, r, s.attitude[attitude_slot(Loop::kPsi)].z[0], [&](auto loop, T yl, T rl) {
+      constexpr Loop l = decltype(loop)::value;
+      if constexpr (loop_order(l) == 1) {
+        return first_[loop_index(l)].step(s.translation[loop_index(l)], yl, rl);
+      } else {
+        return second_[attitude_slot(l)].step(s.attitude[attitude_slot(l)], yl, rl);
+      }
+    });
   }
 
   // The loop's total-disturbance estimate z_{n+1} [units of y^(n)]; e.g. psi's is the yaw

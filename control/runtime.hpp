@@ -1,6 +1,6 @@
 #pragma once
 // The whole controller runtime in one include, for builds that want it all: ESO, LADRC law,
-// LADRC and PID cascades, inverse mixer, fault processor, and the helpers that configure
+// LADRC and PID cascades, mixer and its inverse, fault processor, and the helpers that configure
 // them from a generated gains.hpp (control/tuned_cascade.hpp). Standard library only.
 
 #include "control/airframe.hpp"
@@ -13,8 +13,9 @@
 #include "control/ladrc_gains.hpp"
 #include "control/loops.hpp"
 #include "control/measurement.hpp"
-#include "control/mixer_inverse.hpp"
+#include "control/mixer.hpp"
 #include "control/pid_cascade.hpp"
+#include "control/scalar_ops.hpp"
 #include "control/sin_cos.hpp"
 #include "control/tilt_to_attitude.hpp"
 #include "control/tuned_cascade.hpp"

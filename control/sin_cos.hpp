@@ -1,13 +1,13 @@
 #pragma once
 // sin and cos of one angle at once, in plain double arithmetic without branches or calls, so
-// that the compiler vectorises it when it is called in a loop over rollout lanes
-// (simulation/batched_rollout.hpp) and inlines it into scalar code. Everything that takes a
-// sine or cosine in a rollout uses it -- the plant (12 per RK4 step, half the plant's
-// instructions as library calls), the cascade's yaw rotation, the fault processor's tilt --
-// so that scalar and lane code run the very same operations and a rollout gives the same bits
-// either way, and so that results do not depend on which variant of the C library's sin the
-// machine dispatches to. It lives in control/ because the controller runtime uses it (for
-// double; float keeps std::sin and std::cos); plant/ includes it from here.
+// that it inlines into scalar code and vectorises when a simulator calls the branch-free
+// kernel (sin_cos_reduced) in a loop over rollouts. Everything that takes a sine or cosine in
+// a rollout uses it -- the plant (12 per RK4 step, half the plant's instructions as library
+// calls), the cascade's yaw rotation, the fault processor's tilt -- so that a rollout gives
+// the same bits however it is batched, and so that results do not depend on which variant of
+// the C library's sin the machine dispatches to. It lives in control/ because the controller
+// runtime uses it (for double; float keeps std::sin and std::cos); plant/ includes it from
+// here.
 //
 // Method (Cody and Waite's reduction, then polynomials on a quarter period):
 //   k = nearest integer to x 2/pi,  r = x - k pi/2 in [-pi/4, pi/4],
@@ -110,54 +110,21 @@ inline SinCos sin_cos_reduced(double x) {
 inline constexpr double kSinCosNoReduction = 0.78;
 
 // Scalar entry: small angles (attitude, usually yaw) skip the reduction's dependency chain.
-// The same bits as sin_cos_reduced (and so as sin_cos_lanes) wherever both apply.
+// The same bits as sin_cos_reduced wherever both apply.
 inline SinCos sin_cos(double x) {
   if (std::abs(x) < kSinCosNoReduction) return sin_cos_quarter(x);
   if (!(std::abs(x) <= kSinCosReduceLimit)) return {std::sin(x), std::cos(x)};
   return sin_cos_reduced(x);
 }
 
-// The runtime's entry point for any scalar: this kernel for double, the C library otherwise.
-template <class T>
+// The runtime's entry point for float and double: this kernel for double, the C library
+// otherwise. The laws call it unqualified, so that a simulator's lane type brings its own.
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
 SinCosOf<T> sin_cos_of(T x) {
   if constexpr (std::is_same_v<T, double>) {
     return sin_cos(x);
   } else {
     return {std::sin(x), std::cos(x)};
-  }
-}
-
-// sin_cos over N lanes: the kernel for all of them (a vectorisable loop), then the rare lanes
-// outside the kernel's range again through sin_cos. Lane l equals sin_cos(x[l]) exactly.
-// (__restrict, where the compiler has it: the three arrays never overlap, and without that
-// promise the loops would need overlap checks.)
-#if defined(__GNUC__)
-#define LADRC_SIN_COS_RESTRICT __restrict
-#else
-#define LADRC_SIN_COS_RESTRICT
-#endif
-template <int N>
-inline void sin_cos_lanes(const double* LADRC_SIN_COS_RESTRICT x, double* LADRC_SIN_COS_RESTRICT s,
-                          double* LADRC_SIN_COS_RESTRICT c) {
-  for (int l = 0; l < N; ++l) {
-    const SinCos v = sin_cos_reduced(x[l]);
-    s[l] = v.sin;
-    c[l] = v.cos;
-  }
-  // Out of range (or NaN) iff the bits of |x| exceed those of the limit: the difference then
-  // wraps and sets the top bit. An integer OR reduction, which the compiler vectorises where
-  // a reduction over comparisons would not be.
-  const std::uint64_t limit_bits = sin_cos_detail::bits(kSinCosReduceLimit);
-  constexpr std::uint64_t kAbsMask = ~(std::uint64_t{1} << 63);
-  std::uint64_t far = 0;
-  for (int l = 0; l < N; ++l) far |= limit_bits - (sin_cos_detail::bits(x[l]) & kAbsMask);
-  if (far >> 63) {
-    for (int l = 0; l < N; ++l) {
-      if (!(std::abs(x[l]) <= kSinCosReduceLimit)) {
-        s[l] = std::sin(x[l]);
-        c[l] = std::cos(x[l]);
-      }
-    }
   }
 }
 

@@ -12,11 +12,16 @@
 // with a1 = (Jy-Jz)/Jx, a3 = (Jz-Jx)/Jy, a5 = (Jx-Jy)/Jz, a2 = Jrz/Jx, a4 = Jrz/Jy,
 // b_i = 1/J, Omega_r = w1 - w2 + w3 - w4 and U = P_A diag(alpha) w^2 (2.4), (3.6).
 //
-// sin and cos are control/sin_cos.hpp's (within 1.5 units in the last place of the exact
-// values), not the C library's: it inlines and vectorises, and the lane form below
-// (step_lanes: N rollouts in structure-of-arrays form) runs the very same operations, so a
-// lane's state equals the scalar step's bit for bit.
+// The derivative, the hold and RK4 are templates over the value type: double for one
+// rollout (StateVector), and the simulator's lanes (simulation/lanes.hpp, one value per
+// rollout of a group) for many, so that a lane's state equals the scalar step's bit for bit
+// (tests/batched_rollout_test.cpp). sin and cos are control/sin_cos.hpp's (within 1.5 units
+// in the last place of the exact values), not the C library's: they inline and vectorise.
 
+#include <array>
+#include <type_traits>
+
+#include "control/mixer.hpp"
 #include "control/sin_cos.hpp"
 #include "plant/disturbance.hpp"
 #include "plant/quadrotor_params.hpp"
@@ -24,148 +29,115 @@
 
 namespace ladrc::plant {
 
-// What stays constant over one control period under the zero-order hold.
-struct HeldInputs {
-  CommandVector commands = CommandVector::Zero();  // U1 [N], U2..U4 [N m], after faults
-  double residual_rotor_speed = 0.0;               // Omega_r [rad/s]
+// What stays constant over one control period under the zero-order hold, per value type T.
+template <class T>
+struct HeldInputsOf {
+  std::array<T, 4> commands{};  // U1 [N], U2..U4 [N m], after faults
+  T residual_rotor_speed{};     // Omega_r [rad/s]
 };
-
-// N plant states side by side: v[i][l] is state i of lane l (DESIGN.md section 2 order).
-template <int N>
-struct alignas(64) StateLanes {
-  double v[kStateSize][N];
-};
-
-// HeldInputs of N lanes: commands[j][l] is U_{j+1} of lane l, residual[l] its Omega_r.
-template <int N>
-struct alignas(64) HeldLanes {
-  double commands[4][N];
-  double residual[N];
-};
+using HeldInputs = HeldInputsOf<double>;
 
 class QuadrotorPlant {
  public:
   explicit QuadrotorPlant(const QuadrotorParams& nominal, const PlantVariation& variation = {});
 
   // Rotor speeds w [rad/s] and effectiveness alpha to the held commands (2.4), (3.6).
-  HeldInputs hold(const RotorVector& rotor_speeds, const RotorVector& effectiveness) const;
+  HeldInputs hold(const RotorVector& rotor_speeds, const RotorVector& effectiveness) const {
+    return hold(std::array<double, 4>{rotor_speeds[0], rotor_speeds[1], rotor_speeds[2], rotor_speeds[3]},
+                effectiveness);
+  }
+  template <class T>
+  HeldInputsOf<T> hold(const std::array<T, 4>& w, const RotorVector& effectiveness) const;
 
-  StateVector derivative(const StateVector& x, const HeldInputs& u, const ForceVector& w) const;
+  // The state derivative at x under held inputs u and disturbance w. X is StateVector, or any
+  // array of kStateSize values with element-wise arithmetic (an Eigen expression such as
+  // StateVector::Zero() takes the StateVector overload).
+  StateVector derivative(const StateVector& x, const HeldInputs& u, const ForceVector& w) const {
+    return derivative<StateVector, double>(x, u, w);
+  }
+  template <class X, class T,
+            std::enable_if_t<!std::is_base_of_v<Eigen::EigenBase<X>, X> || std::is_same_v<X, StateVector>, int> = 0>
+  X derivative(const X& x, const HeldInputsOf<T>& u, const ForceVector& w) const;
 
   // Advances x from t over one control period Ts (params.substeps RK4 steps). W is
   // evaluated at each RK4 stage time; an empty disturbance list costs nothing.
-  void step(StateVector& x, double t, const HeldInputs& u, const Disturbances& disturbances) const;
+  template <class X, class T>
+  void step(X& x, double t, const HeldInputsOf<T>& u, const Disturbances& disturbances) const {
+    integrate(x, t, true_params_.sample_time, true_params_.substeps, u, disturbances);
+  }
 
   // Advances x from t by dt in `steps` RK4 steps; step() is this with dt = Ts.
-  void integrate(StateVector& x, double t, double dt, int steps, const HeldInputs& u,
+  template <class X, class T>
+  void integrate(X& x, double t, double dt, int steps, const HeldInputsOf<T>& u,
                  const Disturbances& disturbances) const;
-
-  // step() for N lanes at once, each with its own state and held inputs, the same time and
-  // disturbances: lane l ends exactly where step() would take it.
-  template <int N>
-  void step_lanes(StateLanes<N>& x, double t, const HeldLanes<N>& u, const Disturbances& disturbances) const;
-
-  // hold() for N lanes: w[i][l] and the effectiveness alpha[i], the same for every lane.
-  template <int N>
-  void hold_lanes(const double (&__restrict w)[4][N], const RotorVector& effectiveness,
-                  HeldLanes<N>& __restrict held) const;
 
   const QuadrotorParams& params() const { return true_params_; }
 
  private:
-  // The lane arguments never overlap (__restrict): without that promise the compiler would
-  // need more run-time overlap checks than it allows and leave the loops scalar.
-  template <int N>
-  void derivative_lanes(const StateLanes<N>& __restrict x, const HeldLanes<N>& __restrict u, const ForceVector& w,
-                        StateLanes<N>& __restrict dx) const;
-
-  QuadrotorParams true_params_;  // nominal parameters with the variation applied
+  QuadrotorParams true_params_;           // nominal parameters with the variation applied
+  control::MixerGeometry<double> mixer_;  // of the true airframe
   double a1_, a2_, a3_, a4_, a5_, b1_, b2_, b3_, inverse_mass_;
 };
 
-// The lane forms spell out the operations of hold(), derivative() and integrate() in the
-// same order (Eigen evaluates those coefficient by coefficient, left to right), so that
-// rounding is the same; tests/batched_rollout_test.cpp checks the equality.
-
-template <int N>
-void QuadrotorPlant::hold_lanes(const double (&__restrict w)[4][N], const RotorVector& effectiveness,
-                                HeldLanes<N>& __restrict held) const {
-  const double b = true_params_.thrust_coeff;
-  const double bl = b * true_params_.arm_length;
-  const double d = true_params_.torque_coeff;
-  const double a0 = effectiveness[0], a1 = effectiveness[1], a2 = effectiveness[2], a3 = effectiveness[3];
-  for (int l = 0; l < N; ++l) {
-    const double s0 = a0 * (w[0][l] * w[0][l]), s1 = a1 * (w[1][l] * w[1][l]);
-    const double s2 = a2 * (w[2][l] * w[2][l]), s3 = a3 * (w[3][l] * w[3][l]);
-    held.commands[0][l] = b * (s0 + s1 + s2 + s3);
-    held.commands[1][l] = bl * (s0 - s1 - s2 + s3);
-    held.commands[2][l] = bl * (-s0 - s1 + s2 + s3);
-    held.commands[3][l] = d * (-s0 + s1 - s2 + s3);
-    held.residual[l] = w[0][l] - w[1][l] + w[2][l] - w[3][l];
-  }
+template <class T>
+HeldInputsOf<T> QuadrotorPlant::hold(const std::array<T, 4>& w, const RotorVector& effectiveness) const {
+  std::array<T, 4> squares;
+  for (int i = 0; i < 4; ++i) squares[i] = effectiveness[i] * (w[i] * w[i]);
+  return {control::mix(mixer_, squares), w[0] - w[1] + w[2] - w[3]};
 }
 
-template <int N>
-void QuadrotorPlant::derivative_lanes(const StateLanes<N>& __restrict xs, const HeldLanes<N>& __restrict u,
-                                      const ForceVector& w, StateLanes<N>& __restrict dxs) const {
-  alignas(64) double sphi[N], cphi[N], stheta[N], ctheta[N], spsi[N], cpsi[N];
-  control::sin_cos_lanes<N>(xs.v[kPhi], sphi, cphi);
-  control::sin_cos_lanes<N>(xs.v[kTheta], stheta, ctheta);
-  control::sin_cos_lanes<N>(xs.v[kPsi], spsi, cpsi);
-  const auto& x = xs.v;
-  auto& dx = dxs.v;
-  const double w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3], w4 = w[4], w5 = w[5];
-  const double g = true_params_.gravity;
-  for (int l = 0; l < N; ++l) {
-    const double omega_r = u.residual[l];
-    const double thrust_accel = u.commands[0][l] * inverse_mass_;
-    dx[kPhi][l] = x[kDphi][l];
-    dx[kDphi][l] = a1_ * x[kDtheta][l] * x[kDpsi][l] + a2_ * omega_r * x[kDtheta][l] + b1_ * u.commands[1][l] + w0;
-    dx[kTheta][l] = x[kDtheta][l];
-    dx[kDtheta][l] = a3_ * x[kDphi][l] * x[kDpsi][l] - a4_ * omega_r * x[kDphi][l] + b2_ * u.commands[2][l] + w1;
-    dx[kPsi][l] = x[kDpsi][l];
-    dx[kDpsi][l] = a5_ * x[kDphi][l] * x[kDtheta][l] + b3_ * u.commands[3][l] + w2;
-    dx[kX][l] = x[kDx][l];
-    dx[kDx][l] = (cphi[l] * stheta[l] * cpsi[l] + sphi[l] * spsi[l]) * thrust_accel + w3;
-    dx[kY][l] = x[kDy][l];
-    dx[kDy][l] = (cphi[l] * stheta[l] * spsi[l] - sphi[l] * cpsi[l]) * thrust_accel + w4;
-    dx[kZ][l] = x[kDz][l];
-    dx[kDz][l] = cphi[l] * ctheta[l] * thrust_accel - g + w5;
-  }
+template <class X, class T,
+          std::enable_if_t<!std::is_base_of_v<Eigen::EigenBase<X>, X> || std::is_same_v<X, StateVector>, int>>
+X QuadrotorPlant::derivative(const X& x, const HeldInputsOf<T>& u, const ForceVector& w) const {
+  using control::sin_cos_of;
+  const auto phi = sin_cos_of(x[kPhi]), theta = sin_cos_of(x[kTheta]), psi = sin_cos_of(x[kPsi]);
+  const T& sphi = phi.sin;
+  const T& cphi = phi.cos;
+  const T& stheta = theta.sin;
+  const T& ctheta = theta.cos;
+  const T& spsi = psi.sin;
+  const T& cpsi = psi.cos;
+  const T& omega_r = u.residual_rotor_speed;
+  const T thrust_accel = u.commands[0] * inverse_mass_;  // U1/m [m/s^2]
+  X dx;
+  dx[kPhi] = x[kDphi];
+  dx[kDphi] = a1_ * x[kDtheta] * x[kDpsi] + a2_ * omega_r * x[kDtheta] + b1_ * u.commands[1] + w[0];
+  dx[kTheta] = x[kDtheta];
+  dx[kDtheta] = a3_ * x[kDphi] * x[kDpsi] - a4_ * omega_r * x[kDphi] + b2_ * u.commands[2] + w[1];
+  dx[kPsi] = x[kDpsi];
+  dx[kDpsi] = a5_ * x[kDphi] * x[kDtheta] + b3_ * u.commands[3] + w[2];
+  dx[kX] = x[kDx];
+  dx[kDx] = (cphi * stheta * cpsi + sphi * spsi) * thrust_accel + w[3];
+  dx[kY] = x[kDy];
+  dx[kDy] = (cphi * stheta * spsi - sphi * cpsi) * thrust_accel + w[4];
+  dx[kZ] = x[kDz];
+  dx[kDz] = cphi * ctheta * thrust_accel - true_params_.gravity + w[5];
+  return dx;
 }
 
-template <int N>
-void QuadrotorPlant::step_lanes(StateLanes<N>& x, double t, const HeldLanes<N>& u,
-                                const Disturbances& disturbances) const {
-  const int steps = true_params_.substeps;
-  const double h = true_params_.sample_time / steps;
+template <class X, class T>
+void QuadrotorPlant::integrate(X& x, double t, double dt, int steps, const HeldInputsOf<T>& u,
+                               const Disturbances& disturbances) const {
+  const double h = dt / steps;
   const bool disturbed = !disturbances.empty();
   const ForceVector none = ForceVector::Zero();
-  StateLanes<N> k1, k2, k3, k4, stage;
-  auto advance = [](const StateLanes<N>& __restrict from, double step, const StateLanes<N>& __restrict slope,
-                    StateLanes<N>& __restrict to) {
-    for (int i = 0; i < kStateSize; ++i) {
-      for (int l = 0; l < N; ++l) to.v[i][l] = from.v[i][l] + step * slope.v[i][l];
-    }
+  // x + step * slope, coefficient by coefficient.
+  const auto advance = [&x](double step, const X& slope) {
+    X to;
+    for (int s = 0; s < kStateSize; ++s) to[s] = x[s] + step * slope[s];
+    return to;
   };
   for (int i = 0; i < steps; ++i) {
     const double t0 = t + i * h;
     const ForceVector w0 = disturbed ? disturbances.evaluate(t0) : none;
     const ForceVector w_mid = disturbed ? disturbances.evaluate(t0 + 0.5 * h) : none;
     const ForceVector w1 = disturbed ? disturbances.evaluate(t0 + h) : none;
-    derivative_lanes(x, u, w0, k1);
-    advance(x, 0.5 * h, k1, stage);
-    derivative_lanes(stage, u, w_mid, k2);
-    advance(x, 0.5 * h, k2, stage);
-    derivative_lanes(stage, u, w_mid, k3);
-    advance(x, h, k3, stage);
-    derivative_lanes(stage, u, w1, k4);
+    const X k1 = derivative(x, u, w0);
+    const X k2 = derivative(advance(0.5 * h, k1), u, w_mid);
+    const X k3 = derivative(advance(0.5 * h, k2), u, w_mid);
+    const X k4 = derivative(advance(h, k3), u, w1);
     const double sixth = h / 6.0;
-    for (int s = 0; s < kStateSize; ++s) {
-      for (int l = 0; l < N; ++l) {
-        x.v[s][l] += sixth * (k1.v[s][l] + 2.0 * k2.v[s][l] + 2.0 * k3.v[s][l] + k4.v[s][l]);
-      }
-    }
+    for (int s = 0; s < kStateSize; ++s) x[s] += sixth * (k1[s] + 2.0 * k2[s] + 2.0 * k3[s] + k4[s]);
   }
 }
 

@@ -18,10 +18,10 @@
 
 #include "control/fault_processor.hpp"
 #include "control/measurement.hpp"
-#include "control/mixer_inverse.hpp"
 #include "simulation/divergence_check.hpp"
 #include "simulation/metrics_accumulator.hpp"
 #include "simulation/prepared_scenario.hpp"
+#include "simulation/rotor_allocation.hpp"
 
 namespace ladrc::simulation {
 
@@ -46,15 +46,18 @@ struct NullRecorder {
   void record(const Record&) {}
 };
 
-inline control::Setpoint<double> setpoint_from(const Scenario& s, const ChannelValues& r) {
-  control::Setpoint<double> sp;
-  sp.x = r[static_cast<int>(Channel::kX)];
-  sp.y = r[static_cast<int>(Channel::kY)];
-  sp.z = r[static_cast<int>(Channel::kZ)];
-  sp.psi = r[static_cast<int>(Channel::kPsi)];
+// The period's references as a cascade's setpoint, in the value type V of its loops (every
+// lane of a lane group flies the same references).
+template <class V = double>
+control::Setpoint<V> setpoint_from(const Scenario& s, const ChannelValues& r) {
+  control::Setpoint<V> sp;
+  sp.x = V(r[static_cast<int>(Channel::kX)]);
+  sp.y = V(r[static_cast<int>(Channel::kY)]);
+  sp.z = V(r[static_cast<int>(Channel::kZ)]);
+  sp.psi = V(r[static_cast<int>(Channel::kPsi)]);
   sp.attitude_mode = s.attitude_mode;
-  sp.phi = r[static_cast<int>(Channel::kPhi)];
-  sp.theta = r[static_cast<int>(Channel::kTheta)];
+  sp.phi = V(r[static_cast<int>(Channel::kPhi)]);
+  sp.theta = V(r[static_cast<int>(Channel::kTheta)]);
   return sp;
 }
 
@@ -91,13 +94,9 @@ RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Reco
 
     const std::array<double, 4> mixer_command =
         processed ? p.fault_processor.step(processor_state, y, command.U) : command.U;
-    const std::array<double, 4> raw = control::inverse_mix(p.mixer, mixer_command);
-    const std::array<double, 4> squares = control::clamp_rotor_squares(p.mixer, raw);
-    bool saturated = false;
-    for (int i = 0; i < 4; ++i) {
-      saturated |= squares[i] != raw[i];
-      w[i] = std::sqrt(squares[i]);
-    }
+    const RotorAllocation<double> rotors = allocate_rotors(p.mixer, mixer_command);
+    const bool saturated = rotors.saturated;
+    for (int i = 0; i < 4; ++i) w[i] = rotors.speeds[i];
     const std::array<double, 4> a = s.faults.effectiveness(t);
     for (int i = 0; i < 4; ++i) alpha[i] = a[i];
     const plant::HeldInputs held = p.plant.hold(w, alpha);

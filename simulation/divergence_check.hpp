@@ -1,32 +1,63 @@
 #pragma once
-// The divergence guard of a rollout: cheap checks on the true state after each period.
+// The divergence guard of a rollout: cheap checks on the true state after each period, once
+// for one state (plant::StateVector, the scalar loop) and for lanes of states (the lane
+// flight), where each rule gives a mask instead of a branch.
 
-#include <cmath>
+#include <type_traits>
 
+#include "control/scalar_ops.hpp"
 #include "plant/state.hpp"
 #include "simulation/rollout_metrics.hpp"
 #include "simulation/scenario.hpp"
 
 namespace ladrc::simulation {
 
-// `position_ref` is (x, y, z) of the reference; in attitude mode only z is held, so only
-// the altitude error counts toward a runaway.
+// Which rules of the guard a state breaks (per lane, for a lane state).
+template <class M>
+struct DivergenceFlags {
+  M non_finite, tilt, ground_impact, runaway, spin;
+
+  M any() const { return non_finite | tilt | ground_impact | runaway | spin; }
+};
+
+// The reason the scalar guard reports: the first rule broken, in the order above.
+inline DivergenceReason first_reason(bool non_finite, bool tilt, bool ground_impact, bool runaway, bool spin) {
+  if (non_finite) return DivergenceReason::kNonFinite;
+  if (tilt) return DivergenceReason::kTilt;
+  if (ground_impact) return DivergenceReason::kGroundImpact;
+  if (runaway) return DivergenceReason::kRunaway;
+  if (spin) return DivergenceReason::kSpin;
+  return DivergenceReason::kNone;
+}
+
+// x: the 12 states (DESIGN.md section 2 order) of any value type. `position_ref` is (x, y,
+// z) of the reference; in attitude mode only z is held, so only the altitude error counts
+// toward a runaway.
+template <class X>
+auto divergence_flags(const DivergenceGuard& g, const X& x, const double* position_ref, bool attitude_mode) {
+  using V = std::decay_t<decltype(x[0])>;
+  using control::is_finite;
+  using std::abs;
+  DivergenceFlags<control::MaskOf<V>> f;
+  f.non_finite = !is_finite(x[0]);
+  for (int i = 1; i < plant::kStateSize; ++i) f.non_finite = f.non_finite | !is_finite(x[i]);
+  f.tilt = (abs(x[plant::kPhi]) > g.max_tilt) | (abs(x[plant::kTheta]) > g.max_tilt);
+  f.ground_impact = x[plant::kZ] < g.ground_z;
+  const V ex = attitude_mode ? V(0.0) : V(x[plant::kX] - position_ref[0]);
+  const V ey = attitude_mode ? V(0.0) : V(x[plant::kY] - position_ref[1]);
+  const V ez = x[plant::kZ] - position_ref[2];
+  const double limit = g.max_position_error;
+  const V speed2 = x[plant::kDx] * x[plant::kDx] + x[plant::kDy] * x[plant::kDy] + x[plant::kDz] * x[plant::kDz];
+  f.runaway = (ex * ex + ey * ey + ez * ez > limit * limit) | (speed2 > g.max_speed * g.max_speed);
+  f.spin =
+      (abs(x[plant::kDphi]) > g.max_rate) | (abs(x[plant::kDtheta]) > g.max_rate) | (abs(x[plant::kDpsi]) > g.max_rate);
+  return f;
+}
+
 inline DivergenceReason check_divergence(const DivergenceGuard& g, const plant::StateVector& x,
                                          const double* position_ref, bool attitude_mode) {
-  if (!x.allFinite()) return DivergenceReason::kNonFinite;
-  if (std::abs(x[plant::kPhi]) > g.max_tilt || std::abs(x[plant::kTheta]) > g.max_tilt) return DivergenceReason::kTilt;
-  if (x[plant::kZ] < g.ground_z) return DivergenceReason::kGroundImpact;
-  const double ex = attitude_mode ? 0.0 : x[plant::kX] - position_ref[0];
-  const double ey = attitude_mode ? 0.0 : x[plant::kY] - position_ref[1];
-  const double ez = x[plant::kZ] - position_ref[2];
-  const double limit = g.max_position_error;
-  if (ex * ex + ey * ey + ez * ez > limit * limit) return DivergenceReason::kRunaway;
-  const double speed2 = x[plant::kDx] * x[plant::kDx] + x[plant::kDy] * x[plant::kDy] + x[plant::kDz] * x[plant::kDz];
-  if (speed2 > g.max_speed * g.max_speed) return DivergenceReason::kRunaway;
-  if (std::abs(x[plant::kDphi]) > g.max_rate || std::abs(x[plant::kDtheta]) > g.max_rate ||
-      std::abs(x[plant::kDpsi]) > g.max_rate)
-    return DivergenceReason::kSpin;
-  return DivergenceReason::kNone;
+  const DivergenceFlags<bool> f = divergence_flags(g, x, position_ref, attitude_mode);
+  return first_reason(f.non_finite, f.tilt, f.ground_impact, f.runaway, f.spin);
 }
 
 }  // namespace ladrc::simulation

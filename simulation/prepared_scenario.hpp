@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "control/fault_processor.hpp"
-#include "control/mixer_inverse.hpp"
+#include "control/mixer.hpp"
 #include "plant/quadrotor_params.hpp"
 #include "plant/quadrotor_plant.hpp"
 #include "simulation/noise_table.hpp"

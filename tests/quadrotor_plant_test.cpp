@@ -7,9 +7,6 @@
 
 #include <cmath>
 
-#include "control/mixer_inverse.hpp"
-#include "plant/mixer.hpp"
-
 namespace ladrc::plant {
 namespace {
 
@@ -34,7 +31,7 @@ TEST(QuadrotorPlant, BodyTorquesGiveExpectedAngularAccelerations) {
   const QuadrotorPlant plant(p);
   const StateVector x = StateVector::Zero();
   HeldInputs u;
-  u.commands << p.mass * p.gravity, 0.02, -0.03, 0.004;
+  u.commands = {p.mass * p.gravity, 0.02, -0.03, 0.004};
   const StateVector dx = plant.derivative(x, u, ForceVector::Zero());
   EXPECT_NEAR(dx[kDphi], 0.02 / p.inertia_x, 1e-12);
   EXPECT_NEAR(dx[kDtheta], -0.03 / p.inertia_y, 1e-12);
@@ -173,7 +170,7 @@ TEST(QuadrotorPlant, MassScaleChangesTheTruePlantOnly) {
       heavy.derivative(StateVector::Zero(), heavy.hold(hover_speeds(p), kHealthy), ForceVector::Zero());
   EXPECT_NEAR(dx[kDz], p.gravity * (1.0 / 1.3 - 1.0), 1e-12);
   HeldInputs torque;
-  torque.commands << 0.0, 0.01, 0.0, 0.0;
+  torque.commands = {0.0, 0.01, 0.0, 0.0};
   EXPECT_NEAR(heavy.derivative(StateVector::Zero(), torque, ForceVector::Zero())[kDphi], 0.01 / (0.7 * p.inertia_x),
               1e-12);
 }

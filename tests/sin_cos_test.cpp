@@ -1,6 +1,6 @@
 // control/sin_cos.hpp against long double sinl/cosl (x87 extended precision, 11 more bits than
 // double): the stated error bounds, the zeros of sin and cos, the fallback beyond the kernel's
-// range, non-finite input, and lanes equal to the scalar call.
+// range and non-finite input (the lane form: tests/lanes_test.cpp).
 
 #include "control/sin_cos.hpp"
 
@@ -74,22 +74,6 @@ TEST(SinCos, BeyondTheLimitAndNonFiniteFallBackToTheLibrary) {
   for (double x : {INFINITY, -INFINITY, NAN}) {
     EXPECT_TRUE(std::isnan(sin_cos(x).sin));
     EXPECT_TRUE(std::isnan(sin_cos(x).cos));
-  }
-}
-
-TEST(SinCos, LanesEqualTheScalarCallBitForBit) {
-  std::mt19937_64 random(3);
-  std::uniform_real_distribution<double> angle(-4.0, 4.0);
-  for (int round = 0; round < 1000; ++round) {
-    double x[8], s[8], c[8];
-    for (double& v : x) v = angle(random);
-    if (round % 10 == 0) x[round % 8] = round % 20 == 0 ? 3e7 : NAN;  // one lane out of range
-    sin_cos_lanes<8>(x, s, c);
-    for (int l = 0; l < 8; ++l) {
-      const SinCos v = sin_cos(x[l]);
-      EXPECT_EQ(std::memcmp(&s[l], &v.sin, sizeof(double)), 0) << x[l];
-      EXPECT_EQ(std::memcmp(&c[l], &v.cos, sizeof(double)), 0) << x[l];
-    }
   }
 }
 

@@ -1,0 +1,58 @@
+#pragma once
+// The element-wise operations the runtime's laws are written against, for float and double.
+//
+// Why not std::clamp, std::max and `if`: the laws (ESO, LADRC, fault processor, mixer) are
+// templates that the simulator also instantiates with a type holding one value per rollout
+// (simulation/lanes.hpp), where a branch on a value cannot exist. There a comparison gives a
+// mask and a branch becomes both sides computed and one selected per element. Written with
+// these names, one law serves both: a call on a lane type finds that type's overloads by
+// argument-dependent lookup, a call on float or double finds these. Each has the semantics
+// of its std counterpart to the bit (NaN included), so the runtime's numbers are unchanged:
+//   select(m, a, b) = m ? a : b
+//   clamp(v, lo, hi) = v < lo ? lo : (hi < v ? hi : v)    (libstdc++'s std::clamp)
+//   max(a, b) = a < b ? b : a,  min(a, b) = b < a ? b : a (std::max, std::min)
+// MaskOf<T> is what a comparison of two T gives: bool here.
+//
+// Header-only, standard library only.
+
+#include <cmath>
+#include <type_traits>
+#include <utility>
+
+namespace ladrc::control {
+
+template <class T>
+using MaskOf = decltype(std::declval<T>() < std::declval<T>());
+
+namespace scalar_ops_detail {
+template <class T>
+using IfScalar = std::enable_if_t<std::is_floating_point_v<T>, int>;
+}  // namespace scalar_ops_detail
+
+template <class T, scalar_ops_detail::IfScalar<T> = 0>
+constexpr T select(bool m, T a, T b) {
+  return m ? a : b;
+}
+constexpr bool select(bool m, bool a, bool b) { return m ? a : b; }
+
+template <class T, scalar_ops_detail::IfScalar<T> = 0>
+constexpr T clamp(T v, T lo, T hi) {
+  return v < lo ? lo : (hi < v ? hi : v);
+}
+
+template <class T, scalar_ops_detail::IfScalar<T> = 0>
+constexpr T max(T a, T b) {
+  return a < b ? b : a;
+}
+
+template <class T, scalar_ops_detail::IfScalar<T> = 0>
+constexpr T min(T a, T b) {
+  return b < a ? b : a;
+}
+
+template <class T, scalar_ops_detail::IfScalar<T> = 0>
+bool is_finite(T v) {
+  return std::isfinite(v);
+}
+
+}  // namespace ladrc::control
