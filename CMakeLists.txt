@@ -99,7 +99,7 @@ if(LADRC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Install rules and the CMake package config of the controller runtime (ladrc::runtime).
+# Install rules and the CMake package config of the controller runtime (ladrc::control).
 include(cmake/LadrcInstall.cmake)
 
 # Sanitizer (LADRC_SANITIZE=address,undefined) and libFuzzer (LADRC_FUZZ) builds of the

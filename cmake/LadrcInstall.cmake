@@ -1,12 +1,12 @@
 # Install rules and the CMake package `ladrc`: after `cmake --install <build> --prefix P`,
 # another project does
 #   find_package(ladrc CONFIG REQUIRED)            # with -DCMAKE_PREFIX_PATH=P
-#   target_link_libraries(app PRIVATE ladrc::runtime)
-# and compiles the controller runtime (control/*.hpp, standard library only) against the
-# gains.hpp a tune run wrote (docs/integration.md).
+#   target_link_libraries(app PRIVATE ladrc::control)
+# and compiles the controller runtime (#include <ladrc/control/NAME.hpp>, standard library
+# only) against the gains.hpp a tune run wrote (docs/integration.md).
 #
 # Installed:
-#   P/include/ladrc/control/*.hpp          the runtime headers (include root P/include/ladrc)
+#   P/include/ladrc/control/*.hpp          the runtime headers (include root P/include)
 #   P/share/ladrc/cmake/ladrc*.cmake       package config, version and exported targets
 #   P/bin/ladrc-tune                       the tuner, so the prefix can regenerate gains.hpp
 #   P/share/doc/ladrc-tune/integration.md      how to consume it

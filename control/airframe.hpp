@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "control/cascade_limits.hpp"
-#include "control/mixer_inverse.hpp"
+#include "cascade_limits.hpp"
+#include "mixer_inverse.hpp"
 
 namespace ladrc::control {
 

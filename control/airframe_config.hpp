@@ -11,12 +11,12 @@
 
 #include <array>
 
-#include "control/airframe.hpp"
-#include "control/fault_processor.hpp"
-#include "control/ladrc_cascade.hpp"
-#include "control/ladrc_gains.hpp"
-#include "control/loops.hpp"
-#include "control/pid_cascade.hpp"
+#include "airframe.hpp"
+#include "fault_processor.hpp"
+#include "ladrc_cascade.hpp"
+#include "ladrc_gains.hpp"
+#include "loops.hpp"
+#include "pid_cascade.hpp"
 
 namespace ladrc::control {
 

@@ -37,7 +37,8 @@
 #include <array>
 #include <cmath>
 
-#include "control/ladrc_gains.hpp"
+#include "attributes.hpp"
+#include "ladrc_gains.hpp"
 
 namespace ladrc::control {
 
@@ -61,6 +62,7 @@ class Eso {
 
   // Precomputes the discrete observer. b0 > 0 [y^(n) per unit u], w0 > 0 [rad/s], Ts > 0 [s],
   // all finite; otherwise returns false and keeps the previous configuration.
+  LADRC_NODISCARD("on false the previous configuration (or none) stays in force: refuse to fly")
   bool configure(T b0, T w0, T sample_time, EsoDiscretisation discretisation = EsoDiscretisation::kZeroOrderHold) {
     if (!positive_finite(b0) || !positive_finite(w0) || !positive_finite(sample_time)) {
       return false;
@@ -108,7 +110,7 @@ class Eso {
   // for Order 1 the rate is not a state) and constant input u_eq: the disturbance estimate is
   // the f that balances u_eq, f = -b0 u_eq (the vz loop in hover: -b0 m g = -g for nominal
   // b0 = 1/m, DESIGN.md section 3).
-  State initial_state(T y0, T dy0, T u_eq) const {
+  State initial_state(T y0, T dy0, T u_eq) const noexcept {
     State s{};
     s.z[0] = y0;
     if constexpr (Order == 2)
@@ -123,7 +125,7 @@ class Eso {
 
   // One period: consumes y(k) and s.u_prev = u(k-1); afterwards s.z = zhat(k). The caller
   // checks y for finiteness (Ladrc refuses non-finite input before calling this).
-  void step(State& s, T y) const {
+  void step(State& s, T y) const noexcept {
     const T u = s.u_prev;
     auto& z = s.z;
     if (discretisation_ == EsoDiscretisation::kZeroOrderHold) {
@@ -159,7 +161,7 @@ class Eso {
   }
 
   // Same period with u(k-1) given explicitly (for observer-only use).
-  void step(State& s, T y, T u_prev) const {
+  void step(State& s, T y, T u_prev) const noexcept {
     s.u_prev = u_prev;
     step(s, y);
   }

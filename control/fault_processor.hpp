@@ -63,10 +63,11 @@
 #include <array>
 #include <cmath>
 
-#include "control/cascade_limits.hpp"
-#include "control/measurement.hpp"
-#include "control/mixer_inverse.hpp"
-#include "control/sin_cos.hpp"
+#include "attributes.hpp"
+#include "cascade_limits.hpp"
+#include "measurement.hpp"
+#include "mixer_inverse.hpp"
+#include "sin_cos.hpp"
 
 namespace ladrc::control {
 
@@ -116,6 +117,7 @@ class FaultProcessor {
   // Ts, m, g, an inertia, a mixer coefficient or w_max is not finite and > 0, filter_tau is
   // not finite and >= 0, a limit is invalid, max_correction_fraction is not in (0, 1] or
   // min_tilt_cosine is not in (0, 1].
+  LADRC_NODISCARD("on false the previous configuration (or none) stays in force: refuse to fly")
   bool configure(const FaultProcessorConfig<T>& c) {
     for (const T v : {c.sample_time, c.mass, c.gravity, c.inertia_x, c.inertia_y, c.inertia_z, c.mixer.thrust_coeff,
                       c.mixer.torque_coeff, c.mixer.arm_length, c.mixer.rotor_speed_max}) {
@@ -152,7 +154,7 @@ class FaultProcessor {
 
   // A state consistent with an equilibrium at measurement y0 under command u_eq (in hover:
   // (m g, 0, 0, 0)): no deficit, primed, so the first period already estimates.
-  State initial_state(const Measurement<T>& y0, const Command& u_eq) const {
+  State initial_state(const Measurement<T>& y0, const Command& u_eq) const noexcept {
     State s;
     s.y_prev = y0;
     s.realised_prev = realised(u_eq);
@@ -161,11 +163,11 @@ class FaultProcessor {
   }
 
   // One period: measurement y(k) and cascade command U(k) -> U_A(k) for the mixer.
-  Command step(State& s, const Measurement<T>& y, const Command& u) const {
+  Command step(State& s, const Measurement<T>& y, const Command& u) const noexcept {
     if (!configured_) return u;
     bool finite = true;
     for (const T v : u) finite = finite && std::isfinite(v);
-    for (const int i : {kPhi, kDphi, kTheta, kDtheta, kDpsi, kDz}) finite = finite && std::isfinite(y[i]);
+    for (const T v : {y.phi, y.dphi, y.theta, y.dtheta, y.dpsi, y.dz}) finite = finite && std::isfinite(v);
     if (!finite) {
       s.primed = false;
       return apply(s.deficit, u);
@@ -182,19 +184,19 @@ class FaultProcessor {
   void estimate(State& s, const Measurement<T>& y) const {
     const Measurement<T>& p = s.y_prev;
     const T half = T(0.5);
-    const T dphi_m = half * (y[kDphi] + p[kDphi]);
-    const T dtheta_m = half * (y[kDtheta] + p[kDtheta]);
-    const T dpsi_m = half * (y[kDpsi] + p[kDpsi]);
+    const T dphi_m = half * (y.dphi + p.dphi);
+    const T dtheta_m = half * (y.dtheta + p.dtheta);
+    const T dpsi_m = half * (y.dpsi + p.dpsi);
     // cos from control/sin_cos.hpp (the C library's for float).
-    const T tilt_cos = sin_cos_of(half * (y[kPhi] + p[kPhi])).cos * sin_cos_of(half * (y[kTheta] + p[kTheta])).cos;
+    const T tilt_cos = sin_cos_of(half * (y.phi + p.phi)).cos * sin_cos_of(half * (y.theta + p.theta)).cos;
     const Command& ubar = s.realised_prev;
     Command raw = s.deficit_raw;
     if (tilt_cos >= config_.min_tilt_cosine) {
-      raw[0] = config_.mass * ((y[kDz] - p[kDz]) * inv_ts_ + config_.gravity) / tilt_cos - ubar[0];
+      raw[0] = config_.mass * ((y.dz - p.dz) * inv_ts_ + config_.gravity) / tilt_cos - ubar[0];
     }
-    raw[1] = config_.inertia_x * ((y[kDphi] - p[kDphi]) * inv_ts_ - a1_ * dtheta_m * dpsi_m) - ubar[1];
-    raw[2] = config_.inertia_y * ((y[kDtheta] - p[kDtheta]) * inv_ts_ - a3_ * dphi_m * dpsi_m) - ubar[2];
-    raw[3] = config_.inertia_z * ((y[kDpsi] - p[kDpsi]) * inv_ts_ - a5_ * dphi_m * dtheta_m) - ubar[3];
+    raw[1] = config_.inertia_x * ((y.dphi - p.dphi) * inv_ts_ - a1_ * dtheta_m * dpsi_m) - ubar[1];
+    raw[2] = config_.inertia_y * ((y.dtheta - p.dtheta) * inv_ts_ - a3_ * dphi_m * dpsi_m) - ubar[2];
+    raw[3] = config_.inertia_z * ((y.dpsi - p.dpsi) * inv_ts_ - a5_ * dphi_m * dtheta_m) - ubar[3];
     s.deficit_raw = raw;
     for (int j = 0; j < 4; ++j) {
       // The thrust axis holds when the tilt is beyond the model (raw[0] kept from before is

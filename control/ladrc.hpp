@@ -18,8 +18,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "control/eso.hpp"
-#include "control/ladrc_gains.hpp"
+#include "attributes.hpp"
+#include "eso.hpp"
+#include "ladrc_gains.hpp"
 
 namespace ladrc::control {
 
@@ -31,6 +32,7 @@ class Ladrc {
 
   // Returns false, keeping the previous configuration, when a gain or Ts is non-finite or
   // <= 0, or when !(u_min < u_max) (infinite limits are allowed: no clamp on that side).
+  LADRC_NODISCARD("on false the previous configuration (or none) stays in force: refuse to fly")
   bool configure(const LadrcGains<T>& gains, T sample_time, T u_min, T u_max,
                  EsoDiscretisation discretisation = EsoDiscretisation::kZeroOrderHold) {
     if (!(std::isfinite(gains.wc) && gains.wc > T(0))) return false;
@@ -59,10 +61,10 @@ class Ladrc {
   T inverse_b0() const { return inv_b0_; }
 
   // Observer consistent with an equilibrium at y0 (rate dy0 for Order 2) under input u_eq.
-  State initial_state(T y0, T dy0, T u_eq) const { return eso_.initial_state(y0, dy0, u_eq); }
+  State initial_state(T y0, T dy0, T u_eq) const noexcept { return eso_.initial_state(y0, dy0, u_eq); }
 
   // One period: measurement y(k), reference r(k) -> clamped u(k), recorded in s.u_prev.
-  T step(State& s, T y, T r) const {
+  T step(State& s, T y, T r) const noexcept {
     if (!configured_ || !std::isfinite(y) || !std::isfinite(r)) return s.u_prev;
     // Work on a copy so that a state which has overflowed upstream cannot be committed.
     State next = s;

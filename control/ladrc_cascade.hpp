@@ -24,12 +24,13 @@
 #include <array>
 #include <cmath>
 
-#include "control/cascade_limits.hpp"
-#include "control/ladrc.hpp"
-#include "control/ladrc_gains.hpp"
-#include "control/loops.hpp"
-#include "control/measurement.hpp"
-#include "control/tilt_to_attitude.hpp"
+#include "attributes.hpp"
+#include "cascade_limits.hpp"
+#include "ladrc.hpp"
+#include "ladrc_gains.hpp"
+#include "loops.hpp"
+#include "measurement.hpp"
+#include "tilt_to_attitude.hpp"
 
 namespace ladrc::control {
 
@@ -61,6 +62,7 @@ class LadrcCascade {
   // Configures all nine loops or none: false (previous configuration kept) when a gain,
   // sample_time, a limit or hover_thrust is invalid (hover_thrust must be finite, in
   // [0, thrust_max]).
+  LADRC_NODISCARD("on false the previous configuration (or none) stays in force: refuse to fly")
   bool configure(const CascadeConfig<T>& config) {
     const CascadeLimits<T>& lim = config.limits;
     if (!lim.valid()) return false;
@@ -97,28 +99,28 @@ class LadrcCascade {
   // Observers consistent with hover at y0: position loops z1 = position; velocity loops
   // z1 = velocity; vz's equilibrium input is hover_thrust (disturbance estimate -b0 m g);
   // angle loops z1 = angle, z2 = measured rate. All other equilibrium inputs are zero.
-  State initial_state(const Measurement<T>& y0) const {
+  State initial_state(const Measurement<T>& y0) const noexcept {
     State s;
-    const auto tr = [&](Loop l, int meas, T u_eq) {
-      s.translation[loop_index(l)] = first_[loop_index(l)].initial_state(y0[meas], T(0), u_eq);
+    const auto tr = [&](Loop l, T measured, T u_eq) {
+      s.translation[loop_index(l)] = first_[loop_index(l)].initial_state(measured, T(0), u_eq);
     };
-    tr(Loop::kX, kX, T(0));
-    tr(Loop::kY, kY, T(0));
-    tr(Loop::kZ, kZ, T(0));
-    tr(Loop::kVx, kDx, T(0));
-    tr(Loop::kVy, kDy, T(0));
-    tr(Loop::kVz, kDz, config_.hover_thrust);
-    const auto att = [&](Loop l, int angle, int rate) {
-      s.attitude[attitude_slot(l)] = second_[attitude_slot(l)].initial_state(y0[angle], y0[rate], T(0));
+    tr(Loop::kX, y0.x, T(0));
+    tr(Loop::kY, y0.y, T(0));
+    tr(Loop::kZ, y0.z, T(0));
+    tr(Loop::kVx, y0.dx, T(0));
+    tr(Loop::kVy, y0.dy, T(0));
+    tr(Loop::kVz, y0.dz, config_.hover_thrust);
+    const auto att = [&](Loop l, T angle, T rate) {
+      s.attitude[attitude_slot(l)] = second_[attitude_slot(l)].initial_state(angle, rate, T(0));
     };
-    att(Loop::kTheta, kTheta, kDtheta);
-    att(Loop::kPhi, kPhi, kDphi);
-    att(Loop::kPsi, kPsi, kDpsi);
+    att(Loop::kTheta, y0.theta, y0.dtheta);
+    att(Loop::kPhi, y0.phi, y0.dphi);
+    att(Loop::kPsi, y0.psi, y0.dpsi);
     return s;
   }
 
   // One control period. In attitude mode vx_ref, vy_ref, ux, uy are reported as 0.
-  CascadeCommand<T> step(State& s, const Measurement<T>& y, const Setpoint<T>& r) const {
+  CascadeCommand<T> step(State& s, const Measurement<T>& y, const Setpoint<T>& r) const noexcept {
     CascadeCommand<T> cmd{};
     auto& tr = s.translation;
     auto& att = s.attitude;
@@ -127,20 +129,20 @@ class LadrcCascade {
       cmd.theta_ref = r.theta;
       cmd.phi_ref = r.phi;
     } else {
-      cmd.vx_ref = loop1(Loop::kX).step(tr[loop_index(Loop::kX)], y[kX], r.x);
-      cmd.vy_ref = loop1(Loop::kY).step(tr[loop_index(Loop::kY)], y[kY], r.y);
-      cmd.ux = loop1(Loop::kVx).step(tr[loop_index(Loop::kVx)], y[kDx], cmd.vx_ref);
-      cmd.uy = loop1(Loop::kVy).step(tr[loop_index(Loop::kVy)], y[kDy], cmd.vy_ref);
-      const T psi = std::isfinite(y[kPsi]) ? y[kPsi] : att[ipsi].z[0];
+      cmd.vx_ref = loop1(Loop::kX).step(tr[loop_index(Loop::kX)], y.x, r.x);
+      cmd.vy_ref = loop1(Loop::kY).step(tr[loop_index(Loop::kY)], y.y, r.y);
+      cmd.ux = loop1(Loop::kVx).step(tr[loop_index(Loop::kVx)], y.dx, cmd.vx_ref);
+      cmd.uy = loop1(Loop::kVy).step(tr[loop_index(Loop::kVy)], y.dy, cmd.vy_ref);
+      const T psi = std::isfinite(y.psi) ? y.psi : att[ipsi].z[0];
       const AttitudeSetpoint<T> a = tilt_to_attitude(cmd.ux, cmd.uy, psi);
       cmd.theta_ref = a.theta;
       cmd.phi_ref = a.phi;
     }
-    cmd.vz_ref = loop1(Loop::kZ).step(tr[loop_index(Loop::kZ)], y[kZ], r.z);
-    cmd.U[0] = loop1(Loop::kVz).step(tr[loop_index(Loop::kVz)], y[kDz], cmd.vz_ref);
-    cmd.U[1] = loop2(Loop::kPhi).step(att[attitude_slot(Loop::kPhi)], y[kPhi], cmd.phi_ref);
-    cmd.U[2] = loop2(Loop::kTheta).step(att[attitude_slot(Loop::kTheta)], y[kTheta], cmd.theta_ref);
-    cmd.U[3] = loop2(Loop::kPsi).step(att[ipsi], y[kPsi], r.psi);
+    cmd.vz_ref = loop1(Loop::kZ).step(tr[loop_index(Loop::kZ)], y.z, r.z);
+    cmd.U[0] = loop1(Loop::kVz).step(tr[loop_index(Loop::kVz)], y.dz, cmd.vz_ref);
+    cmd.U[1] = loop2(Loop::kPhi).step(att[attitude_slot(Loop::kPhi)], y.phi, cmd.phi_ref);
+    cmd.U[2] = loop2(Loop::kTheta).step(att[attitude_slot(Loop::kTheta)], y.theta, cmd.theta_ref);
+    cmd.U[3] = loop2(Loop::kPsi).step(att[ipsi], y.psi, r.psi);
     return cmd;
   }
 

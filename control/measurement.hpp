@@ -7,12 +7,21 @@
 
 namespace ladrc::control {
 
-// Index into Measurement; same order as the plant state X (DESIGN.md section 2).
-enum MeasIndex : int { kPhi = 0, kDphi, kTheta, kDtheta, kPsi, kDpsi, kX, kDx, kY, kDy, kZ, kDz };
-
-// Measured state: angles [rad], rates [rad/s], positions [m] (world, z up), velocities [m/s].
+// The measured state the cascades read each period, by name (DESIGN.md section 2):
+// angles [rad] and rates [rad/s] of roll phi, pitch theta, yaw psi; world-frame position [m]
+// and velocity [m/s], z up.
 template <class T>
-using Measurement = std::array<T, 12>;
+struct Measurement {
+  T phi{}, dphi{}, theta{}, dtheta{}, psi{}, dpsi{};
+  T x{}, dx{}, y{}, dy{}, z{}, dz{};
+};
+
+// From a vector in the plant's state order (phi, dphi, theta, dtheta, psi, dpsi, x, dx, y, dy,
+// z, dz), as a simulator or an estimator that stores the state as an array holds it.
+template <class T>
+constexpr Measurement<T> measurement_from_state(const std::array<T, 12>& s) {
+  return {s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9], s[10], s[11]};
+}
 
 template <class T>
 struct Setpoint {

@@ -20,10 +20,11 @@
 #include <cmath>
 #include <optional>
 
-#include "control/cascade_limits.hpp"
-#include "control/loops.hpp"
-#include "control/measurement.hpp"
-#include "control/tilt_to_attitude.hpp"
+#include "attributes.hpp"
+#include "cascade_limits.hpp"
+#include "loops.hpp"
+#include "measurement.hpp"
+#include "tilt_to_attitude.hpp"
 
 namespace ladrc::control {
 
@@ -63,6 +64,7 @@ class PidCascade {
   // All or nothing: false (previous configuration kept) when a gain is non-finite or < 0,
   // sample_time or derivative_filter_tau is non-finite or <= 0, a limit is invalid, or
   // hover_thrust is outside [0, thrust_max].
+  LADRC_NODISCARD("on false the previous configuration (or none) stays in force: refuse to fly")
   bool configure(const PidCascadeConfig<T>& config) {
     if (!(std::isfinite(config.sample_time) && config.sample_time > T(0))) return false;
     if (!config.limits.valid()) return false;
@@ -104,41 +106,41 @@ class PidCascade {
   // Hover at y0: integrators empty, velocity differences primed with the measured velocities
   // (no derivative kick on the first period), outputs at their equilibrium (hover_thrust for
   // vz, 0 elsewhere).
-  State initial_state(const Measurement<T>& y0) const {
+  State initial_state(const Measurement<T>& y0) const noexcept {
     // What each loop measures, in Loop order.
-    constexpr std::array<int, kLoopCount> measured = {kX, kY, kZ, kDx, kDy, kDz, kTheta, kPhi, kPsi};
+    const std::array<T, kLoopCount> measured = {y0.x, y0.y, y0.z, y0.dx, y0.dy, y0.dz, y0.theta, y0.phi, y0.psi};
     State s;
     for (const Loop l : kAllLoops) {
       PidLoopState<T>& ls = s.loops[loop_index(l)];
       ls.u_prev = bounds_[loop_index(l)].offset;
-      ls.prev_measurement = y0[measured[loop_index(l)]];
+      ls.prev_measurement = measured[loop_index(l)];
     }
     return s;
   }
 
   // One control period; same wiring as LadrcCascade::step. In attitude mode vx_ref, vy_ref,
   // ux, uy are reported as 0 and the x, y, vx, vy loops are not stepped.
-  CascadeCommand<T> step(State& s, const Measurement<T>& y, const Setpoint<T>& r) const {
+  CascadeCommand<T> step(State& s, const Measurement<T>& y, const Setpoint<T>& r) const noexcept {
     CascadeCommand<T> cmd{};
     if (r.attitude_mode) {
       cmd.theta_ref = r.theta;
       cmd.phi_ref = r.phi;
     } else {
-      cmd.vx_ref = rate_fed(s, Loop::kX, y[kX], r.x, y[kDx]);
-      cmd.vy_ref = rate_fed(s, Loop::kY, y[kY], r.y, y[kDy]);
-      cmd.ux = differenced(s, Loop::kVx, y[kDx], cmd.vx_ref);
-      cmd.uy = differenced(s, Loop::kVy, y[kDy], cmd.vy_ref);
+      cmd.vx_ref = rate_fed(s, Loop::kX, y.x, r.x, y.dx);
+      cmd.vy_ref = rate_fed(s, Loop::kY, y.y, r.y, y.dy);
+      cmd.ux = differenced(s, Loop::kVx, y.dx, cmd.vx_ref);
+      cmd.uy = differenced(s, Loop::kVy, y.dy, cmd.vy_ref);
       // Without a yaw measurement keep rotating by psi's last accepted measurement.
-      const T psi = std::isfinite(y[kPsi]) ? y[kPsi] : s.loops[loop_index(Loop::kPsi)].prev_measurement;
+      const T psi = std::isfinite(y.psi) ? y.psi : s.loops[loop_index(Loop::kPsi)].prev_measurement;
       const AttitudeSetpoint<T> a = tilt_to_attitude(cmd.ux, cmd.uy, psi);
       cmd.theta_ref = a.theta;
       cmd.phi_ref = a.phi;
     }
-    cmd.vz_ref = rate_fed(s, Loop::kZ, y[kZ], r.z, y[kDz]);
-    cmd.U[0] = differenced(s, Loop::kVz, y[kDz], cmd.vz_ref);
-    cmd.U[1] = rate_fed(s, Loop::kPhi, y[kPhi], cmd.phi_ref, y[kDphi]);
-    cmd.U[2] = rate_fed(s, Loop::kTheta, y[kTheta], cmd.theta_ref, y[kDtheta]);
-    cmd.U[3] = rate_fed(s, Loop::kPsi, y[kPsi], r.psi, y[kDpsi]);
+    cmd.vz_ref = rate_fed(s, Loop::kZ, y.z, r.z, y.dz);
+    cmd.U[0] = differenced(s, Loop::kVz, y.dz, cmd.vz_ref);
+    cmd.U[1] = rate_fed(s, Loop::kPhi, y.phi, cmd.phi_ref, y.dphi);
+    cmd.U[2] = rate_fed(s, Loop::kTheta, y.theta, cmd.theta_ref, y.dtheta);
+    cmd.U[3] = rate_fed(s, Loop::kPsi, y.psi, r.psi, y.dpsi);
     return cmd;
   }
 

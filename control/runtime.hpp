@@ -1,20 +1,22 @@
 #pragma once
 // The whole controller runtime in one include, for builds that want it all: ESO, LADRC law,
 // LADRC and PID cascades, inverse mixer, fault processor, and the helpers that configure
-// them from a generated gains.hpp (control/tuned_cascade.hpp). Standard library only.
+// them from a generated gains.hpp (tuned_cascade.hpp). Standard library only; included as
+// <ladrc/control/runtime.hpp>.
 
-#include "control/airframe.hpp"
-#include "control/airframe_config.hpp"
-#include "control/cascade_limits.hpp"
-#include "control/eso.hpp"
-#include "control/fault_processor.hpp"
-#include "control/ladrc.hpp"
-#include "control/ladrc_cascade.hpp"
-#include "control/ladrc_gains.hpp"
-#include "control/loops.hpp"
-#include "control/measurement.hpp"
-#include "control/mixer_inverse.hpp"
-#include "control/pid_cascade.hpp"
-#include "control/sin_cos.hpp"
-#include "control/tilt_to_attitude.hpp"
-#include "control/tuned_cascade.hpp"
+#include "airframe.hpp"
+#include "airframe_config.hpp"
+#include "attributes.hpp"
+#include "cascade_limits.hpp"
+#include "eso.hpp"
+#include "fault_processor.hpp"
+#include "ladrc.hpp"
+#include "ladrc_cascade.hpp"
+#include "ladrc_gains.hpp"
+#include "loops.hpp"
+#include "measurement.hpp"
+#include "mixer_inverse.hpp"
+#include "pid_cascade.hpp"
+#include "sin_cos.hpp"
+#include "tilt_to_attitude.hpp"
+#include "tuned_cascade.hpp"

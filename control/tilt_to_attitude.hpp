@@ -1,7 +1,7 @@
 #pragma once
 // The yaw rotation between the velocity loops and the attitude loops.
 
-#include "control/sin_cos.hpp"
+#include "sin_cos.hpp"
 
 namespace ladrc::control {
 

@@ -10,7 +10,8 @@
 // the scalar T the target runs (float on a microcontroller):
 //
 //   #include "gains.hpp"
-//   #include "control/tuned_cascade.hpp"
+//   #include "attributes.hpp"
+#include "tuned_cascade.hpp"
 //   ladrc::control::LadrcCascade<float> cascade;
 //   if (!ladrc::control::configure_tuned(cascade, tuned_gains::kTuned)) { /* refuse to arm */ }
 //
@@ -25,12 +26,12 @@
 #include <cmath>
 #include <optional>
 
-#include "control/airframe.hpp"
-#include "control/airframe_config.hpp"
-#include "control/fault_processor.hpp"
-#include "control/ladrc_cascade.hpp"
-#include "control/ladrc_gains.hpp"
-#include "control/loops.hpp"
+#include "airframe.hpp"
+#include "airframe_config.hpp"
+#include "fault_processor.hpp"
+#include "ladrc_cascade.hpp"
+#include "ladrc_gains.hpp"
+#include "loops.hpp"
 
 namespace ladrc::control {
 
@@ -73,12 +74,14 @@ std::optional<CascadeConfig<T>> tuned_cascade_config(const Tuned& tuned) {
 
 // Configures `cascade` (all or nothing: on false it keeps its previous configuration).
 template <class T, class Tuned>
+LADRC_NODISCARD("on false the previous configuration (or none) stays in force: refuse to fly")
 bool configure_tuned(LadrcCascade<T>& cascade, const Tuned& tuned) {
   const std::optional<CascadeConfig<T>> config = tuned_cascade_config<T>(tuned);
   return config && cascade.configure(*config);
 }
 
 template <class T, class Tuned>
+LADRC_NODISCARD("on false the previous configuration (or none) stays in force: refuse to fly")
 bool configure_tuned(LadrcCascade<T>& cascade, const Tuned& tuned, T sample_time) {
   const std::optional<CascadeConfig<T>> config = tuned_cascade_config<T>(tuned, sample_time);
   return config && cascade.configure(*config);

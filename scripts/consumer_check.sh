@@ -2,11 +2,13 @@
 # The integration check of docs/integration.md, as a firmware developer would do it:
 #   1. install the built project to a temporary prefix;
 #   2. check that the installed runtime headers include nothing but the standard library
-#      and each other;
+#      and each other (by file name, beside themselves);
 #   3. tune configs/quick.json with the installed ladrc-tune to get a fresh gains.hpp;
 #   4. copy examples/consumer out of the tree, configure it against the prefix alone
 #      (find_package(ladrc CONFIG REQUIRED)), build it warning-free as C++17 without
-#      exceptions, with the controller in float and in double;
+#      exceptions, with the controller in float and in double, its include root -I PREFIX/include
+#      alone, and a control/ folder of its own (every runtime header name, each an #error)
+#      first on its include path, as a firmware with its own control/ code has;
 #   5. fly the hover and fail unless the final position error is below LADRC_CONSUMER_TOL
 #      (default 0.01 m).
 # Usage: scripts/consumer_check.sh [BUILD_DIR]: installs from a build tree that already has
@@ -29,13 +31,13 @@ cmake --install "$BUILD_DIR" --prefix "$PREFIX" >/dev/null
 [ -f "$PREFIX/share/ladrc/cmake/ladrcConfig.cmake" ] || fail "no package config installed"
 
 # Every include of an installed header is <standard> (lower-case, no folder, no extension)
-# or "control/<file>.hpp" that is itself installed.
+# or "<file>.hpp" installed beside it.
 bad=0
 while IFS= read -r line; do
   file="${line%%:*}"; inc="${line#*:}"
   if [[ "$inc" =~ \#[[:space:]]*include[[:space:]]*\<([a-z_]+)\> ]]; then continue; fi
-  if [[ "$inc" =~ \#[[:space:]]*include[[:space:]]*\"(control/[a-z_]+\.hpp)\" ]] &&
-     [ -f "$PREFIX/include/ladrc/${BASH_REMATCH[1]}" ]; then continue; fi
+  if [[ "$inc" =~ \#[[:space:]]*include[[:space:]]*\"([a-z_]+\.hpp)\" ]] &&
+     [ -f "$(dirname "$file")/${BASH_REMATCH[1]}" ]; then continue; fi
   echo "  $file: $inc" >&2; bad=1
 done < <(grep -rh --include='*.hpp' -H '^[[:space:]]*#[[:space:]]*include' "$PREFIX/include")
 [ "$bad" -eq 0 ] || fail "an installed runtime header includes something beyond the standard library"
@@ -45,15 +47,26 @@ done < <(grep -rh --include='*.hpp' -H '^[[:space:]]*#[[:space:]]*include' "$PRE
 [ -f "$WORK/gains/gains.hpp" ] || fail "tune wrote no gains.hpp"
 
 cp -r "$LADRC_ROOT/examples/consumer" "$WORK/consumer"
+# The firmware's own control/ folder, with the runtime's header names: were a runtime header
+# (or the consumer) to reach a runtime header by "control/NAME.hpp", it would get one of these.
+mkdir -p "$WORK/consumer/control"
+for header in "$PREFIX"/include/ladrc/control/*.hpp; do
+  echo "#error \"the firmware's own control/$(basename "$header"), not the runtime's\"" \
+    >"$WORK/consumer/control/$(basename "$header")"
+done
 for scalar in float double; do
   build="$WORK/build-$scalar"
   cmake -S "$WORK/consumer" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$PREFIX" \
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DLADRC_GAINS_DIR="$WORK/gains" \
     -DLADRC_CONSUMER_SCALAR="$scalar" -DLADRC_CONSUMER_STRICT=ON -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
     >"$WORK/configure-$scalar.log" 2>&1 || { cat "$WORK/configure-$scalar.log" >&2; fail "configuring the consumer"; }
-  # The consumer must see the installed copy, never this source tree.
+  # The consumer must see the installed copy, never this source tree, through the prefix's
+  # include root alone.
   if grep -q "$LADRC_ROOT" "$build/compile_commands.json"; then
     fail "the consumer's compile command refers to the source tree $LADRC_ROOT"
+  fi
+  if grep -q -- "-I$PREFIX/include/" "$build/compile_commands.json"; then
+    fail "the consumer's include path reaches below $PREFIX/include"
   fi
   cmake --build "$build" >"$WORK/build-$scalar.log" 2>&1 || { cat "$WORK/build-$scalar.log" >&2; fail "building the consumer"; }
   out="$("$build/hover")" || fail "the consumer ($scalar) exited with $?"

@@ -181,40 +181,40 @@ struct CascadeLanes {
       theta_ref = r(Channel::kTheta);
       phi_ref = r(Channel::kPhi);
     } else {
-      const Lanes vx_ref = x.step(ym[control::kX], r(Channel::kX));
-      const Lanes vy_ref = y.step(ym[control::kY], r(Channel::kY));
-      const Lanes ux = vx.step(ym[control::kDx], vx_ref);
-      const Lanes uy = vy.step(ym[control::kDy], vy_ref);
+      const Lanes vx_ref = x.step(ym[plant::kX], r(Channel::kX));
+      const Lanes vy_ref = y.step(ym[plant::kY], r(Channel::kY));
+      const Lanes ux = vx.step(ym[plant::kDx], vx_ref);
+      const Lanes uy = vy.step(ym[plant::kDy], vy_ref);
       // control/tilt_to_attitude.hpp through the measured yaw, or the psi observer's estimate
       // when the measurement is not finite.
-      const Lanes yaw = select(is_finite(ym[control::kPsi]), ym[control::kPsi], psi.z0);
+      const Lanes yaw = select(is_finite(ym[plant::kPsi]), ym[plant::kPsi], psi.z0);
       const SinCosLanes trig = sin_cos(yaw);
       const Lanes& c = trig.cos;
       const Lanes& s = trig.sin;
       theta_ref = ux * c + uy * s;
       phi_ref = ux * s - uy * c;
     }
-    const Lanes vz_ref = z.step(ym[control::kZ], r(Channel::kZ));
-    U[0] = vz.step(ym[control::kDz], vz_ref);
-    U[1] = phi.step(ym[control::kPhi], phi_ref);
-    U[2] = theta.step(ym[control::kTheta], theta_ref);
-    U[3] = psi.step(ym[control::kPsi], r(Channel::kPsi));
+    const Lanes vz_ref = z.step(ym[plant::kZ], r(Channel::kZ));
+    U[0] = vz.step(ym[plant::kDz], vz_ref);
+    U[1] = phi.step(ym[plant::kPhi], phi_ref);
+    U[2] = theta.step(ym[plant::kTheta], theta_ref);
+    U[3] = psi.step(ym[plant::kPsi], r(Channel::kPsi));
   }
 };
 
 // control::FaultProcessor<double>::step per lane, with the scalar processor's constants (one
 // per scenario: it is built from the nominal model, not from the gains).
 struct ProcessorLanes {
-  // The six measured signals the estimate differences, in this order.
-  static constexpr int kUsed[6] = {control::kPhi,    control::kDphi, control::kTheta,
-                                   control::kDtheta, control::kDpsi, control::kDz};
+  // The six measured signals the estimate differences: phi, dphi, theta, dtheta, dpsi, dz.
   Lanes y_prev[6];
   Lanes realised[4], deficit[4], raw[4];
   Mask primed;
   Mask accepted;  // this period's inputs were finite
 
   void set_state(int l, const control::FaultProcessorState<double>& s) {
-    for (int i = 0; i < 6; ++i) y_prev[i].set(l, s.y_prev[kUsed[i]]);
+    const control::Measurement<double>& p = s.y_prev;
+    const double used_prev[6] = {p.phi, p.dphi, p.theta, p.dtheta, p.dpsi, p.dz};
+    for (int i = 0; i < 6; ++i) y_prev[i].set(l, used_prev[i]);
     for (int j = 0; j < 4; ++j) {
       realised[j].set(l, s.realised_prev[j]);
       deficit[j].set(l, s.deficit[j]);
@@ -232,7 +232,7 @@ struct ProcessorLanes {
 
   // Up to U_A: estimate the deficit where primed, take the measurement, apply the correction.
   void step(const control::FaultProcessor<double>& fp, const Signals& ym, const Lanes (&U)[4], Lanes (&ua)[4]) {
-    using control::kDphi, control::kDpsi, control::kDtheta, control::kDz, control::kPhi, control::kTheta;
+    using plant::kDphi, plant::kDpsi, plant::kDtheta, plant::kDz, plant::kPhi, plant::kTheta;
     const control::FaultProcessorConfig<double>& c = fp.config();
     const double inv_ts = fp.inverse_sample_time();
     const std::array<double, 3> a = fp.coupling();
@@ -363,8 +363,9 @@ class LaneFlight {
     }
     measure(0);
     for (int l = 0; l < N; ++l) {
-      control::Measurement<double> y0;
-      for (int i = 0; i < plant::kStateSize; ++i) y0[i] = w.y[i][l];
+      std::array<double, plant::kStateSize> measured;
+      for (int i = 0; i < plant::kStateSize; ++i) measured[i] = w.y[i][l];
+      const control::Measurement<double> y0 = control::measurement_from_state(measured);
       w.cascade.set_state(l, cascades_[static_cast<std::size_t>(l < n ? l : 0)].initial_state(y0));
       if (processed) {
         const double hover_thrust = p_.nominal.mass * p_.nominal.gravity;

@@ -69,7 +69,9 @@ RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Reco
   auto measure = [&](int k) {
     const bool noisy = !p.noise.empty();
     const double* n = noisy ? p.noise.at(k) : nullptr;
-    for (int i = 0; i < plant::kStateSize; ++i) y[i] = noisy ? x[i] + n[i] : x[i];
+    std::array<double, plant::kStateSize> measured;
+    for (int i = 0; i < plant::kStateSize; ++i) measured[i] = noisy ? x[i] + n[i] : x[i];
+    y = control::measurement_from_state(measured);
   };
   measure(0);
   auto controller_state = controller.initial_state(y);

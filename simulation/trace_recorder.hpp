@@ -45,7 +45,8 @@ class TraceRecorder {
     push(r.command.vz_ref);
     push(r.command.ux);
     push(r.command.uy);
-    for (int i = 0; i < plant::kStateSize; ++i) push(r.measurement[i]);
+    const control::Measurement<double>& y = r.measurement;  // the _meas columns, in state order
+    for (const double v : {y.phi, y.dphi, y.theta, y.dtheta, y.psi, y.dpsi, y.x, y.dx, y.y, y.dy, y.z, y.dz}) push(v);
     for (int i = 0; i < 4; ++i) push(r.mixer_command[i]);
     if constexpr (std::is_same_v<State, control::LadrcCascade<double>::State>) {
       if (with_estimates_) {

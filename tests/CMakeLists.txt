@@ -45,6 +45,20 @@ if(LADRC_MPI_TESTS AND LADRC_BUILD_BENCH)
   set_tests_properties(MpiFarm.EveryItemComesBackRightOnThreeRanks PROPERTIES TIMEOUT 120 LABELS mpi)
 endif()
 
+# An ignored configure() result is diagnosed ([[nodiscard]], docs/integration.md): the same
+# file compiles as C++17 when the result is read and fails when it is dropped.
+foreach(variant IN ITEMS Checked Ignored)
+  set(extra "")
+  if(variant STREQUAL "Checked")
+    set(extra -DLADRC_CHECKED)
+  endif()
+  add_test(NAME Runtime.ConfigureResult${variant}Compiles
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Werror=unused-result ${extra}
+                   -I${PROJECT_BINARY_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/compile/ignored_configure.cpp)
+  set_tests_properties(Runtime.ConfigureResult${variant}Compiles PROPERTIES LABELS unit)
+endforeach()
+set_tests_properties(Runtime.ConfigureResultIgnoredCompiles PROPERTIES WILL_FAIL TRUE)
+
 # The layout's one-way dependencies on the sources' includes (the links are checked when
 # CMake configures, cmake/LadrcLayering.cmake).
 find_package(Python3 COMPONENTS Interpreter)

@@ -67,10 +67,10 @@ inline control::PidCascadeConfig<double> paper_like_pid_config() {
 // Level and still at (x, y, z) [m] with yaw psi [rad].
 inline control::Measurement<double> hover_at(double x, double y, double z, double psi) {
   control::Measurement<double> m{};
-  m[control::kX] = x;
-  m[control::kY] = y;
-  m[control::kZ] = z;
-  m[control::kPsi] = psi;
+  m.x = x;
+  m.y = y;
+  m.z = z;
+  m.psi = psi;
   return m;
 }
 
@@ -103,7 +103,9 @@ struct HugeErrorPeriod {
 inline HugeErrorPeriod huge_error_period(int k) {
   const double sign = (k / 50) % 2 == 0 ? 1.0 : -1.0;
   HugeErrorPeriod p;
-  for (int i = 0; i < 12; ++i) p.y[i] = sign * 1e3 * (1 + i);
+  std::array<double, 12> y{};
+  for (int i = 0; i < 12; ++i) y[i] = sign * 1e3 * (1 + i);
+  p.y = control::measurement_from_state(y);
   p.r = {-sign * 1e6, sign * 1e6, -sign * 1e6, sign * 1e3};
   return p;
 }

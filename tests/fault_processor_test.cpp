@@ -89,7 +89,7 @@ TEST(FaultProcessor, PassesCommandsThroughExactlyInAStillHover) {
   control::FaultProcessor<double> fp;
   ASSERT_TRUE(fp.configure(nominal_config(0.1)));
   control::Measurement<double> y{};
-  y[control::kZ] = 1.0;
+  y.z = 1.0;
   const std::array<double, 4> u = {kNominal.mass * kNominal.gravity, 0.0, 0.0, 0.0};
   auto s = fp.initial_state(y, u);
   for (int k = 0; k < 100; ++k) {
@@ -105,7 +105,8 @@ TEST(FaultProcessor, UnfilteredEstimateIsTheDeficitOfTheLastPeriodOnAnIdealPlant
   // difference, and from then on the plant receives exactly U.
   const double ts = kNominal.sample_time, m = kNominal.mass, g = kNominal.gravity;
   const double inertia[3] = {kNominal.inertia_x, kNominal.inertia_y, kNominal.inertia_z};
-  const int rate[3] = {control::kDphi, control::kDtheta, control::kDpsi};
+  double control::Measurement<double>::*const rate[3] = {
+      &control::Measurement<double>::dphi, &control::Measurement<double>::dtheta, &control::Measurement<double>::dpsi};
   for (int axis = 1; axis <= 3; ++axis) {
     control::FaultProcessor<double> fp;
     ASSERT_TRUE(fp.configure(nominal_config(0.0)));
@@ -116,13 +117,13 @@ TEST(FaultProcessor, UnfilteredEstimateIsTheDeficitOfTheLastPeriodOnAnIdealPlant
     auto s = fp.initial_state(y, {m * g, 0.0, 0.0, 0.0});
     std::array<double, 4> u_a = fp.step(s, y, u);
     for (int k = 0; k < 3; ++k) {
-      const double dz_before = y[control::kDz], rate_before = y[rate[axis - 1]];
-      y[control::kDz] += ts * ((u_a[0] + deficit[0]) / m - g);
-      y[rate[axis - 1]] += ts * (u_a[axis] + deficit[axis]) / inertia[axis - 1];
+      const double dz_before = y.dz, rate_before = y.*rate[axis - 1];
+      y.dz += ts * ((u_a[0] + deficit[0]) / m - g);
+      y.*rate[axis - 1] += ts * (u_a[axis] + deficit[axis]) / inertia[axis - 1];
       if (k > 0) {
         // Compensated: the plant accelerates as the nominal model does under U.
-        EXPECT_NEAR((y[control::kDz] - dz_before) / ts, u[0] / m - g, 1e-9) << "axis " << axis;
-        EXPECT_NEAR((y[rate[axis - 1]] - rate_before) / ts, u[axis] / inertia[axis - 1], 1e-9) << "axis " << axis;
+        EXPECT_NEAR((y.dz - dz_before) / ts, u[0] / m - g, 1e-9) << "axis " << axis;
+        EXPECT_NEAR((y.*rate[axis - 1] - rate_before) / ts, u[axis] / inertia[axis - 1], 1e-9) << "axis " << axis;
       }
       u_a = fp.step(s, y, u);
       EXPECT_NEAR(s.deficit[0], deficit[0], 1e-9) << "axis " << axis;
@@ -138,11 +139,11 @@ TEST(FaultProcessor, NonFiniteMeasurementIsRefusedAndThePeriodAfterReprimes) {
   const std::array<double, 4> u = {kNominal.mass * kNominal.gravity, 0.0, 0.0, 0.0};
   auto s = fp.initial_state(y, u);
   control::Measurement<double> bad = y;
-  bad[control::kDz] = std::nan("");
+  bad.dz = std::nan("");
   const auto passed = fp.step(s, bad, u);
   for (int j = 0; j < 4; ++j) EXPECT_EQ(passed[j], u[j]);
   EXPECT_FALSE(s.primed);
-  y[control::kDz] = 5.0;  // a jump that would read as a huge acceleration if differenced
+  y.dz = 5.0;  // a jump that would read as a huge acceleration if differenced
   fp.step(s, y, u);
   EXPECT_EQ(s.deficit[0], 0.0);  // re-primed, not estimated
   EXPECT_TRUE(s.primed);

@@ -129,7 +129,7 @@ TEST(LadrcCascade, AttitudeModePassesReferencesStraightToAngleLoops) {
   ASSERT_TRUE(cascade.configure(paper_like_ladrc_config()));
   Measurement<double> y = hover_at(0.5, -0.5, 1.0, 0.2);
   auto s = cascade.initial_state(y);
-  y[kX] = 3.0;  // a position error the x loop would act on, were it stepped
+  y.x = 3.0;  // a position error the x loop would act on, were it stepped
   const auto x_before = s.translation[loop_index(Loop::kX)];
   const auto vx_before = s.translation[loop_index(Loop::kVx)];
   const CascadeCommand<double> cmd = cascade.step(s, y, attitude_setpoint(0.0, 0.0, 1.0, 0.2, 0.1, -0.2));
@@ -150,8 +150,9 @@ TEST(LadrcCascade, NonFiniteMeasurementIsRefusedLoopByLoop) {
   auto s = cascade.initial_state(y);
   const CascadeCommand<double> good = cascade.step(s, y, {0.2, 0.0, 1.0, 0.0});
   const auto before = s;
-  Measurement<double> bad = y;
-  for (double& v : bad) v = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 12> nan_state{};
+  nan_state.fill(std::numeric_limits<double>::quiet_NaN());
+  const Measurement<double> bad = measurement_from_state(nan_state);
   const CascadeCommand<double> cmd = cascade.step(s, bad, {0.2, 0.0, 1.0, 0.0});
   for (int i = 0; i < 4; ++i) EXPECT_EQ(cmd.U[i], good.U[i]);
   for (int i = 0; i < LadrcCascade<double>::kFirstOrderLoops; ++i) {
@@ -169,28 +170,30 @@ TEST(LadrcCascade, NonFiniteMeasurementIsRefusedLoopByLoop) {
 TEST(LadrcCascade, SmallAngleModelSettlesOnPositionAndYawSteps) {
   LadrcCascade<double> cascade;
   ASSERT_TRUE(cascade.configure(paper_like_ladrc_config()));
-  Measurement<double> y = hover_at(0.0, 0.0, 0.0, 0.0);
+  std::array<double, 12> x{};  // the small-angle plant's state, in measurement order
+  Measurement<double> y = measurement_from_state(x);
   auto s = cascade.initial_state(y);
   const Setpoint<double> r{1.0, -1.0, 2.0, 0.5};
   for (int k = 0; k < 3000; ++k) {  // 30 s
     const CascadeCommand<double> cmd = cascade.step(s, y, r);
     for (int sub = 0; sub < 10; ++sub) {
       const double h = kTs / 10;
-      const double phi = y[kPhi], theta = y[kTheta], psi = y[kPsi];
+      const double phi = y.phi, theta = y.theta, psi = y.psi;
       const double acc_x = (theta * std::cos(psi) + phi * std::sin(psi)) * cmd.U[0] / kMass;
       const double acc_y = (theta * std::sin(psi) - phi * std::cos(psi)) * cmd.U[0] / kMass;
       const double acc_z = cmd.U[0] / kMass - kG;
       const double acc[6] = {cmd.U[1] / kJx, cmd.U[2] / kJy, cmd.U[3] / kJz, acc_x, acc_y, acc_z};
       for (int axis = 0; axis < 6; ++axis) {
-        y[2 * axis] += h * y[2 * axis + 1];
-        y[2 * axis + 1] += h * acc[axis];
+        x[2 * axis] += h * x[2 * axis + 1];
+        x[2 * axis + 1] += h * acc[axis];
       }
+      y = measurement_from_state(x);
     }
   }
-  EXPECT_NEAR(y[kX], 1.0, 1e-3);
-  EXPECT_NEAR(y[kY], -1.0, 1e-3);
-  EXPECT_NEAR(y[kZ], 2.0, 1e-3);
-  EXPECT_NEAR(y[kPsi], 0.5, 1e-3);
+  EXPECT_NEAR(y.x, 1.0, 1e-3);
+  EXPECT_NEAR(y.y, -1.0, 1e-3);
+  EXPECT_NEAR(y.z, 2.0, 1e-3);
+  EXPECT_NEAR(y.psi, 0.5, 1e-3);
 }
 
 TEST(LadrcCascade, FloatInstantiationHoversLikeTheDoubleOne) {
@@ -200,7 +203,7 @@ TEST(LadrcCascade, FloatInstantiationHoversLikeTheDoubleOne) {
   LadrcCascade<float> cascade;
   ASSERT_TRUE(cascade.configure(c));
   Measurement<float> y{};
-  y[kZ] = 1.0f;
+  y.z = 1.0f;
   auto s = cascade.initial_state(y);
   for (int k = 0; k < 500; ++k) {
     const CascadeCommand<float> cmd = cascade.step(s, y, {0.0f, 0.0f, 1.0f, 0.0f});

@@ -107,7 +107,7 @@ TEST(PidCascade, VelocityLoopDerivativeIsFilteredBackwardDifference) {
   Measurement<double> y = hover_at(0.0, 0.0, 0.0, 0.0);
   auto s = pid.initial_state(y);
   const double dv = 0.2, a = 1.0 - std::exp(-1.0 / 5.0);
-  y[kDx] = dv;
+  y.dx = dv;
   for (int k = 0; k < 20; ++k) {
     const CascadeCommand<double> cmd = pid.step(s, y, {});
     EXPECT_NEAR(cmd.ux, -0.01 * a * std::pow(1 - a, k) * dv / kTs, 1e-12) << "period " << k;
@@ -115,9 +115,9 @@ TEST(PidCascade, VelocityLoopDerivativeIsFilteredBackwardDifference) {
   // An explicit tau changes the decay accordingly.
   c.derivative_filter_tau = 0.1;
   ASSERT_TRUE(pid.configure(c));
-  y[kDx] = 0.0;
+  y.dx = 0.0;
   s = pid.initial_state(y);
-  y[kDx] = dv;
+  y.dx = dv;
   const double a10 = 1.0 - std::exp(-kTs / 0.1);
   EXPECT_NEAR(pid.step(s, y, {}).ux, -0.01 * a10 * dv / kTs, 1e-12);
 }
@@ -146,8 +146,9 @@ TEST(PidCascade, AttitudeModeAndNonFiniteInputs) {
   EXPECT_GT(cmd.U[2], 0.0);
   EXPECT_LT(cmd.U[1], 0.0);
   const auto before = s;
-  Measurement<double> bad = y;
-  for (double& v : bad) v = std::numeric_limits<double>::infinity();
+  std::array<double, 12> inf_state{};
+  inf_state.fill(std::numeric_limits<double>::infinity());
+  const Measurement<double> bad = measurement_from_state(inf_state);
   const CascadeCommand<double> held = pid.step(s, bad, r);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(held.U[i], cmd.U[i]);
   for (int i = 0; i < kLoopCount; ++i) {

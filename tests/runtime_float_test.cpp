@@ -53,9 +53,8 @@ class ScalarAdapter {
 
  private:
   static control::Measurement<T> cast(const control::Measurement<double>& y) {
-    control::Measurement<T> out;
-    for (int i = 0; i < 12; ++i) out[i] = T(y[i]);
-    return out;
+    return {T(y.phi), T(y.dphi), T(y.theta), T(y.dtheta), T(y.psi), T(y.dpsi),
+            T(y.x),   T(y.dx),   T(y.y),     T(y.dy),     T(y.z),   T(y.dz)};
   }
   const control::LadrcCascade<T>& cascade_;
 };

@@ -28,10 +28,12 @@ TEST(RuntimeHeaders, IncludeOnlyTheStandardLibraryAndEachOther) {
   const std::set<std::string> headers = runtime_headers();
   ASSERT_GT(headers.size(), 10u);
   // A standard header is <lower_case_name>: no folder, no extension (Eigen/Dense, omp.h,
-  // nlopt.hpp and nlohmann/json.hpp all fail this). Quoted includes must be runtime headers.
+  // nlopt.hpp and nlohmann/json.hpp all fail this). Quoted includes must be runtime headers
+  // named by file alone, which resolves beside the includer wherever the folder is installed
+  // (docs/integration.md): "control/x.hpp" would reach a firmware's own control/ folder.
   const std::regex include(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
   const std::regex standard("[a-z_]+");
-  const std::regex runtime("control/([a-z_]+\\.hpp)");
+  const std::regex runtime("([a-z_]+\\.hpp)");
   for (const std::string& name : headers) {
     std::ifstream in(ladrc::testing::source_path("control/" + name));
     std::string line;
@@ -53,7 +55,7 @@ TEST(RuntimeHeaders, UmbrellaHeaderIncludesEveryRuntimeHeader) {
   const std::string umbrella = ladrc::testing::read_text(ladrc::testing::source_path("control/runtime.hpp"));
   for (const std::string& name : runtime_headers()) {
     if (name == "runtime.hpp") continue;
-    EXPECT_NE(umbrella.find("#include \"control/" + name + "\""), std::string::npos) << name;
+    EXPECT_NE(umbrella.find("#include \"" + name + "\""), std::string::npos) << name;
   }
 }
 

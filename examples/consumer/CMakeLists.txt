@@ -20,8 +20,10 @@ set(LADRC_CONSUMER_SCALAR float CACHE STRING "Scalar of the controller: float (m
 set_property(CACHE LADRC_CONSUMER_SCALAR PROPERTY STRINGS float double)
 
 add_executable(hover main.cpp)
-target_include_directories(hover PRIVATE ${LADRC_GAINS_DIR})
-target_link_libraries(hover PRIVATE ladrc::runtime)
+# The project's own source root first, as a firmware's build has it: a control/ folder of its
+# own there must not shadow the runtime's headers (<ladrc/control/...>).
+target_include_directories(hover PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${LADRC_GAINS_DIR})
+target_link_libraries(hover PRIVATE ladrc::control)
 target_compile_definitions(hover PRIVATE LADRC_CONSUMER_SCALAR=${LADRC_CONSUMER_SCALAR})
 # C++17, no exceptions, no RTTI: the settings of a typical embedded build, which the runtime
 # must compile under.

@@ -1,6 +1,6 @@
 // Flies the hover scenario (from rest at the origin to (2, -2, 1) m, yaw 0, like
 // configs/scenarios/paper_hover_noise.json without its noise) with tuned gains from a
-// generated gains.hpp and the installed ladrc::runtime, on a plant written here: the 12-state
+// generated gains.hpp and the installed ladrc::control runtime, on a plant written here: the 12-state
 // model of docs/model.md, rotor speeds held over each period, one RK4 step per period.
 // Prints the final position error.
 //
@@ -19,10 +19,10 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "control/fault_processor.hpp"
-#include "control/ladrc_cascade.hpp"
-#include "control/mixer_inverse.hpp"
-#include "control/tuned_cascade.hpp"
+#include <ladrc/control/fault_processor.hpp>
+#include <ladrc/control/ladrc_cascade.hpp>
+#include <ladrc/control/mixer_inverse.hpp>
+#include <ladrc/control/tuned_cascade.hpp>
 #include "gains.hpp"
 
 #ifndef LADRC_CONSUMER_SCALAR
@@ -150,7 +150,9 @@ int main(int argc, char** argv) {
   State x{};  // at rest on the origin, level
   ctl::Measurement<Scalar> y{};
   const auto measure = [&] {
-    for (int i = 0; i < 12; ++i) y[i] = static_cast<Scalar>(x[i]);
+    std::array<Scalar, 12> state{};
+    for (int i = 0; i < 12; ++i) state[i] = static_cast<Scalar>(x[i]);
+    y = ctl::measurement_from_state(state);
   };
   measure();
   auto state = cascade.initial_state(y);

@@ -1,0 +1,11 @@
+#pragma once
+// Attributes of the runtime's API that C++17 and C++20 spell differently.
+
+// A configure() that returns false has kept the previous configuration (or none), so a caller
+// that ignores it may fly an unconfigured controller: the result must be read. C++20 lets the
+// warning say why; C++17 (many embedded toolchains) only that it was ignored.
+#if __cplusplus >= 202002L
+#define LADRC_NODISCARD(reason) [[nodiscard(reason)]]
+#else
+#define LADRC_NODISCARD(reason) [[nodiscard]]
+#endif
