@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "control/cascade_limits.hpp"
-#include "control/mixer.hpp"
+#include "cascade_limits.hpp"
+#include "mixer.hpp"
 
 namespace ladrc::control {
 

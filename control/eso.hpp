@@ -40,8 +40,9 @@
 #include <array>
 #include <cmath>
 
-#include "control/ladrc_gains.hpp"
-#include "control/scalar_ops.hpp"
+#include "attributes.hpp"
+#include "ladrc_gains.hpp"
+#include "scalar_ops.hpp"
 
 namespace ladrc::control {
 
@@ -79,7 +80,7 @@ struct EsoCoefficients {
 // simulator's lanes): no branch on a value. The caller checks y for finiteness (Ladrc
 // refuses non-finite input).
 template <class T, int Order>
-void eso_update(const EsoCoefficients<T, Order>& c, EsoState<T, Order>& s, const T& y) {
+void eso_update(const EsoCoefficients<T, Order>& c, EsoState<T, Order>& s, const T& y) noexcept {
   const T& ts = c.sample_time;
   const T& b0 = c.b0;
   const std::array<T, Order + 1>& l = c.correction;
@@ -130,6 +131,7 @@ class Eso {
 
   // Precomputes the discrete observer. b0 > 0 [y^(n) per unit u], w0 > 0 [rad/s], Ts > 0 [s],
   // all finite; otherwise returns false and keeps the previous configuration.
+  LADRC_NODISCARD("on false the previous configuration (or none) stays in force: refuse to fly")
   bool configure(T b0, T w0, T sample_time, EsoDiscretisation discretisation = EsoDiscretisation::kZeroOrderHold) {
     if (!positive_finite(b0) || !positive_finite(w0) || !positive_finite(sample_time)) {
       return false;
@@ -176,7 +178,7 @@ class Eso {
   // for Order 1 the rate is not a state) and constant input u_eq: the disturbance estimate is
   // the f that balances u_eq, f = -b0 u_eq (the vz loop in hover: -b0 m g = -g for nominal
   // b0 = 1/m, DESIGN.md section 3).
-  State initial_state(T y0, T dy0, T u_eq) const {
+  State initial_state(T y0, T dy0, T u_eq) const noexcept {
     State s{};
     s.z[0] = y0;
     if constexpr (Order == 2)
@@ -191,10 +193,10 @@ class Eso {
 
   // One period: consumes y(k) and s.u_prev = u(k-1); afterwards s.z = zhat(k). The caller
   // checks y for finiteness (Ladrc refuses non-finite input before calling this).
-  void step(State& s, T y) const { eso_update(c_, s, y); }
+  void step(State& s, T y) const noexcept { eso_update(c_, s, y); }
 
   // Same period with u(k-1) given explicitly (for observer-only use).
-  void step(State& s, T y, T u_prev) const {
+  void step(State& s, T y, T u_prev) const noexcept {
     s.u_prev = u_prev;
     step(s, y);
   }

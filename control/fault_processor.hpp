@@ -62,11 +62,12 @@
 #include <array>
 #include <cmath>
 
-#include "control/cascade_limits.hpp"
-#include "control/measurement.hpp"
-#include "control/mixer.hpp"
-#include "control/scalar_ops.hpp"
-#include "control/sin_cos.hpp"
+#include "attributes.hpp"
+#include "cascade_limits.hpp"
+#include "measurement.hpp"
+#include "mixer.hpp"
+#include "scalar_ops.hpp"
+#include "sin_cos.hpp"
 
 namespace ladrc::control {
 
@@ -106,6 +107,14 @@ struct FaultProcessorState {
   std::array<T, 4> deficit_raw{};    // graw of the last period (for traces and tests)
   MaskOf<T> primed{};                // y_prev and realised_prev describe the last period
 };
+
+// Per signal m ? a : b (control/scalar_ops.hpp), for a refused period's measurement.
+template <class M, class T>
+Measurement<T> select(const M& m, const Measurement<T>& a, const Measurement<T>& b) {
+  Measurement<T> r;
+  for (T Measurement<T>::*signal : kMeasurementSignals<T>) r.*signal = select(m, a.*signal, b.*signal);
+  return r;
+}
 
 // The constants a period uses, fixed when the processor is configured: the nominal model
 // of the config, 1/Ts, the filter gain lambda, the coupling coefficients a1, a3, a5 of (2.5),
@@ -155,20 +164,20 @@ std::array<V, 4> realised_command(const FaultProcessorLaw<T>& law, const std::ar
 // (non-finite inputs) and the tilt hold are selects (control/scalar_ops.hpp).
 template <class T, class V>
 std::array<V, 4> fault_processor_update(const FaultProcessorLaw<T>& law, FaultProcessorState<V>& s,
-                                        const Measurement<V>& y, const std::array<V, 4>& u) {
+                                        const Measurement<V>& y, const std::array<V, 4>& u) noexcept {
   using Mask = MaskOf<V>;
-  const Mask accepted = is_finite(u[0]) & is_finite(u[1]) & is_finite(u[2]) & is_finite(u[3]) & is_finite(y[kPhi]) &
-                        is_finite(y[kDphi]) & is_finite(y[kTheta]) & is_finite(y[kDtheta]) & is_finite(y[kDpsi]) &
-                        is_finite(y[kDz]);
+  const Mask accepted = is_finite(u[0]) & is_finite(u[1]) & is_finite(u[2]) & is_finite(u[3]) & is_finite(y.phi) &
+                        is_finite(y.dphi) & is_finite(y.theta) & is_finite(y.dtheta) & is_finite(y.dpsi) &
+                        is_finite(y.dz);
   // The estimate, from the measurement of the last accepted period (kept where not primed).
   const Mask estimating = accepted & s.primed;
   const Measurement<V>& p = s.y_prev;
   const T half = T(0.5);
-  const V dphi_m = half * (y[kDphi] + p[kDphi]);
-  const V dtheta_m = half * (y[kDtheta] + p[kDtheta]);
-  const V dpsi_m = half * (y[kDpsi] + p[kDpsi]);
+  const V dphi_m = half * (y.dphi + p.dphi);
+  const V dtheta_m = half * (y.dtheta + p.dtheta);
+  const V dpsi_m = half * (y.dpsi + p.dpsi);
   // cos from control/sin_cos.hpp (the C library's for float).
-  const V tilt_cos = sin_cos_of(half * (y[kPhi] + p[kPhi])).cos * sin_cos_of(half * (y[kTheta] + p[kTheta])).cos;
+  const V tilt_cos = sin_cos_of(half * (y.phi + p.phi)).cos * sin_cos_of(half * (y.theta + p.theta)).cos;
   // The thrust axis holds when the tilt is beyond the model: raw[0] keeps its last value and
   // is not re-filtered, so the estimate stays where it was. (tilt_low is not !tilt_ok: both
   // are false for NaN.)
@@ -177,11 +186,10 @@ std::array<V, 4> fault_processor_update(const FaultProcessorLaw<T>& law, FaultPr
   const std::array<V, 4>& ubar = s.realised_prev;
   const T inv_ts = law.inverse_sample_time;
   std::array<V, 4> raw;
-  raw[0] =
-      select(tilt_ok, law.mass * ((y[kDz] - p[kDz]) * inv_ts + law.gravity) / tilt_cos - ubar[0], s.deficit_raw[0]);
-  raw[1] = law.inertia_x * ((y[kDphi] - p[kDphi]) * inv_ts - law.a1 * dtheta_m * dpsi_m) - ubar[1];
-  raw[2] = law.inertia_y * ((y[kDtheta] - p[kDtheta]) * inv_ts - law.a3 * dphi_m * dpsi_m) - ubar[2];
-  raw[3] = law.inertia_z * ((y[kDpsi] - p[kDpsi]) * inv_ts - law.a5 * dphi_m * dtheta_m) - ubar[3];
+  raw[0] = select(tilt_ok, law.mass * ((y.dz - p.dz) * inv_ts + law.gravity) / tilt_cos - ubar[0], s.deficit_raw[0]);
+  raw[1] = law.inertia_x * ((y.dphi - p.dphi) * inv_ts - law.a1 * dtheta_m * dpsi_m) - ubar[1];
+  raw[2] = law.inertia_y * ((y.dtheta - p.dtheta) * inv_ts - law.a3 * dphi_m * dpsi_m) - ubar[2];
+  raw[3] = law.inertia_z * ((y.dpsi - p.dpsi) * inv_ts - law.a5 * dphi_m * dtheta_m) - ubar[3];
   for (int j = 0; j < 4; ++j) {
     V next =
         clamp(s.deficit[j] + law.filter_gain * (raw[j] - s.deficit[j]), -law.max_correction[j], law.max_correction[j]);
@@ -189,7 +197,7 @@ std::array<V, 4> fault_processor_update(const FaultProcessorLaw<T>& law, FaultPr
     s.deficit_raw[j] = select(estimating, raw[j], s.deficit_raw[j]);
     s.deficit[j] = select(estimating, next, s.deficit[j]);
   }
-  for (int i = 0; i < 12; ++i) s.y_prev[i] = select(accepted, y[i], s.y_prev[i]);
+  s.y_prev = select(accepted, y, s.y_prev);
   // A refused period re-primes: its difference would span two periods.
   s.primed = accepted;
   // U_A = clamp(U - g_f, actuator limits), (3.11) in command units.
@@ -210,6 +218,7 @@ class FaultProcessor {
   // Ts, m, g, an inertia, a mixer coefficient or w_max is not finite and > 0, filter_tau is
   // not finite and >= 0, a limit is invalid, max_correction_fraction is not in (0, 1] or
   // min_tilt_cosine is not in (0, 1].
+  LADRC_NODISCARD("on false the previous configuration (or none) stays in force: refuse to fly")
   bool configure(const FaultProcessorConfig<T>& c) {
     for (const T v : {c.sample_time, c.mass, c.gravity, c.inertia_x, c.inertia_y, c.inertia_z, c.mixer.thrust_coeff,
                       c.mixer.torque_coeff, c.mixer.arm_length, c.mixer.rotor_speed_max}) {
@@ -232,7 +241,7 @@ class FaultProcessor {
 
   // A state consistent with an equilibrium at measurement y0 under command u_eq (in hover:
   // (m g, 0, 0, 0)): no deficit, primed, so the first period already estimates.
-  State initial_state(const Measurement<T>& y0, const Command& u_eq) const {
+  State initial_state(const Measurement<T>& y0, const Command& u_eq) const noexcept {
     State s;
     s.y_prev = y0;
     s.realised_prev = realised_command(law_, u_eq);
@@ -242,7 +251,7 @@ class FaultProcessor {
 
   // One period: measurement y(k) and cascade command U(k) -> U_A(k) for the mixer
   // (fault_processor_update above). An unconfigured processor passes U through.
-  Command step(State& s, const Measurement<T>& y, const Command& u) const {
+  Command step(State& s, const Measurement<T>& y, const Command& u) const noexcept {
     if (!configured_) return u;
     return fault_processor_update(law_, s, y, u);
   }

@@ -20,9 +20,10 @@
 
 #include <cmath>
 
-#include "control/eso.hpp"
-#include "control/ladrc_gains.hpp"
-#include "control/scalar_ops.hpp"
+#include "attributes.hpp"
+#include "eso.hpp"
+#include "ladrc_gains.hpp"
+#include "scalar_ops.hpp"
 
 namespace ladrc::control {
 
@@ -50,7 +51,7 @@ LadrcLaw<T, Order> ladrc_law(const Eso<T, Order>& observer, const LadrcGains<T>&
 // as it was and u(k-1) is returned. Written without a branch on a value (the refusal is a
 // select, control/scalar_ops.hpp), so that a simulator's lane type instantiates it too.
 template <class T, int Order>
-T ladrc_update(const LadrcLaw<T, Order>& law, EsoState<T, Order>& s, const T& y, const T& r) {
+T ladrc_update(const LadrcLaw<T, Order>& law, EsoState<T, Order>& s, const T& y, const T& r) noexcept {
   // Work on a copy so that a state which has overflowed upstream cannot be committed.
   EsoState<T, Order> next = s;
   eso_update(law.observer, next, y);
@@ -72,6 +73,7 @@ class Ladrc {
 
   // Returns false, keeping the previous configuration, when a gain or Ts is non-finite or
   // <= 0, or when !(u_min < u_max) (infinite limits are allowed: no clamp on that side).
+  LADRC_NODISCARD("on false the previous configuration (or none) stays in force: refuse to fly")
   bool configure(const LadrcGains<T>& gains, T sample_time, T u_min, T u_max,
                  EsoDiscretisation discretisation = EsoDiscretisation::kZeroOrderHold) {
     if (!(std::isfinite(gains.wc) && gains.wc > T(0))) return false;
@@ -92,11 +94,11 @@ class Ladrc {
   T u_max() const { return law_.u_max; }
 
   // Observer consistent with an equilibrium at y0 (rate dy0 for Order 2) under input u_eq.
-  State initial_state(T y0, T dy0, T u_eq) const { return eso_.initial_state(y0, dy0, u_eq); }
+  State initial_state(T y0, T dy0, T u_eq) const noexcept { return eso_.initial_state(y0, dy0, u_eq); }
 
   // One period: measurement y(k), reference r(k) -> clamped u(k), recorded in s.u_prev
   // (ladrc_update above). An unconfigured loop returns s.u_prev and keeps s.
-  T step(State& s, T y, T r) const {
+  T step(State& s, T y, T r) const noexcept {
     if (!configured_) return s.u_prev;
     return ladrc_update(law_, s, y, r);
   }

@@ -7,12 +7,29 @@
 
 namespace ladrc::control {
 
-// Index into Measurement; same order as the plant state X (DESIGN.md section 2).
-enum MeasIndex : int { kPhi = 0, kDphi, kTheta, kDtheta, kPsi, kDpsi, kX, kDx, kY, kDy, kZ, kDz };
-
-// Measured state: angles [rad], rates [rad/s], positions [m] (world, z up), velocities [m/s].
+// The measured state the cascades read each period, by name (DESIGN.md section 2):
+// angles [rad] and rates [rad/s] of roll phi, pitch theta, yaw psi; world-frame position [m]
+// and velocity [m/s], z up.
 template <class T>
-using Measurement = std::array<T, 12>;
+struct Measurement {
+  T phi{}, dphi{}, theta{}, dtheta{}, psi{}, dpsi{};
+  T x{}, dx{}, y{}, dy{}, z{}, dz{};
+};
+
+// From a vector in the plant's state order (phi, dphi, theta, dtheta, psi, dpsi, x, dx, y, dy,
+// z, dz), as a simulator or an estimator that stores the state as an array holds it.
+template <class T>
+constexpr Measurement<T> measurement_from_state(const std::array<T, 12>& s) {
+  return {s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9], s[10], s[11]};
+}
+
+// The signals in that order as member pointers, for code that treats a measurement as twelve
+// values (a per-signal select, a simulator moving it between value types).
+template <class T>
+inline constexpr T Measurement<T>::*kMeasurementSignals[12] = {
+    &Measurement<T>::phi, &Measurement<T>::dphi, &Measurement<T>::theta, &Measurement<T>::dtheta,
+    &Measurement<T>::psi, &Measurement<T>::dpsi, &Measurement<T>::x,     &Measurement<T>::dx,
+    &Measurement<T>::y,   &Measurement<T>::dy,   &Measurement<T>::z,     &Measurement<T>::dz};
 
 template <class T>
 struct Setpoint {

@@ -20,7 +20,7 @@
 #include <array>
 #include <type_traits>
 
-#include "control/scalar_ops.hpp"
+#include "scalar_ops.hpp"
 
 namespace ladrc::control {
 

@@ -78,7 +78,7 @@ struct MetricsLanes {
 
 struct Workspace {
   LaneState x;
-  control::Measurement<Lanes> y;
+  LaneState y;  // the measurement, in the plant's state order
   lanes::CascadeLanes cascade;
   control::FaultProcessorState<Lanes> processor;
   MetricsLanes metrics;
@@ -110,8 +110,9 @@ class LaneFlight {
     }
     measure(0);
     for (int l = 0; l < N; ++l) {
-      control::Measurement<double> y0;
-      for (int i = 0; i < plant::kStateSize; ++i) y0[i] = w.y[i][l];
+      std::array<double, plant::kStateSize> measured;
+      for (int i = 0; i < plant::kStateSize; ++i) measured[i] = w.y[i][l];
+      const control::Measurement<double> y0 = control::measurement_from_state(measured);
       lanes::set_lane(w.cascade.state, l, cascades_[static_cast<std::size_t>(l < n ? l : 0)].initial_state(y0));
       if (processed) {
         const double hover_thrust = p_.nominal.mass * p_.nominal.gravity;
@@ -124,10 +125,11 @@ class LaneFlight {
     for (int k = 0; k < p_.steps && live > 0; ++k) {
       const double t = k * ts;
       if (k > 0) measure(k);
+      const control::Measurement<Lanes> y = control::measurement_from_state(w.y);
       const ChannelValues& r = p_.references[static_cast<std::size_t>(k)];
-      const control::CascadeCommand<Lanes> command = w.cascade.step(w.y, setpoint_from<Lanes>(s_, r));
+      const control::CascadeCommand<Lanes> command = w.cascade.step(y, setpoint_from<Lanes>(s_, r));
       const std::array<Lanes, 4> mixer_command =
-          processed ? control::fault_processor_update(processor, w.processor, w.y, command.U) : command.U;
+          processed ? control::fault_processor_update(processor, w.processor, y, command.U) : command.U;
       w.rotors = allocate_rotors(p_.mixer, mixer_command);
       const std::array<double, 4> a = s_.faults.effectiveness(t);
       const plant::HeldInputsOf<Lanes> held =

@@ -35,7 +35,9 @@ void each_value(const F& f, control::LadrcLaw<Lanes, Order>& a, const control::L
 }
 template <class F, class B>
 void each_value(const F& f, control::FaultProcessorState<Lanes>& a, const control::FaultProcessorState<B>& b) {
-  for (int i = 0; i < 12; ++i) f(a.y_prev[i], b.y_prev[i]);
+  for (int i = 0; i < 12; ++i) {
+    f(a.y_prev.*control::kMeasurementSignals<Lanes>[i], b.y_prev.*control::kMeasurementSignals<B>[i]);
+  }
   for (int j = 0; j < 4; ++j) {
     f(a.realised_prev[j], b.realised_prev[j]);
     f(a.deficit[j], b.deficit[j]);
@@ -97,8 +99,8 @@ struct CascadeLanes {
  private:
   template <int Order>
   static void set_law(control::LadrcLaw<Lanes, Order>& law, int l, const control::Ladrc<double, Order>& loop) {
-    const control::LadrcLaw<double, Order> scalar = control::ladrc_law(loop.observer(), loop.gains(), loop.u_min(),
-                                                                        loop.u_max());
+    const control::LadrcLaw<double, Order> scalar =
+        control::ladrc_law(loop.observer(), loop.gains(), loop.u_min(), loop.u_max());
     set_lane(law, l, scalar);
     // One discretisation for the group: lanes_support admits zero-order-hold observers only.
     law.observer.discretisation = scalar.observer.discretisation;
