@@ -27,61 +27,24 @@ constexpr int N = lanes::kLanes;
 static_assert(N == kRolloutLanes, "one lane per rollout of a group");
 using LaneState = std::array<Lanes, plant::kStateSize>;
 
-inline Lanes one_where(const Mask& m) { return select(m, Lanes(1.0), Lanes(0.0)); }
-
-// MetricsAccumulator::add per lane for the tracked channels; the step events (shared times)
-// are walked once for all lanes.
-struct MetricsLanes {
-  struct ChannelLanes {
-    Lanes iae, ise, itae, itse, max_abs;
-    // StepProgress of the active event, per lane.
-    Lanes peak, last_outside, rise_low_t, rise_high_t;
-    Mask inside, risen_low, risen_high;
-    int next_event = 0;
-    int active = -1;
-
-    void start_event() {
-      peak = Lanes::all(0.0);
-      last_outside = Lanes::all(-1.0);
-      rise_low_t = rise_high_t = Lanes::all(0.0);
-      inside = risen_low = risen_high = Mask::none();
-    }
-    StepProgress progress(int l) const {
-      StepProgress p;
-      p.next_event = next_event;
-      p.active = active;
-      p.peak_beyond = peak[l];
-      p.last_outside = last_outside[l];
-      p.inside_now = inside[l] != 0;
-      p.risen_low = risen_low[l] != 0;
-      p.risen_high = risen_high[l] != 0;
-      p.rise_low_time = rise_low_t[l];
-      p.rise_high_time = rise_high_t[l];
-      return p;
-    }
-  };
-  ChannelLanes ch[kChannelCount];
-  Lanes effort, saturated;
-  int steps = 0;
-
-  void reset() {
-    for (ChannelLanes& c : ch) {
-      c.iae = c.ise = c.itae = c.itse = c.max_abs = Lanes::all(0.0);
-      c.next_event = 0;
-      c.active = -1;
-      c.start_event();
-    }
-    effort = saturated = Lanes::all(0.0);
-    steps = 0;
-  }
-};
+// One lane's figures out of the lane accumulator's, for the per-rollout bookkeeping.
+StepProgress lane_of(const StepProgressOf<Lanes>& p, int l) {
+  return {p.next_event,   p.active,        p.peak_beyond[l],   p.last_outside[l],  p.inside_now[l],
+          p.risen_low[l], p.risen_high[l], p.rise_low_time[l], p.rise_high_time[l]};
+}
+ErrorIntegrals<double> lane_of(const ErrorIntegrals<Lanes>& e, int l) {
+  return {e.iae[l], e.ise[l], e.itae[l], e.itse[l], e.max_abs[l]};
+}
 
 struct Workspace {
+  explicit Workspace(const PreparedScenario& p)
+      : metrics(p.scenario, p.events, p.nominal.sample_time, p.hover_rotor_speed) {}
+
   LaneState x;
   LaneState y;  // the measurement, in the plant's state order
   lanes::CascadeLanes cascade;
   control::FaultProcessorState<Lanes> processor;
-  MetricsLanes metrics;
+  MetricsAccumulatorOf<Lanes> metrics;
   RotorAllocation<Lanes> rotors;
   RolloutMetrics lane_metrics[N];  // the closed steps' figures, and the result once finished
   bool live[N];
@@ -120,7 +83,6 @@ class LaneFlight {
       }
       w.lane_metrics[l] = initial_metrics(s_, p_.events);
     }
-    w.metrics.reset();
     int live = n;
     for (int k = 0; k < p_.steps && live > 0; ++k) {
       const double t = k * ts;
@@ -150,57 +112,18 @@ class LaneFlight {
     for (int i = 0; i < plant::kStateSize; ++i) w.y[i] = noise ? w.x[i] + noise[i] : w.x[i];
   }
 
-  // MetricsAccumulator::add on x_k (before the plant step).
+  // MetricsAccumulator::add for every lane on x_k (before the plant step); a step that ends
+  // is folded into each live lane's figures.
   void add_metrics(double t, const ChannelValues& r) {
     Workspace& w = ws_;
-    MetricsLanes& m = w.metrics;
-    const double dt = p_.nominal.sample_time;
-    const MetricOptions& o = s_.metrics;
-    for (int c = 0; c < kChannelCount; ++c) {
-      if (!w.lane_metrics[0].channels[c].tracked) continue;
-      MetricsLanes::ChannelLanes& ch = m.ch[c];
-      const Lanes& y = w.x[kChannelState[c]];
-      const Lanes e = r[c] - y;
-      const Lanes ae = abs(e);
-      ch.iae += ae * dt;
-      ch.ise += e * e * dt;
-      ch.itae += t * ae * dt;
-      ch.itse += t * e * e * dt;
-      ch.max_abs = max(ch.max_abs, ae);
-      const std::vector<StepEvent>& events = p_.events[c];
-      if (events.empty()) continue;
-      while (ch.next_event < static_cast<int>(events.size()) && t + 1e-9 >= events[ch.next_event].time) {
-        for (int l = 0; l < N; ++l) {
-          if (w.live[l]) close_step(events, ch.progress(l), dt, w.lane_metrics[l].channels[c]);
-        }
-        ch.start_event();
-        ch.active = ch.next_event;
-        ++ch.next_event;
+    std::array<Lanes, kChannelCount> y;
+    for (int c = 0; c < kChannelCount; ++c) y[c] = w.x[kChannelState[c]];
+    const double ts = p_.nominal.sample_time;
+    w.metrics.add(t, r, y, w.rotors.speeds, w.rotors.saturated, [&](int c, const StepProgressOf<Lanes>& p) {
+      for (int l = 0; l < N; ++l) {
+        if (w.live[l]) close_step(p_.events[c], lane_of(p, l), ts, w.lane_metrics[l].channels[c]);
       }
-      if (ch.active < 0) continue;
-      const StepEvent& ev = events[ch.active];
-      const double size = std::abs(ev.to - ev.from);
-      const double direction = ev.to > ev.from ? 1.0 : -1.0;
-      const Lanes progress = (y - ev.from) * direction;
-      ch.peak = max(ch.peak, (y - ev.to) * direction);
-      const Mask low_now = ~ch.risen_low & (progress >= o.rise_low * size);
-      ch.risen_low |= low_now;
-      ch.rise_low_t = select(low_now, Lanes::all(t), ch.rise_low_t);
-      const Mask high_now = ~ch.risen_high & (progress >= o.rise_high * size);
-      ch.risen_high |= high_now;
-      ch.rise_high_t = select(high_now, Lanes::all(t), ch.rise_high_t);
-      ch.inside = abs(y - ev.to) <= o.settling_band * size;
-      ch.last_outside = select(ch.inside, ch.last_outside, Lanes::all(t));
-    }
-    const double hover = p_.hover_rotor_speed;
-    Lanes effort = Lanes::all(0.0);
-    for (int i = 0; i < 4; ++i) {
-      const Lanes relative = (w.rotors.speeds[i] - hover) / hover;
-      effort += relative * relative;
-    }
-    m.effort += effort * dt;
-    m.saturated += one_where(w.rotors.saturated);
-    ++m.steps;
+    });
   }
 
   // The divergence guard on every lane; a live lane that diverged is finished with the
@@ -248,23 +171,16 @@ class LaneFlight {
   void finish_lane(int l, std::span<RolloutMetrics> out) {
     Workspace& w = ws_;
     RolloutMetrics& m = w.lane_metrics[l];
-    const MetricsLanes& lanes = w.metrics;
+    const MetricsAccumulatorOf<Lanes>& lanes = w.metrics;
     const double ts = p_.nominal.sample_time;
-    m.steps = lanes.steps;
-    m.effort = lanes.effort[l];
+    m.steps = lanes.steps();
+    m.effort = lanes.effort()[l];
     for (int c = 0; c < kChannelCount; ++c) {
       ChannelMetrics& ch = m.channels[c];
-      const MetricsLanes::ChannelLanes& lc = lanes.ch[c];
-      if (ch.tracked) {
-        ch.iae = lc.iae[l];
-        ch.ise = lc.ise[l];
-        ch.itae = lc.itae[l];
-        ch.itse = lc.itse[l];
-        ch.max_abs_error = lc.max_abs[l];
-      }
-      finish_channel(p_.events[c], lc.progress(l), ts, m.steps, ch);
+      if (ch.tracked) set_error_integrals(lane_of(lanes.errors(c), l), ch);
+      finish_channel(p_.events[c], lane_of(lanes.progress(c), l), ts, m.steps, ch);
     }
-    finish_totals(static_cast<int>(lanes.saturated[l]), ts, m);
+    finish_totals(static_cast<int>(lanes.saturated_steps()[l]), ts, m);
     for (int i = 0; i < plant::kStateSize; ++i) m.final_state[i] = w.x[i][l];
     out[static_cast<std::size_t>(l)] = m;
   }
@@ -289,7 +205,7 @@ void fly_lanes(const PreparedScenario& p, std::span<const control::LadrcCascade<
     if (!lanes_support(p, c)) throw std::invalid_argument("fly_lanes: cascade or scenario not supported in lanes");
   }
   // About 20 kB: on the stack, so that flying allocates nothing.
-  Workspace ws;
+  Workspace ws(p);
   LaneFlight(p, cascades, ws).fly(out);
 }
 

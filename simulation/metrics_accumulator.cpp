@@ -74,87 +74,27 @@ void finish_totals(int saturated_steps, double ts, RolloutMetrics& m) {
   m.saturation_fraction = m.steps > 0 ? static_cast<double>(saturated_steps) / m.steps : 0.0;
 }
 
+void set_error_integrals(const ErrorIntegrals<double>& s, ChannelMetrics& ch) {
+  ch.iae = s.iae;
+  ch.ise = s.ise;
+  ch.itae = s.itae;
+  ch.itse = s.itse;
+  ch.max_abs_error = s.max_abs;
+}
+
 MetricsAccumulator::MetricsAccumulator(const Scenario& scenario,
                                        const std::array<std::vector<StepEvent>, kChannelCount>& events,
                                        double sample_time, double hover_rotor_speed)
-    : events_(events),
-      options_(scenario.metrics),
+    : periods_(scenario, events, sample_time, hover_rotor_speed),
+      events_(events),
       ts_(sample_time),
-      hover_speed_(hover_rotor_speed),
-      m_(initial_metrics(scenario, events)) {
-  for (int c = 0; c < kChannelCount; ++c) {
-    active_[c].next_time = events[c].empty() ? std::numeric_limits<double>::infinity() : events[c][0].time;
-  }
-}
-
-void MetricsAccumulator::close_event(int c) {
-  StepProgress& p = progress_[c];
-  close_step(events_[c], p, ts_, m_.channels[c]);
-  p.active = -1;
-}
-
-void MetricsAccumulator::start_event(int c) {
-  StepProgress& p = progress_[c];
-  const std::vector<StepEvent>& events = events_[c];
-  p = StepProgress{p.next_event + 1, p.next_event};
-  const StepEvent& ev = events[p.active];
-  const double size = std::abs(ev.to - ev.from);
-  ActiveStep& a = active_[c];
-  a.from = ev.from;
-  a.to = ev.to;
-  a.direction = ev.to > ev.from ? 1.0 : -1.0;
-  a.rise_low = options_.rise_low * size;
-  a.rise_high = options_.rise_high * size;
-  a.band = options_.settling_band * size;
-  a.next_time = p.next_event < static_cast<int>(events.size()) ? events[p.next_event].time
-                                                               : std::numeric_limits<double>::infinity();
-}
+      m_(initial_metrics(scenario, events)) {}
 
 void MetricsAccumulator::add(double t, const ChannelValues& r, const ChannelValues& y, const double* rotor_speeds,
                              bool saturated) {
-  const double dt = ts_;
-  for (int c = 0; c < kChannelCount; ++c) {
-    ChannelMetrics& ch = m_.channels[c];
-    // Untracked channels are never scored or reported (x, y in attitude mode, ...).
-    if (!ch.tracked) continue;
-    const double e = r[c] - y[c];
-    const double ae = std::abs(e);
-    ch.iae += ae * dt;
-    ch.ise += e * e * dt;
-    ch.itae += t * ae * dt;
-    ch.itse += t * e * e * dt;
-    ch.max_abs_error = std::max(ch.max_abs_error, ae);
-
-    StepProgress& p = progress_[c];
-    const ActiveStep& a = active_[c];
-    // A sample at or after an event's time starts it (and ends the one before).
-    while (t + 1e-9 >= a.next_time) {
-      close_event(c);
-      start_event(c);
-    }
-    if (p.active < 0) continue;
-    const double progress = (y[c] - a.from) * a.direction;
-    p.peak_beyond = std::max(p.peak_beyond, (y[c] - a.to) * a.direction);
-    if (!p.risen_low && progress >= a.rise_low) {
-      p.risen_low = true;
-      p.rise_low_time = t;
-    }
-    if (!p.risen_high && progress >= a.rise_high) {
-      p.risen_high = true;
-      p.rise_high_time = t;
-    }
-    p.inside_now = std::abs(y[c] - a.to) <= a.band;
-    if (!p.inside_now) p.last_outside = t;
-  }
-  double effort = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    const double relative = (rotor_speeds[i] - hover_speed_) / hover_speed_;
-    effort += relative * relative;
-  }
-  m_.effort += effort * dt;
-  if (saturated) ++saturated_steps_;
-  ++m_.steps;
-  last_t_ = t;
+  const std::array<double, 4> speeds = {rotor_speeds[0], rotor_speeds[1], rotor_speeds[2], rotor_speeds[3]};
+  periods_.add(t, r, y, speeds, saturated,
+               [this](int c, const StepProgress& p) { close_step(events_[c], p, ts_, m_.channels[c]); });
 }
 
 void MetricsAccumulator::diverge(double t, DivergenceReason reason) {
@@ -164,11 +104,13 @@ void MetricsAccumulator::diverge(double t, DivergenceReason reason) {
 }
 
 RolloutMetrics MetricsAccumulator::finish() {
+  m_.steps = periods_.steps();
+  m_.effort = periods_.effort();
   for (int c = 0; c < kChannelCount; ++c) {
-    finish_channel(events_[c], progress_[c], ts_, m_.steps, m_.channels[c]);
-    progress_[c].active = -1;
+    if (periods_.tracked(c)) set_error_integrals(periods_.errors(c), m_.channels[c]);
+    finish_channel(events_[c], periods_.progress(c), ts_, m_.steps, m_.channels[c]);
   }
-  finish_totals(saturated_steps_, ts_, m_);
+  finish_totals(static_cast<int>(periods_.saturated_steps()), ts_, m_);
   return m_;
 }
 

@@ -1,10 +1,19 @@
 #pragma once
 // Builds RolloutMetrics online, one control period at a time, so a rollout never stores its
 // trajectory. Step events are precomputed per channel; the accumulator only walks them.
+//
+// The per-period arithmetic -- error integrals, step tracking, effort, saturation -- is
+// MetricsAccumulatorOf<V>, a template over the value type: double for one rollout
+// (MetricsAccumulator below), lanes::Lanes for a lane group (simulation/batched_rollout.cpp),
+// where the event walk is shared because every lane flies the same references. A lane's
+// numbers are then the scalar accumulator's bit for bit.
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <vector>
 
+#include "control/scalar_ops.hpp"
 #include "simulation/rollout_metrics.hpp"
 #include "simulation/scenario.hpp"
 
@@ -12,19 +21,27 @@ namespace ladrc::simulation {
 
 using ChannelValues = std::array<double, kChannelCount>;
 
-// How far one channel has come through its current step event.
-struct StepProgress {
-  int next_event = 0;          // index of the next event to start
-  int active = -1;             // event being measured, -1 before the first
-  double peak_beyond = 0.0;    // largest excursion past the new level, in the step's direction
-  double last_outside = -1.0;  // last time outside the settling band
-  bool inside_now = false;
-  bool risen_low = false, risen_high = false;
-  double rise_low_time = 0.0, rise_high_time = 0.0;
+// How far one channel has come through its current step event, per value type V.
+template <class V>
+struct StepProgressOf {
+  int next_event = 0;        // index of the next event to start
+  int active = -1;           // event being measured, -1 before the first
+  V peak_beyond = V(0.0);    // largest excursion past the new level, in the step's direction
+  V last_outside = V(-1.0);  // last time outside the settling band
+  control::MaskOf<V> inside_now = control::MaskOf<V>(false);
+  control::MaskOf<V> risen_low = control::MaskOf<V>(false), risen_high = control::MaskOf<V>(false);
+  V rise_low_time = V(0.0), rise_high_time = V(0.0);
+};
+using StepProgress = StepProgressOf<double>;
+
+// The integral criteria of one channel so far (ChannelMetrics's iae ... max_abs_error).
+template <class V>
+struct ErrorIntegrals {
+  V iae = V(0.0), ise = V(0.0), itae = V(0.0), itse = V(0.0), max_abs = V(0.0);
 };
 
-// The parts of the bookkeeping that the scalar accumulator and the lane form
-// (simulation/batched_rollout.cpp) share, so that both end in the same numbers.
+// The parts of the bookkeeping done per rollout once a step or the flight ends, shared by
+// the scalar accumulator and the lane flight so that both end in the same numbers.
 //   close_step: folds the finished step p (of events[p.active]) into ch's worst-of figures.
 //   finish_channel: closes the last step, marks steps never reached as unsettled, sets the
 //     RMS error over `steps` periods.
@@ -37,6 +54,118 @@ void finish_totals(int saturated_steps, double ts, RolloutMetrics& m);
 RolloutMetrics initial_metrics(const Scenario& scenario,
                                const std::array<std::vector<StepEvent>, kChannelCount>& events);
 
+template <class V>
+class MetricsAccumulatorOf {
+ public:
+  using Mask = control::MaskOf<V>;
+  using Events = std::array<std::vector<StepEvent>, kChannelCount>;
+
+  // `events` must outlive the accumulator (they live in the prepared scenario).
+  MetricsAccumulatorOf(const Scenario& scenario, const Events& events, double sample_time, double hover_rotor_speed)
+      : events_(events), options_(scenario.metrics), ts_(sample_time), hover_speed_(hover_rotor_speed) {
+    for (int c = 0; c < kChannelCount; ++c) {
+      tracked_[c] = scenario.tracked(static_cast<Channel>(c));
+      active_[c].next_time = events[c].empty() ? std::numeric_limits<double>::infinity() : events[c][0].time;
+    }
+  }
+
+  // Control period at time t: references r and true values y per channel, the applied rotor
+  // speeds [rad/s], and whether any rotor command was clamped. When a channel's step ends,
+  // close(c, progress) folds it into the rollout's (or each lane's) figures.
+  template <class Close>
+  void add(double t, const ChannelValues& r, const std::array<V, kChannelCount>& y,
+           const std::array<V, 4>& rotor_speeds, const Mask& saturated, Close&& close) {
+    using control::max;
+    using control::select;
+    using std::abs;
+    const double dt = ts_;
+    for (int c = 0; c < kChannelCount; ++c) {
+      // Untracked channels are never scored or reported (x, y in attitude mode, ...).
+      if (!tracked_[c]) continue;
+      ErrorIntegrals<V>& s = errors_[c];
+      const V e = r[c] - y[c];
+      const V ae = abs(e);
+      s.iae += ae * dt;
+      s.ise += e * e * dt;
+      s.itae += t * ae * dt;
+      s.itse += t * e * e * dt;
+      s.max_abs = max(s.max_abs, ae);
+      // A sample at or after an event's time starts it (and ends the one before).
+      while (t + 1e-9 >= active_[c].next_time) {
+        close(c, progress_[c]);
+        start_event(c);
+      }
+      StepProgressOf<V>& p = progress_[c];
+      if (p.active < 0) continue;
+      const ActiveStep& a = active_[c];
+      const V progress = (y[c] - a.from) * a.direction;
+      p.peak_beyond = max(p.peak_beyond, (y[c] - a.to) * a.direction);
+      const Mask low_now = (!p.risen_low) & (progress >= a.rise_low);
+      p.risen_low = p.risen_low | low_now;
+      p.rise_low_time = select(low_now, V(t), p.rise_low_time);
+      const Mask high_now = (!p.risen_high) & (progress >= a.rise_high);
+      p.risen_high = p.risen_high | high_now;
+      p.rise_high_time = select(high_now, V(t), p.rise_high_time);
+      p.inside_now = abs(y[c] - a.to) <= a.band;
+      p.last_outside = select(p.inside_now, p.last_outside, V(t));
+    }
+    V effort = V(0.0);
+    for (int i = 0; i < 4; ++i) {
+      const V relative = (rotor_speeds[i] - hover_speed_) / hover_speed_;
+      effort += relative * relative;
+    }
+    effort_ += effort * dt;
+    saturated_steps_ += select(saturated, V(1.0), V(0.0));
+    ++steps_;
+  }
+
+  bool tracked(int c) const { return tracked_[c]; }
+  const ErrorIntegrals<V>& errors(int c) const { return errors_[c]; }
+  const StepProgressOf<V>& progress(int c) const { return progress_[c]; }
+  const V& effort() const { return effort_; }
+  const V& saturated_steps() const { return saturated_steps_; }
+  int steps() const { return steps_; }
+
+ private:
+  // What add() needs of a channel's current step each period, computed when the step starts,
+  // and when the next one starts (+inf when none is left).
+  struct ActiveStep {
+    double from = 0.0, to = 0.0, direction = 1.0;
+    double rise_low = 0.0, rise_high = 0.0, band = 0.0;  // fractions times |step|
+    double next_time = 0.0;
+  };
+
+  void start_event(int c) {
+    StepProgressOf<V>& p = progress_[c];
+    const std::vector<StepEvent>& events = events_[c];
+    p = StepProgressOf<V>{p.next_event + 1, p.next_event};
+    const StepEvent& ev = events[p.active];
+    const double size = std::abs(ev.to - ev.from);
+    ActiveStep& a = active_[c];
+    a.from = ev.from;
+    a.to = ev.to;
+    a.direction = ev.to > ev.from ? 1.0 : -1.0;
+    a.rise_low = options_.rise_low * size;
+    a.rise_high = options_.rise_high * size;
+    a.band = options_.settling_band * size;
+    a.next_time = p.next_event < static_cast<int>(events.size()) ? events[p.next_event].time
+                                                                 : std::numeric_limits<double>::infinity();
+  }
+
+  const Events& events_;
+  MetricOptions options_;
+  double ts_;
+  double hover_speed_;
+  std::array<bool, kChannelCount> tracked_{};
+  std::array<ErrorIntegrals<V>, kChannelCount> errors_{};
+  std::array<StepProgressOf<V>, kChannelCount> progress_{};
+  std::array<ActiveStep, kChannelCount> active_{};
+  V effort_ = V(0.0);
+  V saturated_steps_ = V(0.0);
+  int steps_ = 0;
+};
+
+// One rollout's accumulator.
 class MetricsAccumulator {
  public:
   // `events` must outlive the accumulator (they live in the prepared scenario).
@@ -50,27 +179,13 @@ class MetricsAccumulator {
   RolloutMetrics finish();
 
  private:
-  void close_event(int channel);
-  void start_event(int channel);
-
-  // What add() needs of a channel's current step each period, computed when the step starts
-  // (the same products add() used to form every period, hence the same numbers), and when
-  // the next one starts (+inf when none is left).
-  struct ActiveStep {
-    double from = 0.0, to = 0.0, direction = 1.0;
-    double rise_low = 0.0, rise_high = 0.0, band = 0.0;  // fractions times |step|
-    double next_time = 0.0;
-  };
-
+  MetricsAccumulatorOf<double> periods_;
   const std::array<std::vector<StepEvent>, kChannelCount>& events_;
-  MetricOptions options_;
   double ts_;
-  double hover_speed_;
   RolloutMetrics m_;
-  std::array<StepProgress, kChannelCount> progress_{};
-  std::array<ActiveStep, kChannelCount> active_{};
-  int saturated_steps_ = 0;
-  double last_t_ = 0.0;
 };
+
+// The figures of one channel's integrals into ch (tracked channels only).
+void set_error_integrals(const ErrorIntegrals<double>& s, ChannelMetrics& ch);
 
 }  // namespace ladrc::simulation
