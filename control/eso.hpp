@@ -54,17 +54,6 @@ struct EsoState {
   T y_prev{};                    // y(k-1): last accepted measurement (used by kEuler only)
 };
 
-// Per element m ? a : b (control/scalar_ops.hpp): how a law refuses a period, for a scalar
-// m (one observer) or a mask (one per rollout of a simulator's lanes).
-template <class T, int Order, class M>
-EsoState<T, Order> select(const M& m, const EsoState<T, Order>& a, const EsoState<T, Order>& b) {
-  EsoState<T, Order> r;
-  for (int i = 0; i <= Order; ++i) r.z[i] = select(m, a.z[i], b.z[i]);
-  r.u_prev = select(m, a.u_prev, b.u_prev);
-  r.y_prev = select(m, a.y_prev, b.y_prev);
-  return r;
-}
-
 // The discrete observer as one period needs it: b0, Ts and the correction gains (L for
 // kZeroOrderHold, Ts L_c for kEuler), fixed when the gains are set.
 template <class T, int Order>
@@ -75,46 +64,49 @@ struct EsoCoefficients {
   EsoDiscretisation discretisation = EsoDiscretisation::kZeroOrderHold;
 };
 
-// One period of the observer, the law itself: consumes y(k) and s.u_prev = u(k-1);
-// afterwards s.z = zhat(k). Over any T with element-wise arithmetic (float, double, or a
-// simulator's lanes): no branch on a value. The caller checks y for finiteness (Ladrc
-// refuses non-finite input).
+// One period of the observer, the law itself: zhat(k) from y(k), s.z = zhat(k-1) and
+// s.u_prev = u(k-1) (s.y_prev = y(k-1) for kEuler). Over any T with element-wise arithmetic
+// (float, double, or a simulator's lanes): no branch on a value. The caller checks y for
+// finiteness (Ladrc refuses non-finite input). Each estimate is its own named value, not an
+// array filled element by element: the vectoriser would read such an array back as pairs,
+// which stalls on the stores it just made.
 template <class T, int Order>
-void eso_update(const EsoCoefficients<T, Order>& c, EsoState<T, Order>& s, const T& y) noexcept {
+std::array<T, Order + 1> eso_estimate(const EsoCoefficients<T, Order>& c, const EsoState<T, Order>& s,
+                                      const T& y) noexcept {
   const T& ts = c.sample_time;
   const T& b0 = c.b0;
   const std::array<T, Order + 1>& l = c.correction;
-  const T u = s.u_prev;
-  auto& z = s.z;
+  const T& u = s.u_prev;
+  const std::array<T, Order + 1>& z = s.z;
   if (c.discretisation == EsoDiscretisation::kZeroOrderHold) {
     // Phi z + Gamma u in nested form: at an equilibrium (z_{n+1} = -b0 u) the bracket is
     // exactly zero, so a hovering observer does not drift by rounding.
-    std::array<T, Order + 1> zbar;
     if constexpr (Order == 1) {
-      zbar[0] = z[0] + ts * (z[1] + b0 * u);
-      zbar[1] = z[1];
+      const T zbar0 = z[0] + ts * (z[1] + b0 * u);
+      const T innovation = y - zbar0;
+      return {zbar0 + l[0] * innovation, z[1] + l[1] * innovation};
     } else {
       const T accel = z[2] + b0 * u;
-      zbar[0] = z[0] + ts * (z[1] + T(0.5) * ts * accel);
-      zbar[1] = z[1] + ts * accel;
-      zbar[2] = z[2];
+      const T zbar0 = z[0] + ts * (z[1] + T(0.5) * ts * accel);
+      const T zbar1 = z[1] + ts * accel;
+      const T innovation = y - zbar0;
+      return {zbar0 + l[0] * innovation, zbar1 + l[1] * innovation, z[2] + l[2] * innovation};
     }
-    const T innovation = y - zbar[0];
-    for (int i = 0; i <= Order; ++i) z[i] = zbar[i] + l[i] * innovation;
   } else {
     const T innovation = s.y_prev - z[0];
     if constexpr (Order == 1) {
-      const T z0 = z[0] + ts * (z[1] + b0 * u) + l[0] * innovation;
-      z[1] = z[1] + l[1] * innovation;
-      z[0] = z0;
+      return {z[0] + ts * (z[1] + b0 * u) + l[0] * innovation, z[1] + l[1] * innovation};
     } else {
-      const T z0 = z[0] + ts * z[1] + l[0] * innovation;
-      const T z1 = z[1] + ts * (z[2] + b0 * u) + l[1] * innovation;
-      z[2] = z[2] + l[2] * innovation;
-      z[0] = z0;
-      z[1] = z1;
+      return {z[0] + ts * z[1] + l[0] * innovation, z[1] + ts * (z[2] + b0 * u) + l[1] * innovation,
+              z[2] + l[2] * innovation};
     }
   }
+}
+
+// The same period applied to s: s.z = zhat(k), s.y_prev = y(k).
+template <class T, int Order>
+void eso_update(const EsoCoefficients<T, Order>& c, EsoState<T, Order>& s, const T& y) noexcept {
+  s.z = eso_estimate(c, s, y);
   s.y_prev = y;
 }
 

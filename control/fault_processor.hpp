@@ -108,14 +108,6 @@ struct FaultProcessorState {
   MaskOf<T> primed{};                // y_prev and realised_prev describe the last period
 };
 
-// Per signal m ? a : b (control/scalar_ops.hpp), for a refused period's measurement.
-template <class M, class T>
-Measurement<T> select(const M& m, const Measurement<T>& a, const Measurement<T>& b) {
-  Measurement<T> r;
-  for (T Measurement<T>::*signal : kMeasurementSignals<T>) r.*signal = select(m, a.*signal, b.*signal);
-  return r;
-}
-
 // The constants a period uses, fixed when the processor is configured: the nominal model
 // of the config, 1/Ts, the filter gain lambda, the coupling coefficients a1, a3, a5 of (2.5),
 // and the bounds on U_A and on |g_f| per axis.
@@ -197,7 +189,9 @@ std::array<V, 4> fault_processor_update(const FaultProcessorLaw<T>& law, FaultPr
     s.deficit_raw[j] = select(estimating, raw[j], s.deficit_raw[j]);
     s.deficit[j] = select(estimating, next, s.deficit[j]);
   }
-  s.y_prev = select(accepted, y, s.y_prev);
+  for (V Measurement<V>::*signal : kMeasurementSignals<V>) {
+    s.y_prev.*signal = select(accepted, y.*signal, s.y_prev.*signal);
+  }
   // A refused period re-primes: its difference would span two periods.
   s.primed = accepted;
   // U_A = clamp(U - g_f, actuator limits), (3.11) in command units.

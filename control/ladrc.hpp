@@ -52,15 +52,17 @@ LadrcLaw<T, Order> ladrc_law(const Eso<T, Order>& observer, const LadrcGains<T>&
 // select, control/scalar_ops.hpp), so that a simulator's lane type instantiates it too.
 template <class T, int Order>
 T ladrc_update(const LadrcLaw<T, Order>& law, EsoState<T, Order>& s, const T& y, const T& r) noexcept {
-  // Work on a copy so that a state which has overflowed upstream cannot be committed.
-  EsoState<T, Order> next = s;
-  eso_update(law.observer, next, y);
-  const auto& z = next.z;
+  // The estimate is committed only with the period: a state that has overflowed upstream is
+  // never kept. Value by value, in place: a select of the whole state as one struct went
+  // through memory (a store-forwarding stall that cost the scalar loop a quarter of its speed).
+  const std::array<T, Order + 1> z = eso_estimate(law.observer, s, y);
   T u0 = law.kp * (r - z[0]);
   if constexpr (Order == 2) u0 -= law.kd * z[1];
   const T u = clamp((u0 - z[Order]) * law.inverse_b0, law.u_min, law.u_max);
-  next.u_prev = u;
-  s = select(is_finite(y) & is_finite(r) & (u == u), next, s);
+  const auto ok = is_finite(y) & is_finite(r) & (u == u);
+  for (int i = 0; i <= Order; ++i) s.z[i] = select(ok, z[i], s.z[i]);
+  s.y_prev = select(ok, y, s.y_prev);
+  s.u_prev = select(ok, u, s.u_prev);
   return s.u_prev;
 }
 
