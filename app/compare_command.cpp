@@ -131,10 +131,10 @@ int run(const CompareOptions& o) {
   std::vector<optimizer::OptimizerOptions> options;
   for (const std::string& name : names) {
     optimizer::OptimizerOptions opt = base;
-    opt.optimizer = name;
-    opt.stop.max_evaluations = static_cast<std::size_t>(o.budget);
-    opt.stop.max_iterations = 0;  // the budget is what every method gets
-    opt.stop.target_cost = -std::numeric_limits<double>::infinity();
+    opt.name = name;
+    opt.stop.budget = static_cast<std::size_t>(o.budget);
+    opt.stop.iterations = 0;  // the budget is what every method gets
+    opt.stop.target = -std::numeric_limits<double>::infinity();
     const optimizer::OptionIssues issues = compare::validate_bench_optimizer(opt);
     if (!issues.empty()) {
       std::string known;

@@ -75,9 +75,9 @@ std::string joined(const std::vector<std::string>& names) {
 // The CLI flag a validation field came from, so that the error names what the user typed.
 std::string flag_for(const std::string& field) {
   if (field.rfind("pso.swarm_size", 0) == 0) return "--swarm-size";
-  if (field.rfind("stop.max_iterations", 0) == 0) return "--iterations";
-  if (field.rfind("stop.max_evaluations", 0) == 0) return "--budget";
-  if (field.rfind("stop.target_cost", 0) == 0) return "--target";
+  if (field.rfind("stop.iterations", 0) == 0) return "--iterations";
+  if (field.rfind("stop.budget", 0) == 0) return "--budget";
+  if (field.rfind("stop.target", 0) == 0) return "--target";
   if (field.rfind("stop.stall", 0) == 0) return "--stall";
   return "--optimizer";
 }
@@ -118,18 +118,18 @@ void parse_integers(OptimizeArgs& a) {
 
 opt::OptimizerOptions build_options(const OptimizeArgs& a) {
   opt::OptimizerOptions o;
-  o.optimizer = a.optimizer;
+  o.name = a.optimizer;
   o.seed = a.seed;
-  o.stop.max_evaluations = a.budget;
+  o.stop.budget = a.budget;
   // With a budget and no --iterations the budget is the binding limit, as a benchmark of
   // optimisers at equal budget expects; without one, Table 2's 100 iterations apply.
   if (a.iterations) {
-    o.stop.max_iterations = *a.iterations;
-  } else if (o.stop.max_evaluations > 0) {
-    o.stop.max_iterations = 0;
+    o.stop.iterations = *a.iterations;
+  } else if (o.stop.budget > 0) {
+    o.stop.iterations = 0;
   }
   if (a.swarm_size) o.pso.swarm_size = *a.swarm_size;
-  if (a.target) o.stop.target_cost = *a.target;
+  if (a.target) o.stop.target = *a.target;
   if (a.stall) o.stop.stall_iterations = *a.stall;
 
   const opt::OptionIssues issues = compare::validate_bench_optimizer(o);

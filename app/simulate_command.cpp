@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@
 #include "config/gains_file.hpp"
 #include "config/input_error.hpp"
 #include "config/scenario_loader.hpp"
+#include "control/enum_names.hpp"
+#include "control/ladrc_gains.hpp"
 #include "objectives/controller_setup.hpp"
 #include "objectives/cost.hpp"
 #include "output/atomic_file.hpp"
@@ -277,8 +280,14 @@ int run_sweep(const SimulateOptions& o, const config::LoadedScenario& loaded, co
 int run_simulate(const SimulateOptions& o) {
   if (o.controller != "ladrc" && o.controller != "pid")
     throw config::InputError("--controller: must be ladrc or pid, got \"" + o.controller + "\"");
-  if (o.eso != "zoh" && o.eso != "euler")
-    throw config::InputError("--eso: must be zoh or euler, got \"" + o.eso + "\"");
+  const std::optional<control::EsoDiscretisation> discretisation =
+      control::from_name(control::kEsoDiscretisationNames, o.eso);
+  if (!discretisation) {
+    std::string accepted;  // "zoh or euler", from the table the job files are read with
+    for (const auto& entry : control::kEsoDiscretisationNames)
+      accepted += (accepted.empty() ? "" : " or ") + std::string(entry.name);
+    throw config::InputError("--eso: must be " + accepted + ", got \"" + o.eso + "\"");
+  }
   if (o.fault_processor != "on" && o.fault_processor != "off" && o.fault_processor != "scenario")
     throw config::InputError("--fault-processor: must be on, off or scenario, got \"" + o.fault_processor + "\"");
   if (o.given("--filter-tau") && !(std::isfinite(o.filter_tau) && o.filter_tau >= 0.0 && o.filter_tau <= 10.0))
@@ -303,9 +312,7 @@ int run_simulate(const SimulateOptions& o) {
   const config::GainsFile gains = o.gains.empty()
                                       ? config::hand_picked_gains()
                                       : config::overlay(config::hand_picked_gains(), config::load_gains_file(o.gains));
-  const auto discretisation =
-      o.eso == "euler" ? control::EsoDiscretisation::kEuler : control::EsoDiscretisation::kZeroOrderHold;
-  if (o.fault_sweep) return run_sweep(o, loaded, gains, discretisation);
+  if (o.fault_sweep) return run_sweep(o, loaded, gains, *discretisation);
 
   const simulation::PreparedScenario prepared = [&] {
     try {
@@ -322,7 +329,7 @@ int run_simulate(const SimulateOptions& o) {
   simulation::RolloutMetrics metrics;
   try {
     if (o.controller == "ladrc") {
-      const auto cascade = objectives::make_ladrc_cascade(loaded.plant, gains.ladrc, discretisation);
+      const auto cascade = objectives::make_ladrc_cascade(loaded.plant, gains.ladrc, *discretisation);
       metrics = want_trace ? simulation::fly(prepared, cascade, both) : simulation::fly(prepared, cascade, errors);
     } else {
       const auto cascade = objectives::make_pid_cascade(loaded.plant, gains.pid);

@@ -17,7 +17,7 @@ bool is_pagmo_name(const std::string& name) { return name.rfind("pagmo:", 0) == 
 optimizer::PagmoOptions pagmo_options(const optimizer::OptimizerOptions& o, std::string& error, bool& ok) {
   optimizer::PagmoOptions p;
   p.population = o.pso.swarm_size;
-  ok = optimizer::parse_pagmo_spec(o.optimizer, p, error);
+  ok = optimizer::parse_pagmo_spec(o.name, p, error);
   return p;
 }
 #endif
@@ -41,7 +41,7 @@ std::vector<std::string> bench_optimizer_names() {
 }
 
 optimizer::OptionIssues validate_bench_optimizer(const optimizer::OptimizerOptions& options) {
-  if (!is_pagmo_name(options.optimizer)) return options.validate();
+  if (!is_pagmo_name(options.name)) return options.validate();
   optimizer::OptionIssues issues;
   optimizer::append_prefixed(issues, options.stop.validate(), "stop");
 #ifdef LADRC_HAVE_PAGMO
@@ -49,15 +49,15 @@ optimizer::OptionIssues validate_bench_optimizer(const optimizer::OptimizerOptio
   bool ok = false;
   const optimizer::PagmoOptions p = pagmo_options(options, error, ok);
   if (!ok) {
-    issues.push_back({"optimizer", options.optimizer, error});
+    issues.push_back({"name", options.name, error});
     return issues;
   }
   for (optimizer::OptionIssue issue : p.validate()) {
-    issue.field = issue.field == "population" ? "pso.swarm_size" : "optimizer";
+    issue.field = issue.field == "population" ? "pso.swarm_size" : "name";
     issues.push_back(std::move(issue));
   }
 #else
-  issues.push_back({"optimizer", options.optimizer,
+  issues.push_back({"name", options.name,
                     "this build has no pagmo2 (install libpagmo-dev, e.g. with scripts/deps.sh, and reconfigure)"});
 #endif
   return issues;
@@ -65,7 +65,7 @@ optimizer::OptionIssues validate_bench_optimizer(const optimizer::OptimizerOptio
 
 optimizer::Summary minimize_bench_optimizer(const optimizer::Problem& problem,
                                             const optimizer::OptimizerOptions& options) {
-  if (!is_pagmo_name(options.optimizer)) return optimizer::minimize(problem, options);
+  if (!is_pagmo_name(options.name)) return optimizer::minimize(problem, options);
   const optimizer::OptionIssues issues = validate_bench_optimizer(options);
   if (!issues.empty()) throw std::invalid_argument("invalid optimiser options: " + optimizer::join(issues));
 #ifdef LADRC_HAVE_PAGMO

@@ -6,6 +6,10 @@ ladrc_library(config
   json_reader.cpp
   scenario_loader.cpp
   gains_file.cpp
+  job_files.cpp
+  overrides_loader.cpp
+  stage_scenarios_loader.cpp
+  stage_loader.cpp
   job_loader.cpp
   LINKS ladrc::objectives ladrc::simulation ladrc::optimizer ladrc::plant ladrc::control
         nlohmann_json::nlohmann_json)

@@ -6,14 +6,19 @@
 namespace ladrc::config {
 namespace {
 
-std::vector<std::string> loop_names() {
-  std::vector<std::string> names;
-  for (control::Loop l : control::kAllLoops) names.emplace_back(control::loop_name(l));
-  return names;
-}
-
-void unknown_loop(JsonIssues& issues, const std::string& pointer, const std::string& key) {
-  add_unknown_name(issues, pointer, "loop", key, loop_names());
+// Calls read(loop, key, pointer, value) for each key of `object` (the value `loops` reads) that
+// names a loop, reports every other key as an unknown loop, then finishes `loops`.
+template <typename Read>
+void for_each_loop_entry(ObjectReader& loops, const Json& object, Read read) {
+  for (const auto& [key, value] : object.items()) {
+    const std::string at = loops.pointer(key);
+    loops.mark_known(key.c_str());
+    if (const auto loop = control::loop_from_name(key))
+      read(*loop, key, at, value);
+    else
+      add_unknown_name(loops.issues(), at, "loop", key, control::kLoopNames);
+  }
+  loops.finish();
 }
 
 }  // namespace
@@ -37,64 +42,51 @@ GainsFile parse_gains(const Json& json, const std::string& source) {
     auto read_loops = [&](const char* section) {
       auto loops = r.object(section);
       if (!loops) return false;
-      for (const auto& [key, value] : json[section].items()) {
-        const std::string at = loops->pointer(key);
-        loops->mark_known(key.c_str());
-        const auto loop = control::loop_from_name(key);
-        if (!loop) {
-          unknown_loop(issues, at, key);
-          continue;
-        }
-        if (g.has_ladrc[control::loop_index(*loop)]) {
-          issues.add(at, "loop " + key + " appears in both \"controllers\" and \"fixed\"");
-          continue;
-        }
-        ObjectReader c(value, at, issues);
-        if (!c.valid()) continue;
-        const int order = static_cast<int>(c.integer("order", control::loop_order(*loop), 1, 2));
-        if (order != control::loop_order(*loop))
-          issues.add(c.pointer("order"), "loop " + key + " is of order " + std::to_string(control::loop_order(*loop)) +
-                                             ", got " + std::to_string(order));
-        control::LadrcGains<double>& gains = g.ladrc[control::loop_index(*loop)];
-        gains.b0 = c.positive("b0", 0.0);
-        gains.w0 = c.positive("w0", 0.0);
-        gains.wc = c.positive("wc", 0.0);
-        for (const char* k : {"b0", "w0", "wc"}) {
-          if (!c.has(k)) issues.add(c.pointer(k), "is required (a positive number)");
-        }
-        // Informational: the stage that tuned the loop. Never read, but it must be what tune
-        // writes, so that a hand edit that broke it is not passed on as if it were intact.
-        if (const Json* cascade = c.any("cascade"); cascade != nullptr && !cascade->is_string())
-          issues.add(c.pointer("cascade"),
-                     "must be a string (the stage that tuned the loop), got " + describe(*cascade));
-        c.finish();
-        g.has_ladrc[control::loop_index(*loop)] = true;
-      }
-      loops->finish();
+      for_each_loop_entry(*loops, json[section],
+                          [&](control::Loop loop, const std::string& key, const std::string& at, const Json& value) {
+                            if (g.has_ladrc[control::loop_index(loop)]) {
+                              issues.add(at, "loop " + key + " appears in both \"controllers\" and \"fixed\"");
+                              return;
+                            }
+                            ObjectReader c(value, at, issues);
+                            if (!c.valid()) return;
+                            const int order = static_cast<int>(c.integer("order", control::loop_order(loop), 1, 2));
+                            if (order != control::loop_order(loop))
+                              issues.add(c.pointer("order"), "loop " + key + " is of order " +
+                                                                 std::to_string(control::loop_order(loop)) + ", got " +
+                                                                 std::to_string(order));
+                            control::LadrcGains<double>& gains = g.ladrc[control::loop_index(loop)];
+                            gains.b0 = c.positive("b0", 0.0);
+                            gains.w0 = c.positive("w0", 0.0);
+                            gains.wc = c.positive("wc", 0.0);
+                            for (const char* k : {"b0", "w0", "wc"}) {
+                              if (!c.has(k)) issues.add(c.pointer(k), "is required (a positive number)");
+                            }
+                            // Informational: the stage that tuned the loop. Never read, but it must be what tune
+                            // writes, so that a hand edit that broke it is not passed on as if it were intact.
+                            if (const Json* cascade = c.any("cascade"); cascade != nullptr && !cascade->is_string())
+                              issues.add(c.pointer("cascade"),
+                                         "must be a string (the stage that tuned the loop), got " + describe(*cascade));
+                            c.finish();
+                            g.has_ladrc[control::loop_index(loop)] = true;
+                          });
       return true;
     };
     if (!read_loops("controllers") && !r.has("controllers"))
       issues.add("/controllers", "is required (an object of loops)");
     read_loops("fixed");
     if (auto pid = r.object("pid")) {
-      for (const auto& [key, value] : json["pid"].items()) {
-        const std::string at = pid->pointer(key);
-        pid->mark_known(key.c_str());
-        const auto loop = control::loop_from_name(key);
-        if (!loop) {
-          unknown_loop(issues, at, key);
-          continue;
-        }
-        ObjectReader c(value, at, issues);
-        if (!c.valid()) continue;
-        control::PidGains<double>& gains = g.pid[control::loop_index(*loop)];
-        gains.kp = c.non_negative("kp", 0.0);
-        gains.ki = c.non_negative("ki", 0.0);
-        gains.kd = c.non_negative("kd", 0.0);
-        c.finish();
-        g.has_pid[control::loop_index(*loop)] = true;
-      }
-      pid->finish();
+      for_each_loop_entry(*pid, json["pid"],
+                          [&](control::Loop loop, const std::string&, const std::string& at, const Json& value) {
+                            ObjectReader c(value, at, issues);
+                            if (!c.valid()) return;
+                            control::PidGains<double>& gains = g.pid[control::loop_index(loop)];
+                            gains.kp = c.non_negative("kp", 0.0);
+                            gains.ki = c.non_negative("ki", 0.0);
+                            gains.kd = c.non_negative("kd", 0.0);
+                            c.finish();
+                            g.has_pid[control::loop_index(loop)] = true;
+                          });
     }
     // What tune recorded about the run: shown (report, simulate), never read into gains, so
     // their contents are free; each must still have the type tune writes, like every other key.

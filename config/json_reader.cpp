@@ -1,6 +1,7 @@
 #include "config/json_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,20 +13,6 @@ namespace ladrc::config {
 
 namespace {
 
-// Escapes a key for a JSON pointer (RFC 6901: "~" -> "~0", "/" -> "~1").
-std::string pointer_token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
-  }
-  return out;
-}
-
 // Re-reads text that failed to parse, only to say where: the JSON pointer of the value being
 // read when the parser gave up ("/stages/0/optimizer/budget" for a 1e400 there), and the line
 // and column of the byte. A syntax error alone tells the user a byte offset in a file they
@@ -36,9 +23,9 @@ class ErrorLocator : public nlohmann::json_sax<Json> {
     std::string p;
     for (const Frame& f : frames_) {
       if (f.array)
-        p += "/" + std::to_string(f.index);
+        p = child_pointer(p, f.index);
       else if (f.has_key && !(&f == &frames_.back() && f.done))
-        p += "/" + pointer_token(f.key);
+        p = child_pointer(p, f.key);
     }
     return p;
   }
@@ -112,6 +99,14 @@ std::string where(const std::string& content, std::size_t byte) {
 }
 
 }  // namespace
+
+std::string child_pointer(const std::string& pointer, const std::string& key) {
+  return (Json::json_pointer(pointer) / key).to_string();
+}
+
+std::string child_pointer(const std::string& pointer, std::size_t index) {
+  return (Json::json_pointer(pointer) / index).to_string();
+}
 
 Json parse_json_text(const std::string& content, const std::string& source) {
   if (content.find_first_not_of(" \t\r\n") == std::string::npos)
@@ -198,6 +193,20 @@ void add_unknown_name(JsonIssues& issues, const std::string& pointer, const std:
     for (const auto& a : allowed) message += " " + a;
   }
   issues.add(pointer, message);
+}
+
+void add_validation_issues(JsonIssues& issues, const std::string& pointer, const std::vector<std::string>& errors) {
+  for (const std::string& e : errors) {
+    const auto colon = e.find(':');
+    issues.add((Json::json_pointer(pointer) / Json::json_pointer("/" + e.substr(0, colon))).to_string(),
+               e.substr(colon + 2));
+  }
+}
+
+bool valid_identifier(const std::string& s) {
+  if (s.empty() || s.size() > 64 || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
 std::string describe(const Json& value) {

@@ -5,11 +5,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
 #include <functional>
 #include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "control/enum_names.hpp"
 
 namespace ladrc::config {
 
@@ -38,6 +41,17 @@ class JsonIssues {
   std::vector<std::string> messages_;
 };
 
+// `pointer` (a JSON pointer, "" for the document) extended by one object key or array
+// index, built by nlohmann::json::json_pointer so that a key is escaped as RFC 6901 says:
+// key "we/ird~key" under "" is "/we~1ird~0key", which a reader can resolve back to it.
+std::string child_pointer(const std::string& pointer, const std::string& key);
+std::string child_pointer(const std::string& pointer, std::size_t index);
+
+// Records each "path: message" that a validate() of simulation/ or objectives/ returned, at
+// `pointer` + "/" + path: the path is already in pointer form, relative to the object
+// validated ("weights/x", "references/z/steps"), so it is appended, not escaped again.
+void add_validation_issues(JsonIssues& issues, const std::string& pointer, const std::vector<std::string>& errors);
+
 // Closest of `candidates` to `word` by edit distance, if close enough to be a likely typo.
 std::optional<std::string> did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 std::string describe(const Json& value);  // for "got ..." in messages
@@ -46,6 +60,18 @@ std::string describe(const Json& value);  // for "got ..." in messages
 // when nothing is close, the list of what is allowed.
 void add_unknown_name(JsonIssues& issues, const std::string& pointer, const std::string& what, const std::string& got,
                       const std::vector<std::string>& allowed);
+// The same with the names of an enum's table (control/enum_names.hpp), in table order.
+template <typename E, std::size_t N>
+void add_unknown_name(JsonIssues& issues, const std::string& pointer, const std::string& what, const std::string& got,
+                      const control::EnumNames<E, N>& table) {
+  std::vector<std::string> allowed;
+  for (const control::EnumName<E>& entry : table) allowed.emplace_back(entry.name);
+  add_unknown_name(issues, pointer, what, got, allowed);
+}
+
+// A C++ identifier of at most 64 characters (letters, digits, _; not starting with a
+// digit): stage names and the gains header's namespace become C++ names.
+bool valid_identifier(const std::string& s);
 
 // A view on one JSON object that records which keys were read.
 class ObjectReader {
@@ -54,7 +80,7 @@ class ObjectReader {
 
   bool valid() const { return valid_; }
   bool has(const char* key) const;
-  std::string pointer(const std::string& key) const { return pointer_ + "/" + key; }
+  std::string pointer(const std::string& key) const { return child_pointer(pointer_, key); }
   const std::string& pointer() const { return pointer_; }
   JsonIssues& issues() const { return issues_; }
 
@@ -66,7 +92,19 @@ class ObjectReader {
   long long integer(const char* key, long long fallback, long long min, long long max);
   std::string string(const char* key, const std::string& fallback);
   bool boolean(const char* key, bool fallback);
+  // A name of `table` (control/enum_names.hpp) naming a `what`; an unknown name is reported
+  // with the table's names as the accepted ones.
+  template <typename E, std::size_t N>
+  E enumerated(const char* key, const char* what, const control::EnumNames<E, N>& table, E fallback);
   std::optional<ObjectReader> object(const char* key);
+  // When `key` holds an object: read(ObjectReader& child), then the child's unknown keys.
+  template <typename Read>
+  void read_object(const char* key, Read&& read) {
+    if (auto child = object(key)) {
+      read(*child);
+      child->finish();
+    }
+  }
   const Json* array(const char* key);
   const Json* any(const char* key);  // present value of any type, or null
   void mark_known(const char* key) { known_.emplace_back(key); }
@@ -81,6 +119,14 @@ class ObjectReader {
   bool valid_;
   std::vector<std::string> known_;
 };
+
+template <typename E, std::size_t N>
+E ObjectReader::enumerated(const char* key, const char* what, const control::EnumNames<E, N>& table, E fallback) {
+  const std::string name = string(key, control::name_of(table, fallback));
+  if (const auto value = control::from_name(table, name)) return *value;
+  add_unknown_name(issues_, pointer(key), what, name, table);
+  return fallback;
+}
 
 // A number at `pointer` (for array elements): finite check included.
 std::optional<double> read_number(const Json& value, const std::string& pointer, JsonIssues& issues);

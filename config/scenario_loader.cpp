@@ -37,7 +37,7 @@ simulation::ReferenceSignal parse_reference(const Json& json, const std::string&
   ref.initial = r.number("initial", hold);
   if (const Json* steps = r.array("steps")) {
     for (std::size_t i = 0; i < steps->size(); ++i) {
-      ObjectReader s((*steps)[i], r.pointer("steps") + "/" + std::to_string(i), issues);
+      ObjectReader s((*steps)[i], child_pointer(r.pointer("steps"), i), issues);
       if (!s.valid()) continue;
       simulation::LevelStep step;
       step.time = s.non_negative("t", 0.0);
@@ -101,10 +101,7 @@ plant::QuadrotorParams parse_plant_params(ObjectReader& r, plant::QuadrotorParam
   p.sample_time = r.positive("sample_time", p.sample_time);
   p.rotor_speed_max = r.non_negative("rotor_speed_max", p.rotor_speed_max);
   p.substeps = static_cast<int>(r.integer("substeps", p.substeps, 1, 1000));
-  for (const std::string& e : p.validate()) {
-    const auto colon = e.find(':');
-    r.issues().add(r.pointer(e.substr(0, colon)), e.substr(colon + 2));
-  }
+  add_validation_issues(r.issues(), r.pointer(), p.validate());
   return p;
 }
 
@@ -165,7 +162,7 @@ simulation::Scenario parse_scenario(const Json& json, const std::string& pointer
       s.noise.applies.fill(false);
       for (std::size_t i = 0; i < signals->size(); ++i) {
         const Json& v = (*signals)[i];
-        const std::string at = noise->pointer("signals") + "/" + std::to_string(i);
+        const std::string at = child_pointer(noise->pointer("signals"), i);
         const int idx = v.is_string() ? state_index(v.get<std::string>()) : -1;
         if (!v.is_string())
           issues.add(at, "must be a state name, got " + describe(v));
@@ -185,7 +182,7 @@ simulation::Scenario parse_scenario(const Json& json, const std::string& pointer
   if (const Json* list = r.array("disturbances")) {
     static const std::vector<std::string> kinds = {"constant", "step", "pulse", "sine"};
     for (std::size_t i = 0; i < list->size(); ++i) {
-      ObjectReader d((*list)[i], r.pointer("disturbances") + "/" + std::to_string(i), issues);
+      ObjectReader d((*list)[i], child_pointer(r.pointer("disturbances"), i), issues);
       if (!d.valid()) continue;
       plant::DisturbanceComponent c;
       bool ok = true;
@@ -221,7 +218,7 @@ simulation::Scenario parse_scenario(const Json& json, const std::string& pointer
 
   if (const Json* list = r.array("faults")) {
     for (std::size_t i = 0; i < list->size(); ++i) {
-      ObjectReader f((*list)[i], r.pointer("faults") + "/" + std::to_string(i), issues);
+      ObjectReader f((*list)[i], child_pointer(r.pointer("faults"), i), issues);
       if (!f.valid()) continue;
       plant::RotorFault fault;
       fault.rotor = static_cast<int>(f.integer("rotor", 1, 1, 4));
@@ -272,12 +269,7 @@ simulation::Scenario parse_scenario(const Json& json, const std::string& pointer
   r.finish();
 
   // Cross-field rules the readers cannot see (ordering, consistency), named by field.
-  if (issues.empty()) {
-    for (const std::string& e : s.validate()) {
-      const auto colon = e.find(':');
-      issues.add(pointer + "/" + e.substr(0, colon), e.substr(colon + 2));
-    }
-  }
+  if (issues.empty()) add_validation_issues(issues, pointer, s.validate());
   return s;
 }
 
@@ -292,7 +284,7 @@ void check_control_periods(const simulation::Scenario& s, const plant::Quadrotor
     std::ostringstream m;
     m << "flies round(duration / sample_time) = round(" << s.duration << " / " << p.sample_time << ") = " << periods
       << " control periods; must be in [1, " << kMaxControlPeriods << "]";
-    issues.add(pointer + "/duration", m.str());
+    issues.add(child_pointer(pointer, "duration"), m.str());
   }
 }
 

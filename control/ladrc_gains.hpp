@@ -2,6 +2,8 @@
 // The three tunables of one LADRC loop (DESIGN.md section 3) and the choice of how its
 // observer is discretised.
 
+#include "control/enum_names.hpp"
+
 namespace ladrc::control {
 
 // One loop's gains. The plant is taken as y^(n) = f + b0 u with f the total disturbance.
@@ -19,5 +21,8 @@ struct LadrcGains {
 //   kEuler: forward Euler of (3.2); observer alone stable only for w0 Ts < 2 and, joined to
 //     a sampled plant, much earlier (DESIGN.md section 3). Kept for comparison.
 enum class EsoDiscretisation { kZeroOrderHold, kEuler };
+// Job files, gains.json and `simulate --eso` spell the discretisation so ("eso": "zoh").
+inline constexpr EnumNames<EsoDiscretisation, 2> kEsoDiscretisationNames{
+    {{EsoDiscretisation::kZeroOrderHold, "zoh"}, {EsoDiscretisation::kEuler, "euler"}}};
 
 }  // namespace ladrc::control

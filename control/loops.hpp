@@ -6,6 +6,8 @@
 #include <optional>
 #include <string_view>
 
+#include "control/enum_names.hpp"
+
 namespace ladrc::control {
 
 // Enumerator values index per-loop arrays (gains, states) in this order.
@@ -17,39 +19,24 @@ inline constexpr std::array<Loop, kLoopCount> kAllLoops = {Loop::kX,  Loop::kY, 
 
 constexpr int loop_index(Loop loop) { return static_cast<int>(loop); }
 
-constexpr const char* loop_name(Loop loop) {
-  switch (loop) {
-    case Loop::kX:
-      return "x";
-    case Loop::kY:
-      return "y";
-    case Loop::kZ:
-      return "z";
-    case Loop::kVx:
-      return "vx";
-    case Loop::kVy:
-      return "vy";
-    case Loop::kVz:
-      return "vz";
-    case Loop::kTheta:
-      return "theta";
-    case Loop::kPhi:
-      return "phi";
-    case Loop::kPsi:
-      return "psi";
-  }
-  return "";
-}
+// The names of the loops, in enumerator order (checked below).
+inline constexpr EnumNames<Loop, kLoopCount> kLoopNames{{{Loop::kX, "x"},
+                                                         {Loop::kY, "y"},
+                                                         {Loop::kZ, "z"},
+                                                         {Loop::kVx, "vx"},
+                                                         {Loop::kVy, "vy"},
+                                                         {Loop::kVz, "vz"},
+                                                         {Loop::kTheta, "theta"},
+                                                         {Loop::kPhi, "phi"},
+                                                         {Loop::kPsi, "psi"}}};
+static_assert(lists_in_enumerator_order(kLoopNames), "kLoopNames must list every loop in enumerator order");
+
+constexpr const char* loop_name(Loop loop) { return name_of(kLoopNames, loop); }
 
 // Order of the plant each loop controls: position and velocity loops see a first-order
 // plant (x' = vx, vx' ~ g u_x, vz' ~ U1/m - g); the angle loops a second-order one (2.2).
 constexpr int loop_order(Loop loop) { return loop == Loop::kTheta || loop == Loop::kPhi || loop == Loop::kPsi ? 2 : 1; }
 
-constexpr std::optional<Loop> loop_from_name(std::string_view name) {
-  for (const Loop loop : kAllLoops) {
-    if (name == loop_name(loop)) return loop;
-  }
-  return std::nullopt;
-}
+constexpr std::optional<Loop> loop_from_name(std::string_view name) { return from_name(kLoopNames, name); }
 
 }  // namespace ladrc::control

@@ -2,33 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 
 namespace ladrc::objectives {
 
-const char* criterion_name(Criterion c) {
-  switch (c) {
-    case Criterion::kItae:
-      return "itae";
-    case Criterion::kIae:
-      return "iae";
-    case Criterion::kIse:
-      return "ise";
-    case Criterion::kItse:
-      return "itse";
-  }
-  return "itae";
-}
+namespace {
 
-bool criterion_from_name(const std::string& name, Criterion& out) {
-  for (Criterion c : {Criterion::kItae, Criterion::kIae, Criterion::kIse, Criterion::kItse}) {
-    if (name == criterion_name(c)) {
-      out = c;
-      return true;
-    }
-  }
-  return false;
-}
+// The integral each criterion scores, indexed by Criterion (kCriterionNames's order).
+constexpr double simulation::ChannelMetrics::*kCriterionIntegral[] = {
+    &simulation::ChannelMetrics::itae, &simulation::ChannelMetrics::iae, &simulation::ChannelMetrics::ise,
+    &simulation::ChannelMetrics::itse};
+static_assert(std::size(kCriterionIntegral) == kCriterionNames.size(), "one integral per criterion");
+
+}  // namespace
 
 std::vector<std::string> CostSpec::validate() const {
   std::vector<std::string> errors;
@@ -62,21 +49,7 @@ double rollout_cost(const CostSpec& spec, const simulation::RolloutMetrics& m) {
   for (int c = 0; c < simulation::kChannelCount; ++c) {
     const simulation::ChannelMetrics& ch = m.channels[c];
     if (!ch.tracked || spec.weights[c] == 0.0) continue;
-    double criterion = 0.0;
-    switch (spec.criterion) {
-      case Criterion::kItae:
-        criterion = ch.itae;
-        break;
-      case Criterion::kIae:
-        criterion = ch.iae;
-        break;
-      case Criterion::kIse:
-        criterion = ch.ise;
-        break;
-      case Criterion::kItse:
-        criterion = ch.itse;
-        break;
-    }
+    const double criterion = ch.*kCriterionIntegral[static_cast<int>(spec.criterion)];
     cost += spec.weights[c] * criterion;
     cost += spec.overshoot_weight * ch.overshoot_percent;
     if (spec.settling_weight > 0.0) {

@@ -7,13 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "control/enum_names.hpp"
 #include "simulation/rollout_metrics.hpp"
 
 namespace ladrc::objectives {
 
 enum class Criterion : int { kItae = 0, kIae, kIse, kItse };
-const char* criterion_name(Criterion c);
-bool criterion_from_name(const std::string& name, Criterion& out);
+// Job files and gains.json spell the criterion so ("criterion": "itae").
+inline constexpr control::EnumNames<Criterion, 4> kCriterionNames{
+    {{Criterion::kItae, "itae"}, {Criterion::kIae, "iae"}, {Criterion::kIse, "ise"}, {Criterion::kItse, "itse"}}};
+static_assert(control::lists_in_enumerator_order(kCriterionNames), "one name per criterion, in enumerator order");
+constexpr const char* criterion_name(Criterion c) { return control::name_of(kCriterionNames, c); }
 
 struct CostSpec {
   Criterion criterion = Criterion::kItae;  // the paper scores with ITAE

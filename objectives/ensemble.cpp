@@ -7,28 +7,6 @@
 
 namespace ladrc::objectives {
 
-const char* aggregate_name(Aggregate a) {
-  switch (a) {
-    case Aggregate::kMean:
-      return "mean";
-    case Aggregate::kWorst:
-      return "worst";
-    case Aggregate::kCvar:
-      return "cvar";
-  }
-  return "mean";
-}
-
-bool aggregate_from_name(const std::string& name, Aggregate& out) {
-  for (Aggregate a : {Aggregate::kMean, Aggregate::kWorst, Aggregate::kCvar}) {
-    if (name == aggregate_name(a)) {
-      out = a;
-      return true;
-    }
-  }
-  return false;
-}
-
 std::vector<std::string> EnsembleSpec::validate() const {
   std::vector<std::string> errors;
   if (!(cvar_alpha > 0.0 && cvar_alpha <= 1.0)) {

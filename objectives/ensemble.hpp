@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "control/enum_names.hpp"
+
 namespace ladrc::objectives {
 
 enum class Aggregate : int {
@@ -12,8 +14,11 @@ enum class Aggregate : int {
   kWorst,  // largest weighted cost: robust to the worst member
   kCvar,   // conditional value at risk: weighted mean of the worst alpha of the weight
 };
-const char* aggregate_name(Aggregate a);
-bool aggregate_from_name(const std::string& name, Aggregate& out);
+// Job files and gains.json spell the aggregation so ("aggregate": "cvar").
+inline constexpr control::EnumNames<Aggregate, 3> kAggregateNames{
+    {{Aggregate::kMean, "mean"}, {Aggregate::kWorst, "worst"}, {Aggregate::kCvar, "cvar"}}};
+static_assert(control::lists_in_enumerator_order(kAggregateNames), "one name per aggregate, in enumerator order");
+constexpr const char* aggregate_name(Aggregate a) { return control::name_of(kAggregateNames, a); }
 
 struct EnsembleSpec {
   Aggregate aggregate = Aggregate::kMean;

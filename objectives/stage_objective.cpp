@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,17 +14,12 @@
 namespace ladrc::objectives {
 namespace {
 
-double& field_of(control::LadrcGains<double>& g, GainField f) {
-  switch (f) {
-    case GainField::kB0:
-      return g.b0;
-    case GainField::kW0:
-      return g.w0;
-    case GainField::kWc:
-      return g.wc;
-  }
-  return g.b0;
-}
+// The member each GainField names, indexed by GainField (kGainFieldNames's order).
+constexpr double control::LadrcGains<double>::*kGainMember[] = {
+    &control::LadrcGains<double>::b0, &control::LadrcGains<double>::w0, &control::LadrcGains<double>::wc};
+static_assert(std::size(kGainMember) == kGainFieldNames.size(), "one member per gain field");
+
+double& field_of(control::LadrcGains<double>& g, GainField f) { return g.*kGainMember[static_cast<int>(f)]; }
 
 // (outer, inner) pairs of the cascades of DESIGN.md section 3.
 constexpr std::pair<control::Loop, control::Loop> kCascadePairs[] = {{control::Loop::kX, control::Loop::kVx},
@@ -33,18 +29,6 @@ constexpr std::pair<control::Loop, control::Loop> kCascadePairs[] = {{control::L
                                                                      {control::Loop::kZ, control::Loop::kVz}};
 
 }  // namespace
-
-const char* gain_field_name(GainField f) {
-  switch (f) {
-    case GainField::kB0:
-      return "b0";
-    case GainField::kW0:
-      return "w0";
-    case GainField::kWc:
-      return "wc";
-  }
-  return "b0";
-}
 
 std::vector<std::string> StageConstraints::validate() const {
   std::vector<std::string> errors;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "control/enum_names.hpp"
 #include "control/ladrc_gains.hpp"
 #include "control/loops.hpp"
 #include "objectives/controller_setup.hpp"
@@ -24,7 +25,11 @@
 namespace ladrc::objectives {
 
 enum class GainField : int { kB0 = 0, kW0 = 1, kWc = 2 };
-const char* gain_field_name(GainField f);
+// Gains files and job bounds key each gain so ("b0": ..., "w0": ..., "wc": ...).
+inline constexpr control::EnumNames<GainField, 3> kGainFieldNames{
+    {{GainField::kB0, "b0"}, {GainField::kW0, "w0"}, {GainField::kWc, "wc"}}};
+static_assert(control::lists_in_enumerator_order(kGainFieldNames), "one name per gain, in enumerator order");
+constexpr const char* gain_field_name(GainField f) { return control::name_of(kGainFieldNames, f); }
 
 struct TunedGain {
   control::Loop loop;

@@ -12,7 +12,7 @@ Summary minimize_hpso(const Problem& problem, const HpsoOptions& options, const 
 
   const HpsoRefinement& refinement = options.refinement;
   const SteepestDescentOptions descent = refinement.descent;
-  const double target = stop.target_cost;
+  const double target = stop.target;
   const bool resume = refinement.resume_descent;
   const double share = refinement.descent_share;
   const bool carry = refinement.carry_step;

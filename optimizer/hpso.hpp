@@ -35,8 +35,8 @@ namespace ladrc::optimizer {
 inline SteepestDescentOptions hpso_descent_defaults() {
   SteepestDescentOptions d;
   d.gradient = GradientScheme::kForward;
-  d.max_iterations = 3;
-  d.max_expansions = 4;
+  d.descent_iterations = 3;
+  d.descent_expansions = 4;
   return d;
 }
 

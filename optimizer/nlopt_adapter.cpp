@@ -247,7 +247,7 @@ Summary minimize_nlopt(const Problem& problem, const NloptOptions& options, cons
 
   const unsigned d = unsigned(problem.dim());
   const std::string name = options.canonical_name();
-  CountedObjective objective(problem, stop.max_evaluations);
+  CountedObjective objective(problem, stop.budget);
   RunRecorder recorder(stop, objective);
 
   OptHandle opt(nlopt_create(*find_algorithm(options.algorithm), d));
@@ -260,14 +260,14 @@ Summary minimize_nlopt(const Problem& problem, const NloptOptions& options, cons
   // wrapped product could be 0, which NLopt reads as "no limit"). A limit beyond NLopt's int
   // is left to the callback, which enforces both limits itself.
   std::size_t maxeval = std::numeric_limits<std::size_t>::max();
-  if (stop.max_evaluations > 0) maxeval = std::min(maxeval, stop.max_evaluations);
-  if (stop.max_iterations > 0) {
-    maxeval = std::min(maxeval, saturating_product(stop.max_iterations, options.evaluations_per_iteration));
+  if (stop.budget > 0) maxeval = std::min(maxeval, stop.budget);
+  if (stop.iterations > 0) {
+    maxeval = std::min(maxeval, saturating_product(stop.iterations, options.evaluations_per_iteration));
   }
   if (maxeval <= std::size_t(std::numeric_limits<int>::max())) {
     check(nlopt_set_maxeval(opt.get(), int(maxeval)), "set_maxeval");
   }
-  if (std::isfinite(stop.target_cost)) check(nlopt_set_stopval(opt.get(), stop.target_cost), "set_stopval");
+  if (std::isfinite(stop.target)) check(nlopt_set_stopval(opt.get(), stop.target), "set_stopval");
   // An explicit (disabled) absolute x tolerance: NLopt 2.7.1 allocates xtol_abs lazily and
   // GN_MLSL without a local optimiser copies it from a null pointer (segfault) otherwise.
   check(nlopt_set_xtol_abs1(opt.get(), 0.0), "set_xtol_abs1");
@@ -281,7 +281,7 @@ Summary minimize_nlopt(const Problem& problem, const NloptOptions& options, cons
   state.opt = opt.get();
   state.per_iteration = options.evaluations_per_iteration;
   state.fd_step = options.fd_step;
-  state.target = stop.target_cost;
+  state.target = stop.target;
 
   const std::string local_name = effective_local(options);
   if (!local_name.empty()) {

@@ -45,7 +45,7 @@ struct NloptOptions {
   // Local optimiser for MLSL / AUGLAG variants; empty = LN_BOBYQA where one is required.
   std::string local_algorithm;
   // NLopt has no iterations of its own; this many evaluations make one history record and
-  // one "iteration" for max_iterations and stall_iterations (100 = one Table 2 swarm, so the
+  // one "iteration" for stop iterations and stall_iterations (100 = one Table 2 swarm, so the
   // default limits match pso/hpso).
   std::size_t evaluations_per_iteration = 100;
   // NLopt's own relative tolerances on x and f; 0 = off, so that, like the swarm, a run

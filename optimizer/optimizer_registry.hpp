@@ -18,9 +18,12 @@
 namespace ladrc::optimizer {
 
 struct OptimizerOptions {
+  // Field names are the keys of a job's "optimizer" object (docs/jobs.md): "name" there is
+  // this name, and a validation issue's field after its section prefix is the key to report.
+  //
   // "pso", "hpso" (the paper's hybrid, the default), "sd" (multi-start steepest descent)
   // or "nlopt:<NAME>[+<LOCAL>]"; for NLopt the name sets nlopt.algorithm/local_algorithm.
-  std::string optimizer = "hpso";
+  std::string name = "hpso";
   // Every random stream is keyed by this seed; same seed => same result on any thread count.
   std::uint64_t seed = 0;
   StoppingCriteria stop;
@@ -31,12 +34,12 @@ struct OptimizerOptions {
 
   HpsoOptions hpso_options() const { return HpsoOptions{pso, hpso}; }
 
-  // Every issue, with fields prefixed "stop.", "pso.", "sd.", "nlopt." ("optimizer" for
+  // Every issue, with fields prefixed "stop.", "pso.", "sd.", "hpso.", "nlopt." ("name" for
   // the name). Only the sections the chosen optimiser uses are checked.
   OptionIssues validate() const;
 };
 
-// The names accepted by OptimizerOptions::optimizer, NLopt ones spelled out in full
+// The names accepted by OptimizerOptions::name, NLopt ones spelled out in full
 // ("nlopt:GN_CRS2_LM", ...).
 std::vector<std::string> optimizer_names();
 

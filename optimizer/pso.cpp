@@ -74,7 +74,7 @@ Summary run_swarm(const Problem& problem, const PsoOptions& options, const Stopp
   const Eigen::Index d = Eigen::Index(problem.dim());
   const Eigen::Index n = Eigen::Index(options.swarm_size);
   const double vmax = options.velocity_clamp;
-  CountedObjective objective(problem, stop.max_evaluations);
+  CountedObjective objective(problem, stop.budget);
   RunRecorder recorder(stop, objective);
 
   Eigen::MatrixXd x(d, n), v(d, n);

@@ -15,17 +15,15 @@ double RunRecorder::elapsed_seconds() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-bool RunRecorder::target_reached() const {
-  return objective_.has_best() && objective_.best_cost() <= stop_.target_cost;
-}
+bool RunRecorder::target_reached() const { return objective_.has_best() && objective_.best_cost() <= stop_.target; }
 
 double RunRecorder::progress() const {
   double p = 0.0;
-  if (stop_.max_iterations > 1) {
-    p = std::max(p, double(iterations_) / double(stop_.max_iterations - 1));
+  if (stop_.iterations > 1) {
+    p = std::max(p, double(iterations_) / double(stop_.iterations - 1));
   }
-  if (stop_.max_evaluations > 0) {
-    p = std::max(p, double(objective_.evaluations()) / double(stop_.max_evaluations));
+  if (stop_.budget > 0) {
+    p = std::max(p, double(objective_.evaluations()) / double(stop_.budget));
   }
   return std::min(p, 1.0);
 }
@@ -58,7 +56,7 @@ std::optional<StopReason> RunRecorder::end_iteration_with_mean(double mean_cost)
 
   if (target_reached()) return StopReason::kTargetReached;
   if (objective_.exhausted()) return StopReason::kMaxEvaluations;
-  if (stop_.max_iterations > 0 && iterations_ >= stop_.max_iterations) return StopReason::kMaxIterations;
+  if (stop_.iterations > 0 && iterations_ >= stop_.iterations) return StopReason::kMaxIterations;
   if (stop_.stall_iterations > 0 && stalled_for_ >= stop_.stall_iterations) return StopReason::kStalled;
   return std::nullopt;
 }
@@ -68,9 +66,9 @@ std::string RunRecorder::default_message(StopReason reason) const {
     case StopReason::kMaxIterations:
       return std::to_string(iterations_) + " iterations";
     case StopReason::kMaxEvaluations:
-      return "budget of " + std::to_string(stop_.max_evaluations) + " evaluations spent";
+      return "budget of " + std::to_string(stop_.budget) + " evaluations spent";
     case StopReason::kTargetReached:
-      return "best cost <= target " + issue_value(stop_.target_cost);
+      return "best cost <= target " + issue_value(stop_.target);
     case StopReason::kStalled:
       return "no improvement > " + issue_value(stop_.stall_tolerance) + " (relative) for " +
              std::to_string(stop_.stall_iterations) + " iterations";

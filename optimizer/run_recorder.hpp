@@ -26,8 +26,8 @@ class RunRecorder {
   // Same, with the mean given directly.
   std::optional<StopReason> end_iteration_with_mean(double mean_cost);
 
-  // Fraction of the run used so far, in [0, 1]: the larger of iterations / max_iterations
-  // and evaluations / max_evaluations over the limits that are set. Drives schedules (PSO
+  // Fraction of the run used so far, in [0, 1]: the larger of iterations / stop.iterations
+  // and evaluations / stop.budget over the limits that are set. Drives schedules (PSO
   // inertia) so that they end on time whichever limit binds.
   double progress() const;
   std::size_t iterations() const { return iterations_; }

@@ -16,7 +16,7 @@ OptionIssues SteepestDescentOptions::validate() const {
     issues.push_back({"initial_step", issue_value(initial_step),
                       "must be in (0, 2] (unit-box distance; the box diagonal is sqrt(d))"});
   }
-  if (max_iterations == 0) issues.push_back({"max_iterations", "0", "must be >= 1"});
+  if (descent_iterations == 0) issues.push_back({"descent_iterations", "0", "must be >= 1"});
   if (!(fd_step > 0.0 && fd_step <= 0.1)) {
     issues.push_back({"fd_step", issue_value(fd_step), "must be in (0, 0.1] (unit coordinates)"});
   }
@@ -30,9 +30,9 @@ OptionIssues SteepestDescentOptions::validate() const {
   }
   if (!(step_tolerance >= 0.0)) issues.push_back({"step_tolerance", issue_value(step_tolerance), "must be >= 0"});
   if (!(cost_tolerance >= 0.0)) issues.push_back({"cost_tolerance", issue_value(cost_tolerance), "must be >= 0"});
-  if (max_expansions > 60) {
-    issues.push_back(
-        {"max_expansions", issue_value(max_expansions), "must be <= 60 (the step is capped at initial_step anyway)"});
+  if (descent_expansions > 60) {
+    issues.push_back({"descent_expansions", issue_value(descent_expansions),
+                      "must be <= 60 (the step is capped at initial_step anyway)"});
   }
   return issues;
 }
@@ -113,7 +113,7 @@ DescentResult descend(CountedObjective& objective, const Eigen::VectorXd& x0, do
     return result;
   };
 
-  for (std::size_t it = 0; it < options.max_iterations; ++it) {
+  for (std::size_t it = 0; it < options.descent_iterations; ++it) {
     if (cost <= target_cost) return stop(StopReason::kTargetReached, "target reached");
     if (!fd_gradient(objective, allowed(), x, cost, options, gradient)) {
       return stop(StopReason::kMaxEvaluations, "budget too small for the next gradient");
@@ -152,7 +152,7 @@ DescentResult descend(CountedObjective& objective, const Eigen::VectorXd& x0, do
         // Growth: the first trial was accepted, so the step may be too short; walk on along
         // the same direction while longer steps keep lowering the cost.
         if (bt == 0) {
-          for (std::size_t e = 0; e < options.max_expansions && t < options.initial_step; ++e) {
+          for (std::size_t e = 0; e < options.descent_expansions && t < options.initial_step; ++e) {
             const double longer = std::min(options.initial_step, t / options.backtrack);
             const Eigen::VectorXd z = (start + longer * direction).cwiseMax(0.0).cwiseMin(1.0);
             if ((z - x).norm() < options.step_tolerance) break;
@@ -190,7 +190,7 @@ Summary minimize_steepest_descent(const Problem& problem, const SteepestDescentO
   append_prefixed(issues, stop.validate(), "stop");
   if (!issues.empty()) throw std::invalid_argument("sd: invalid options: " + join(issues));
 
-  CountedObjective objective(problem, stop.max_evaluations);
+  CountedObjective objective(problem, stop.budget);
   RunRecorder recorder(stop, objective);
   const std::size_t d = problem.dim();
   std::size_t searches = 0, improvements = 0, local_evaluations = 0;
@@ -203,7 +203,7 @@ Summary minimize_steepest_descent(const Problem& problem, const SteepestDescentO
     double cost = 0.0;
     double final_cost = objective.best_cost();
     if (objective.evaluate_one(x, cost)) {
-      const DescentResult r = descend(objective, x, cost, options, DescentLimits{stop.target_cost, 0.0, 0});
+      const DescentResult r = descend(objective, x, cost, options, DescentLimits{stop.target, 0.0, 0});
       ++searches;
       local_evaluations += r.evaluations;
       if (r.cost < cost) ++improvements;

@@ -13,7 +13,7 @@
 //      accept the first t = t0, t0 b, t0 b^2, ... with f(y) <= f + armijo g.(y - x).
 //      t0 is l on the first iteration, then min(l, t_accepted / b) (one step longer than
 //      last time), which saves most of the halvings near a minimum.
-// It stops on: max_iterations, |g_p| <= gradient_tolerance, no acceptable step within
+// It stops on: descent_iterations, |g_p| <= gradient_tolerance, no acceptable step within
 // max_backtracks halvings (or the step shrank below step_tolerance), a relative decrease
 // below cost_tolerance, the target cost, or a budget too small for the next gradient.
 
@@ -39,7 +39,7 @@ struct SteepestDescentOptions {
   // Descent iterations per run. Steepest descent zig-zags in narrow valleys, so more than a
   // few tens rarely pay for their gradients inside a swarm; a run that still improves is
   // resumed by the next improvement of the global best.
-  std::size_t max_iterations = 20;
+  std::size_t descent_iterations = 20;
   // Central differences: the O(h^2) error keeps the direction usable near a minimum where
   // forward differences (O(h)) point wrong; costs 2d instead of d evaluations.
   GradientScheme gradient = GradientScheme::kCentral;
@@ -62,7 +62,7 @@ struct SteepestDescentOptions {
   // longer steps (each 1/backtrack times the last, capped at initial_step) along the same
   // direction while each still decreases the cost, keeping the best. A start that was too
   // short then costs a few line points instead of a new gradient. 0 = off (plain Armijo).
-  std::size_t max_expansions = 0;
+  std::size_t descent_expansions = 0;
 
   OptionIssues validate() const;
 };

@@ -6,24 +6,6 @@
 
 namespace ladrc::simulation {
 
-const char* divergence_reason_name(DivergenceReason reason) {
-  switch (reason) {
-    case DivergenceReason::kNone:
-      return "none";
-    case DivergenceReason::kNonFinite:
-      return "non_finite_state";
-    case DivergenceReason::kTilt:
-      return "tilt_limit";
-    case DivergenceReason::kGroundImpact:
-      return "ground_impact";
-    case DivergenceReason::kRunaway:
-      return "runaway";
-    case DivergenceReason::kSpin:
-      return "spin";
-  }
-  return "unknown";
-}
-
 RolloutMetrics initial_metrics(const Scenario& scenario,
                                const std::array<std::vector<StepEvent>, kChannelCount>& events) {
   RolloutMetrics m;

@@ -6,12 +6,24 @@
 #include <cmath>
 #include <limits>
 
+#include "control/enum_names.hpp"
 #include "simulation/scenario.hpp"
 
 namespace ladrc::simulation {
 
 enum class DivergenceReason : int { kNone = 0, kNonFinite, kTilt, kGroundImpact, kRunaway, kSpin };
-const char* divergence_reason_name(DivergenceReason reason);
+// Metrics files and the simulate report spell the reason so ("divergence_reason": "tilt_limit").
+inline constexpr control::EnumNames<DivergenceReason, 6> kDivergenceReasonNames{
+    {{DivergenceReason::kNone, "none"},
+     {DivergenceReason::kNonFinite, "non_finite_state"},
+     {DivergenceReason::kTilt, "tilt_limit"},
+     {DivergenceReason::kGroundImpact, "ground_impact"},
+     {DivergenceReason::kRunaway, "runaway"},
+     {DivergenceReason::kSpin, "spin"}}};
+static_assert(control::lists_in_enumerator_order(kDivergenceReasonNames), "one name per reason, in enumerator order");
+constexpr const char* divergence_reason_name(DivergenceReason reason) {
+  return control::name_of(kDivergenceReasonNames, reason);
+}
 
 struct ChannelMetrics {
   bool tracked = false;

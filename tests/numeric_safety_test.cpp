@@ -157,7 +157,7 @@ TEST(NumericSafety, OptimiserOnAHugeBoxNeverReceivesNanOrInf) {
                                      }
                                    });
   optimizer::OptimizerOptions options = stage.optimizer;
-  options.stop.max_evaluations = 240;
+  options.stop.budget = 240;
   options.pso.bounds = optimizer::BoundHandling::kClamp;  // particles pile up on the walls
   const optimizer::Summary summary = optimizer::minimize(problem, options);
   EXPECT_GT(seen, 100u);

@@ -34,9 +34,9 @@ TEST(NloptAdapter, HonoursTheBudgetWhenAnyAlgorithmRuns) {
                            "nlopt:LN_BOBYQA", "nlopt:LN_SBPLX", "nlopt:LN_COBYLA", "nlopt:G_MLSL_LDS+LN_BOBYQA",
                            "nlopt:GN_MLSL", "nlopt:AUGLAG+LN_SBPLX", "nlopt:LD_LBFGS", "nlopt:LD_MMA"}) {
     OptimizerOptions o;
-    o.optimizer = name;
-    o.stop.max_iterations = 0;
-    o.stop.max_evaluations = 777;
+    o.name = name;
+    o.stop.iterations = 0;
+    o.stop.budget = 777;
     o.nlopt.xtol_rel = 0.0;
     CountingSphere sphere;
     const Summary s = minimize(sphere.problem(), o);
@@ -63,7 +63,7 @@ TEST(NloptAdapter, RethrowsTheObjectivesExceptionWhenItThrowsInsideTheCallback) 
     NloptOptions o;
     o.algorithm = algorithm;
     StoppingCriteria stop;
-    stop.max_evaluations = 1000;
+    stop.budget = 1000;
     try {
       minimize_nlopt(throwing, o, stop, 1);
       FAIL() << algorithm << ": expected the objective's exception";
@@ -76,9 +76,9 @@ TEST(NloptAdapter, RethrowsTheObjectivesExceptionWhenItThrowsInsideTheCallback) 
 
 TEST(NloptAdapter, ReportsTargetReachedWhenTheTargetIsMet) {
   OptimizerOptions o;
-  o.optimizer = "nlopt:LN_BOBYQA";
-  o.stop.max_evaluations = 5000;
-  o.stop.target_cost = 1e-6;
+  o.name = "nlopt:LN_BOBYQA";
+  o.stop.budget = 5000;
+  o.stop.target = 1e-6;
   CountingSphere sphere;
   const Summary s = minimize(sphere.problem(), o);
   EXPECT_EQ(s.stop_reason, StopReason::kTargetReached);
@@ -104,33 +104,33 @@ TEST(NloptAdapter, ParsesAndNamesTheLocalOptimiserWhenGivenAfterPlus) {
 
 TEST(NloptAdapter, RefusesUnknownOrMisusedNamesWhenValidated) {
   OptimizerOptions o;
-  o.optimizer = "nlopt:GN_NOPE";
+  o.name = "nlopt:GN_NOPE";
   OptionIssues issues = o.validate();
   ASSERT_EQ(issues.size(), 1u);
   EXPECT_EQ(issues[0].field, "nlopt.algorithm");
   EXPECT_EQ(issues[0].value, "GN_NOPE");
-  o.optimizer = "nlopt:LN_BOBYQA+LN_SBPLX";  // BOBYQA takes no local optimiser
+  o.name = "nlopt:LN_BOBYQA+LN_SBPLX";  // BOBYQA takes no local optimiser
   issues = o.validate();
   ASSERT_EQ(issues.size(), 1u);
   EXPECT_EQ(issues[0].field, "nlopt.local_algorithm");
-  o.optimizer = "nlopt:GD_STOGO";  // not compiled into Debian's NLopt 2.7.1
+  o.name = "nlopt:GD_STOGO";  // not compiled into Debian's NLopt 2.7.1
   EXPECT_FALSE(o.validate().empty());
-  o.optimizer = "cmaes";
+  o.name = "cmaes";
   issues = o.validate();
   ASSERT_EQ(issues.size(), 1u);
-  EXPECT_EQ(issues[0].field, "optimizer");
+  EXPECT_EQ(issues[0].field, "name");
 }
 
 TEST(NloptAdapter, RefusesNewuoaBoundWhenValidatedBecauseItCanHangInsideNlopt) {
   // LN_NEWUOA_BOUND looped forever inside NLopt's MMA subproblem (no callback, so no
   // force_stop) on a shifted 10-d Rosenbrock with a budget of 2000 (stevengj/nlopt#117).
   OptimizerOptions o;
-  o.optimizer = "nlopt:LN_NEWUOA_BOUND";
+  o.name = "nlopt:LN_NEWUOA_BOUND";
   OptionIssues issues = o.validate();
   ASSERT_EQ(issues.size(), 1u);
   EXPECT_EQ(issues[0].field, "nlopt.algorithm");
   EXPECT_NE(issues[0].rule.find("LN_BOBYQA"), std::string::npos) << issues[0].rule;
-  o.optimizer = "nlopt:G_MLSL+LN_NEWUOA_BOUND";
+  o.name = "nlopt:G_MLSL+LN_NEWUOA_BOUND";
   issues = o.validate();
   ASSERT_EQ(issues.size(), 1u);
   EXPECT_EQ(issues[0].field, "nlopt.local_algorithm");
@@ -141,8 +141,8 @@ TEST(NloptAdapter, ReturnsABestPointWhenTheBudgetIsSmallerThanOneGradient) {
   // after none, reporting best_cost = inf and an empty best_x.
   for (const char* name : {"nlopt:LD_LBFGS", "nlopt:LD_MMA"}) {
     OptimizerOptions o;
-    o.optimizer = name;
-    o.stop.max_evaluations = 3;
+    o.name = name;
+    o.stop.budget = 3;
     CountingSphere sphere;
     const Summary s = minimize(sphere.problem(4), o);
     EXPECT_EQ(s.evaluations, 1u) << name;
@@ -157,8 +157,8 @@ TEST(NloptAdapter, ThrowsInvalidArgumentWhenNloptRefusesTheProblemBeforeAnyEvalu
   // NEWUOA needs d >= 2: NLopt returns INVALID_ARGS without calling back. There is no best
   // point, so a Summary would carry best_cost = inf; the caller gets the reason instead.
   OptimizerOptions o;
-  o.optimizer = "nlopt:LN_NEWUOA";
-  o.stop.max_evaluations = 100;
+  o.name = "nlopt:LN_NEWUOA";
+  o.stop.budget = 100;
   const TestProblem line(TestFunction::kSphere, 1);
   try {
     minimize(line.make_problem(), o);
@@ -182,7 +182,7 @@ TEST(NloptAdapter, StopsWithFailureWhenNloptProposesANonFinitePoint) {
   NloptOptions o;
   o.algorithm = "LD_MMA";
   StoppingCriteria stop;
-  stop.max_evaluations = 300;
+  stop.budget = 300;
   const Summary s = minimize_nlopt(sawtooth, o, stop, 1);
   EXPECT_EQ(s.stop_reason, StopReason::kFailure);
   EXPECT_NE(s.message.find("non-finite point"), std::string::npos) << s.message;
@@ -194,10 +194,10 @@ TEST(NloptAdapter, StopsWithFailureWhenNloptProposesANonFinitePoint) {
 TEST(NloptAdapter, HonoursTheBudgetWhenIterationsTimesBlockSizeWouldOverflow) {
   // (2^62 + 1) x 4 wraps to 4 in 64 bits: the run used to stop after 4 evaluations.
   OptimizerOptions o;
-  o.optimizer = "nlopt:GN_CRS2_LM";
-  o.stop.max_iterations = (std::size_t(1) << 62) + 1;
+  o.name = "nlopt:GN_CRS2_LM";
+  o.stop.iterations = (std::size_t(1) << 62) + 1;
   o.nlopt.evaluations_per_iteration = 4;
-  o.stop.max_evaluations = 500;
+  o.stop.budget = 500;
   CountingSphere sphere;
   const Summary s = minimize(sphere.problem(), o);
   EXPECT_EQ(s.evaluations, 500u);

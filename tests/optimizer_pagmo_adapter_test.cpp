@@ -55,8 +55,8 @@ PagmoOptions options_for(const std::string& algorithm, std::size_t population = 
 TEST(PagmoAdapter, SpendsExactlyTheBudgetInsideTheBoxWhenEveryAlgorithmRunsOnRosenbrock) {
   for (const char* name : kAlgorithms) {
     StoppingCriteria stop;
-    stop.max_iterations = 0;
-    stop.max_evaluations = 1234;  // not a multiple of the population: the last generation is cut
+    stop.iterations = 0;
+    stop.budget = 1234;  // not a multiple of the population: the last generation is cut
     Recorded r;
     // pagmo's sade and de1220 stop on a flat population (ftol/xtol 1e-6) only near the
     // optimum; rosenbrock-5 is far from flat after 1234 evaluations.
@@ -76,8 +76,8 @@ TEST(PagmoAdapter, SpendsExactlyTheBudgetInsideTheBoxWhenEveryAlgorithmRunsOnRos
 TEST(PagmoAdapter, GivesBitIdenticalResultsWhenRunTwiceWithTheSameSeed) {
   for (const char* name : kAlgorithms) {
     StoppingCriteria stop;
-    stop.max_iterations = 0;
-    stop.max_evaluations = 1000;
+    stop.iterations = 0;
+    stop.budget = 1000;
     Recorded a, b, c;
     const Summary first = minimize_pagmo(a.problem(TestFunction::kRastrigin, 4), options_for(name), stop, 11);
     const Summary again = minimize_pagmo(b.problem(TestFunction::kRastrigin, 4), options_for(name), stop, 11);
@@ -91,8 +91,8 @@ TEST(PagmoAdapter, GivesBitIdenticalResultsWhenRunTwiceWithTheSameSeed) {
 
 TEST(PagmoAdapter, EvaluatesWholeGenerationsAsOneBatchWhenTheAlgorithmHasBatchEvaluation) {
   StoppingCriteria stop;
-  stop.max_iterations = 0;
-  stop.max_evaluations = 250;
+  stop.iterations = 0;
+  stop.budget = 250;
   Recorded gen, plain;
   minimize_pagmo(gen.problem(TestFunction::kSphere, 3), options_for("pso_gen", 50), stop, 1);
   // Initial population and four generations of 50 each, one batch apiece.
@@ -108,8 +108,8 @@ TEST(PagmoAdapter, EvaluatesWholeGenerationsAsOneBatchWhenTheAlgorithmHasBatchEv
 TEST(PagmoAdapter, SolvesTheSphereWhenGivenAModestBudget) {
   for (const char* name : kAlgorithms) {
     StoppingCriteria stop;
-    stop.max_iterations = 0;
-    stop.max_evaluations = 20000;
+    stop.iterations = 0;
+    stop.budget = 20000;
     Recorded r;
     const Summary s = minimize_pagmo(r.problem(TestFunction::kSphere, 5), options_for(name), stop, 5);
     // The sphere's box is [-5.12, 5.12]^5 (initial costs ~40): every method gets close.
@@ -120,9 +120,9 @@ TEST(PagmoAdapter, SolvesTheSphereWhenGivenAModestBudget) {
 
 TEST(PagmoAdapter, StopsAtTheTargetAndAtTheIterationLimit) {
   StoppingCriteria stop;
-  stop.max_iterations = 0;
-  stop.max_evaluations = 50000;
-  stop.target_cost = 1.0;
+  stop.iterations = 0;
+  stop.budget = 50000;
+  stop.target = 1.0;
   Recorded r;
   const Summary s = minimize_pagmo(r.problem(TestFunction::kSphere, 3), options_for("sade"), stop, 2);
   EXPECT_EQ(s.stop_reason, StopReason::kTargetReached);
@@ -130,7 +130,7 @@ TEST(PagmoAdapter, StopsAtTheTargetAndAtTheIterationLimit) {
   EXPECT_LT(s.evaluations, 50000u);
 
   StoppingCriteria iterations;
-  iterations.max_iterations = 6;
+  iterations.iterations = 6;
   Recorded q;
   const Summary t = minimize_pagmo(q.problem(TestFunction::kSphere, 3), options_for("pso"), iterations, 2);
   EXPECT_EQ(t.stop_reason, StopReason::kMaxIterations);
@@ -147,8 +147,8 @@ TEST(PagmoAdapter, RethrowsTheObjectivesExceptionWhenItThrowsInsideEvolve) {
     for (Eigen::Index j = 0; j < p.cols(); ++j) c[std::size_t(j)] = p.col(j).squaredNorm();
   });
   StoppingCriteria stop;
-  stop.max_evaluations = 1000;
-  stop.max_iterations = 0;
+  stop.budget = 1000;
+  stop.iterations = 0;
   for (const char* name : kAlgorithms) {
     *calls = 0;
     EXPECT_THROW(minimize_pagmo(throwing, options_for(name), stop, 1), std::runtime_error) << name;
@@ -169,7 +169,7 @@ TEST(PagmoAdapter, RefusesUnknownNamesAndTooSmallPopulationsWithTheFieldNamed) {
   EXPECT_NE(issues[0].rule.find(">= 5"), std::string::npos);
 
   OptimizerOptions via_app;
-  via_app.optimizer = "pagmo:sade";
+  via_app.name = "pagmo:sade";
   via_app.pso.swarm_size = 6;
   const OptionIssues app_issues = compare::validate_bench_optimizer(via_app);
   ASSERT_EQ(app_issues.size(), 1u);

@@ -40,7 +40,7 @@ TEST(Pso, StopsForTheRightReasonWhenEachCriterionBindsFirst) {
   swarm.swarm_size = 20;
 
   StoppingCriteria iterations;
-  iterations.max_iterations = 7;
+  iterations.iterations = 7;
   Summary s = minimize_pso(sphere, swarm, iterations, 1);
   EXPECT_EQ(s.stop_reason, StopReason::kMaxIterations);
   EXPECT_EQ(s.iterations, 7u);
@@ -48,8 +48,8 @@ TEST(Pso, StopsForTheRightReasonWhenEachCriterionBindsFirst) {
   EXPECT_EQ(s.history.size(), 7u);
 
   StoppingCriteria target;
-  target.max_iterations = 1000;
-  target.target_cost = 1e-3;
+  target.iterations = 1000;
+  target.target = 1e-3;
   s = minimize_pso(sphere, swarm, target, 1);
   EXPECT_EQ(s.stop_reason, StopReason::kTargetReached);
   EXPECT_LE(s.best_cost, 1e-3);
@@ -65,7 +65,7 @@ TEST(Pso, StopsForTheRightReasonWhenEachCriterionBindsFirst) {
     for (double& v : c) v = 4.0;
   });
   StoppingCriteria stall;
-  stall.max_iterations = 1000;
+  stall.iterations = 1000;
   stall.stall_iterations = 5;
   s = minimize_pso(flat, swarm, stall, 1);
   EXPECT_EQ(s.stop_reason, StopReason::kStalled);
@@ -78,7 +78,7 @@ TEST(Pso, SurvivesNonFiniteCostsWhenTheObjectiveReturnsNaN) {
     for (Eigen::Index j = 0; j < p.cols(); ++j) c[std::size_t(j)] = p(0, j) < 0.0 ? std::nan("") : p(0, j);
   });
   StoppingCriteria stop;
-  stop.max_iterations = 30;
+  stop.iterations = 30;
   const Summary s = minimize_hpso(half, HpsoOptions{}, stop, 3);
   EXPECT_TRUE(std::isfinite(s.best_cost));
   EXPECT_GE(s.best_x[0], 0.0);

@@ -53,13 +53,13 @@ TEST(Minimize, NeverEvaluatesOutsideTheBoxWhenTheOptimumIsACorner) {
   for (BoundHandling b : {BoundHandling::kReflect, BoundHandling::kClamp}) {
     for (const char* name : {"pso", "hpso"}) {
       OptimizerOptions o;
-      o.optimizer = name;
+      o.name = name;
       o.pso.bounds = b;
       variants.push_back(o);
     }
   }
   OptimizerOptions constricted;
-  constricted.optimizer = "pso";
+  constricted.name = "pso";
   constricted.pso.inertia = InertiaSchedule::kConstriction;
   constricted.pso.c1 = constricted.pso.c2 = 2.05;
   constricted.pso.velocity_clamp = 1.0;
@@ -67,17 +67,17 @@ TEST(Minimize, NeverEvaluatesOutsideTheBoxWhenTheOptimumIsACorner) {
   for (const char* name : {"sd", "nlopt:GN_CRS2_LM", "nlopt:LN_BOBYQA", "nlopt:GN_DIRECT_L", "nlopt:LN_NELDERMEAD",
                            "nlopt:G_MLSL_LDS+LN_SBPLX", "nlopt:LD_LBFGS", "nlopt:GN_ISRES"}) {
     OptimizerOptions o;
-    o.optimizer = name;
+    o.name = name;
     variants.push_back(o);
   }
   for (OptimizerOptions& o : variants) {
-    o.stop.max_iterations = 0;
-    o.stop.max_evaluations = 3000;
+    o.stop.iterations = 0;
+    o.stop.budget = 3000;
     WallHugger hugger;
     const Summary s = minimize(hugger.problem(std::make_shared<OpenMpEvaluator>(2)), o);
-    EXPECT_EQ(hugger.outside->load(), 0) << o.optimizer << " bounds " << to_string(o.pso.bounds);
-    EXPECT_EQ(hugger.calls->load(), long(s.evaluations)) << o.optimizer;
-    EXPECT_LE(s.evaluations, 3000u) << o.optimizer;
+    EXPECT_EQ(hugger.outside->load(), 0) << o.name << " bounds " << to_string(o.pso.bounds);
+    EXPECT_EQ(hugger.calls->load(), long(s.evaluations)) << o.name;
+    EXPECT_LE(s.evaluations, 3000u) << o.name;
   }
 }
 
@@ -85,7 +85,7 @@ TEST(Minimize, SpendsExactlyTheBudgetWhenItIsNotAMultipleOfTheSwarm) {
   for (const char* name : {"pso", "hpso"}) {
     for (std::size_t budget : {1u, 99u, 101u, 1234u, 4321u}) {
       OptimizerOptions o;
-      o.optimizer = name;
+      o.name = name;
       o.stop = budget_only(budget);
       WallHugger hugger;
       const Summary s = minimize(hugger.problem(std::make_shared<SerialEvaluator>()), o);
@@ -101,9 +101,9 @@ TEST(Minimize, SpendsExactlyTheBudgetWhenItIsNotAMultipleOfTheSwarm) {
 TEST(Minimize, GivesBitIdenticalResultsWhenRunOnOneAndTwoThreads) {
   for (const char* name : {"pso", "hpso", "sd", "nlopt:GN_CRS2_LM", "nlopt:G_MLSL_LDS+LN_BOBYQA", "ring-hpso"}) {
     OptimizerOptions o;
-    o.optimizer = name;
-    if (o.optimizer == "ring-hpso") {
-      o.optimizer = "hpso";
+    o.name = name;
+    if (o.name == "ring-hpso") {
+      o.name = "hpso";
       o.pso.topology = SwarmTopology::kRing;
     }
     o.seed = 77;

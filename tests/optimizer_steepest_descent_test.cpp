@@ -41,7 +41,7 @@ TEST(SteepestDescent, ConvergesToTheMinimiserWhenTheCostIsQuadratic) {
   const Problem problem = q.problem();
   CountedObjective objective(problem, 0);
   SteepestDescentOptions options;
-  options.max_iterations = 500;
+  options.descent_iterations = 500;
   const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(5, 0.9);
   double f0 = 0.0;
   ASSERT_TRUE(objective.evaluate_one(x0, f0));
@@ -58,7 +58,7 @@ TEST(SteepestDescent, StopsOnTheWallWhenTheMinimiserIsOutsideTheBox) {
   const Problem problem = q.problem();
   CountedObjective objective(problem, 0);
   SteepestDescentOptions options;
-  options.max_iterations = 200;
+  options.descent_iterations = 200;
   const Eigen::Vector2d x0(0.2, 0.2);
   double f0 = 0.0;
   ASSERT_TRUE(objective.evaluate_one(x0, f0));
@@ -78,7 +78,7 @@ TEST(SteepestDescent, EvaluatesEachGradientAsOneBatchWhenCentralOrForward) {
     CountedObjective objective(problem, 0);
     SteepestDescentOptions options;
     options.gradient = scheme;
-    options.max_iterations = 3;
+    options.descent_iterations = 3;
     const Eigen::Vector3d x0(0.5, 0.5, 0.5);
     double f0 = 0.0;
     objective.evaluate_one(x0, f0);
@@ -97,7 +97,7 @@ TEST(SteepestDescent, NeverExceedsTheBudgetWhenTheBudgetEndsMidDescent) {
     q.batch_sizes = &sizes;
     const Problem problem = q.problem();
     StoppingCriteria stop;
-    stop.max_evaluations = budget;
+    stop.budget = budget;
     const Summary s = minimize_steepest_descent(problem, SteepestDescentOptions{}, stop, 1);
     std::size_t calls = 0;
     for (std::size_t n : sizes) calls += n;
@@ -110,9 +110,9 @@ TEST(SteepestDescent, NeverExceedsTheBudgetWhenTheBudgetEndsMidDescent) {
 TEST(SteepestDescent, MultiStartFindsTheQuadraticMinimumWhenRunAsSd) {
   const Quadratic q{{0.3, -0.2, 1.1}};
   StoppingCriteria stop;
-  stop.max_iterations = 3;
+  stop.iterations = 3;
   SteepestDescentOptions options;
-  options.max_iterations = 300;
+  options.descent_iterations = 300;
   const Summary s = minimize_steepest_descent(q.problem(), options, stop, 5);
   EXPECT_EQ(s.iterations, 3u);
   EXPECT_EQ(s.local_searches, 3u);
@@ -127,7 +127,7 @@ TEST(SteepestDescent, StopsAtItsOwnEvaluationLimitWhenGivenOne) {
     CountedObjective objective(problem, 0);
     SteepestDescentOptions options;
     options.gradient = GradientScheme::kForward;
-    options.max_iterations = 100;
+    options.descent_iterations = 100;
     const Eigen::Vector3d x0(0.9, 0.9, 0.9);
     double f0 = 0.0;
     objective.evaluate_one(x0, f0);
@@ -147,13 +147,13 @@ TEST(SteepestDescent, GrowsAShortFirstStepWhenExpansionIsOn) {
   const Problem problem = q.problem();
   SteepestDescentOptions options;
   options.gradient = GradientScheme::kForward;
-  options.max_iterations = 1;
+  options.descent_iterations = 1;
   const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(1, (0.9 + 1.0) / 3.0);
   double f0 = 0.0;
   CountedObjective plain(problem, 0);
   plain.evaluate_one(x0, f0);
   const DescentResult short_step = descend(plain, x0, f0, options, DescentLimits{-INFINITY, 0.01, 0});
-  options.max_expansions = 5;
+  options.descent_expansions = 5;
   CountedObjective grown(problem, 0);
   grown.evaluate_one(x0, f0);
   const DescentResult longer = descend(grown, x0, f0, options, DescentLimits{-INFINITY, 0.01, 0});

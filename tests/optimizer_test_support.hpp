@@ -12,8 +12,8 @@ namespace ladrc::testing {
 // needs.
 inline optimizer::StoppingCriteria budget_only(std::size_t budget) {
   optimizer::StoppingCriteria stop;
-  stop.max_iterations = 0;
-  stop.max_evaluations = budget;
+  stop.iterations = 0;
+  stop.budget = budget;
   return stop;
 }
 

@@ -22,8 +22,8 @@ namespace {
 void request_stop(int) { g_stop_requested = 1; }
 
 std::size_t expected_evaluations(const optimizer::OptimizerOptions& o) {
-  if (o.stop.max_evaluations > 0) return o.stop.max_evaluations;
-  if (o.optimizer == "pso" || o.optimizer == "hpso") return o.pso.swarm_size * (o.stop.max_iterations + 1);
+  if (o.stop.budget > 0) return o.stop.budget;
+  if (o.name == "pso" || o.name == "hpso") return o.pso.swarm_size * (o.stop.iterations + 1);
   return 0;
 }
 
@@ -84,7 +84,7 @@ StageOutcome run_stage(const Run& run, std::size_t position, const objectives::S
   // Each stage draws its own random streams from the job seed.
   options.seed = stage_seed(run.job.seed, index);
   if (progress) {
-    const std::size_t total = options.stop.max_iterations;
+    const std::size_t total = options.stop.iterations;
     options.stop.on_iteration = [progress, total](std::size_t completed) { progress->iteration(completed, total); };
   }
   stage.seed = options.seed;

@@ -54,7 +54,7 @@ struct StopRun {
 // pointer to this and the run owns it.
 struct RunState {
   RunState(const Problem& problem, const StoppingCriteria& stop_in, std::size_t per_iteration_in)
-      : objective(problem, stop_in.max_evaluations),
+      : objective(problem, stop_in.budget),
         recorder(stop_in, objective),
         stop(stop_in),
         per_iteration(per_iteration_in) {}
@@ -77,7 +77,7 @@ struct RunState {
   void book(std::span<const double> costs) {
     for (double c : costs) {
       block.push_back(c);
-      if (c <= stop.target_cost) {
+      if (c <= stop.target) {
         flush();
         throw StopRun{StopReason::kTargetReached};
       }
@@ -159,11 +159,11 @@ pagmo::algorithm make_algorithm(const std::string& name, unsigned generations, u
 
 // Generations to ask pagmo for: enough to reach every limit that is set, so that the
 // adapter (not pagmo's generation count) ends the run. Iteration 0 is the initial
-// population, so max_iterations allows max_iterations - 1 generations.
+// population, so stop.iterations allows stop.iterations - 1 generations.
 unsigned generations_for(const StoppingCriteria& stop, std::size_t population) {
   std::size_t g = std::numeric_limits<unsigned>::max();
-  if (stop.max_iterations > 0) g = std::min(g, stop.max_iterations - 1);
-  if (stop.max_evaluations > 0) g = std::min(g, stop.max_evaluations / population + 1);
+  if (stop.iterations > 0) g = std::min(g, stop.iterations - 1);
+  if (stop.budget > 0) g = std::min(g, stop.budget / population + 1);
   return unsigned(g);
 }
 
@@ -236,7 +236,7 @@ Summary minimize_pagmo(const Problem& problem, const PagmoOptions& options, cons
     // evolve() returned by itself: it ran every generation, or stopped on its tolerances.
     if (auto why = state.flush()) {
       reason = *why;
-    } else if (stop.max_iterations > 0 && state.recorder.iterations() >= stop.max_iterations) {
+    } else if (stop.iterations > 0 && state.recorder.iterations() >= stop.iterations) {
       reason = StopReason::kMaxIterations;
     } else {
       reason = StopReason::kConverged;

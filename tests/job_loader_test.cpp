@@ -1,0 +1,134 @@
+// The job loader (config/job_loader.cpp, stage_loader.cpp, overrides_loader.cpp): what it
+// reports, where (the JSON pointer), and that the job and stage levels share one reader of
+// the overridable settings.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "config/input_error.hpp"
+#include "config/job_loader.hpp"
+#include "test_support.hpp"
+
+namespace ladrc {
+namespace {
+
+using config::Json;
+using testing::source_path;
+
+// A valid one-stage job on a shipped scenario.
+Json small_job() {
+  return Json::parse(R"({
+    "name": "small",
+    "optimizer": {"name": "hpso", "swarm_size": 8, "iterations": 2},
+    "stages": [{"name": "altitude", "loops": ["z", "vz"],
+                "scenarios": ["scenarios/paper_hover_noise.json"],
+                "cost": {"weights": {"z": 1.0}}}]
+  })");
+}
+
+// The InputError message of parsing `job`, or "" when it parses.
+std::string problems_of(const Json& job) {
+  try {
+    config::parse_job(job.dump(), "small.json", source_path("configs"));
+  } catch (const config::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(JobLoader, ParsesTheSmallJobWithoutProblems) { EXPECT_EQ(problems_of(small_job()), ""); }
+
+TEST(JobLoader, ReportsAnUnknownKeyAsAnEscapedJsonPointer) {
+  // RFC 6901: "~" is written "~0" and "/" is written "~1", so the pointer resolves back to
+  // the key and not to a key "we" holding "ird~key".
+  Json job = small_job();
+  job["we/ird~key"] = 1;
+  const std::string message = problems_of(job);
+  EXPECT_NE(message.find("small.json:/we~1ird~0key: unknown key \"we/ird~key\""), std::string::npos) << message;
+  EXPECT_EQ(message.find("/we/ird~key"), std::string::npos) << message;
+  EXPECT_EQ(Json::json_pointer("/we~1ird~0key").back(), "we/ird~key");
+}
+
+TEST(JobLoader, ReportsAnUnknownKeyOfAStageAndOfItsOverridesAsEscapedJsonPointers) {
+  Json job = small_job();
+  job["stages"][0]["a/b"] = 1;
+  job["stages"][0]["optimizer"] = {{"c~1", 2}};
+  const std::string message = problems_of(job);
+  EXPECT_NE(message.find("/stages/0/a~1b: unknown key"), std::string::npos) << message;
+  EXPECT_NE(message.find("/stages/0/optimizer/c~01: unknown key"), std::string::npos) << message;
+}
+
+TEST(JobLoader, ReadsTheSameOverridesAtTheJobAndTheStageLevel) {
+  // One reader for both levels: the same mistakes give the same messages under each pointer.
+  const Json overrides = Json::parse(R"({
+    "cost": {"criterion": "itea", "overshoot_weight": -1},
+    "ensemble": {"aggregate": "median"},
+    "constraints": {"w0_over_wc_min": -2},
+    "fault_processor": {"filter_tau": 11},
+    "optimizer": {"swarm_size": 1, "nonsense": true}
+  })");
+  Json at_job = small_job();
+  Json at_stage = small_job();
+  for (const auto& [key, value] : overrides.items()) {
+    at_job[key] = value;
+    at_stage["stages"][0][key] = value;
+  }
+  const std::string job_message = problems_of(at_job);
+  std::string stage_message = problems_of(at_stage);
+  ASSERT_NE(job_message, "");
+  // The stage's messages are the job's with "/stages/0" in front of each pointer.
+  for (std::size_t at = stage_message.find(":/stages/0/"); at != std::string::npos;
+       at = stage_message.find(":/stages/0/", at))
+    stage_message.erase(at + 1, std::string("/stages/0").size());
+  EXPECT_EQ(stage_message, job_message);
+  for (const char* pointer : {":/cost/criterion: unknown criterion \"itea\" (did you mean \"itae\"?)",
+                              ":/cost/overshoot_weight:", ":/ensemble/aggregate:", ":/constraints/w0_over_wc_min:",
+                              ":/fault_processor/filter_tau:", ":/optimizer/swarm_size:", ":/optimizer/nonsense:"})
+    EXPECT_NE(job_message.find(pointer), std::string::npos) << pointer << "\n" << job_message;
+}
+
+TEST(JobLoader, StageOverridesStartFromTheJobSettings) {
+  Json job = small_job();
+  job["optimizer"]["budget"] = 77;
+  job["stages"][0]["optimizer"] = {{"swarm_size", 6}};
+  const config::Job parsed = config::parse_job(job.dump(), "small.json", source_path("configs"));
+  ASSERT_EQ(parsed.stages.size(), 1u);
+  EXPECT_EQ(parsed.stages[0].optimizer.name, "hpso");
+  EXPECT_EQ(parsed.stages[0].optimizer.stop.iterations, 2u);
+  EXPECT_EQ(parsed.stages[0].optimizer.stop.budget, 77u);
+  EXPECT_EQ(parsed.stages[0].optimizer.pso.swarm_size, 6u);
+}
+
+TEST(JobLoader, NamesAnOptimizerIssueByTheJobKeyOfItsField) {
+  // validate() names fields after the struct ("stop.iterations"); the struct fields carry the
+  // job's key names, so the message points at the key the user wrote.
+  Json job = small_job();
+  job["optimizer"] = {{"iterations", 0}, {"budget", 0}};
+  const std::string message = problems_of(job);
+  EXPECT_NE(message.find(":/optimizer/iterations: iterations or budget must be > 0"), std::string::npos) << message;
+}
+
+TEST(JobLoader, ListsTheAcceptedNamesOfAnUnknownEnumValue) {
+  Json job = small_job();
+  job["eso"] = "bilinear";
+  job["cost"] = {{"criterion", "quadratic"}};
+  job["ensemble"] = {{"aggregate", "everything"}};
+  job["stages"][0]["loops"] = {"z", "altitude"};
+  const std::string message = problems_of(job);
+  EXPECT_NE(message.find(":/eso: unknown ESO discretisation \"bilinear\"; expected one of zoh euler"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find(":/cost/criterion: unknown criterion \"quadratic\"; expected one of itae iae ise itse"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find(":/ensemble/aggregate: unknown aggregate \"everything\"; expected one of mean worst cvar"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find(":/stages/0/loops/1: unknown loop \"altitude\"; expected one of x y z vx vy vz theta phi psi"),
+            std::string::npos)
+      << message;
+}
+
+}  // namespace
+}  // namespace ladrc

@@ -1,0 +1,45 @@
+// The scenario loader (config/scenario_loader.cpp): where it reports a problem.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "config/input_error.hpp"
+#include "config/json_reader.hpp"
+#include "config/scenario_loader.hpp"
+#include "test_support.hpp"
+
+namespace ladrc {
+namespace {
+
+using config::Json;
+
+std::string problems_of(const Json& scenario) {
+  try {
+    config::load_scenario_json(scenario, "weird.json", "weird");
+  } catch (const config::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioLoader, ReportsAnUnknownKeyAsAnEscapedJsonPointer) {
+  Json scenario = config::read_json_file(testing::source_path("configs/scenarios/paper_hover_noise.json"));
+  ASSERT_EQ(problems_of(scenario), "");
+  scenario["we/ird~key"] = 1;
+  scenario["noise"]["a/b"] = 2;
+  const std::string message = problems_of(scenario);
+  EXPECT_NE(message.find("weird.json:/we~1ird~0key: unknown key \"we/ird~key\""), std::string::npos) << message;
+  EXPECT_NE(message.find("weird.json:/noise/a~1b: unknown key \"a/b\""), std::string::npos) << message;
+}
+
+TEST(ScenarioLoader, ReportsACrossFieldRuleAtThePathValidateNames) {
+  // validate()'s "divergence/max_tilt" is a path below the scenario, not one key "divergence/max_tilt".
+  Json scenario = config::read_json_file(testing::source_path("configs/scenarios/paper_hover_noise.json"));
+  scenario["metrics"] = {{"rise_low", 0.95}, {"rise_high", 0.9}};
+  const std::string message = problems_of(scenario);
+  EXPECT_NE(message.find("weird.json:/metrics/rise_low: must satisfy"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace ladrc
