@@ -3,10 +3,15 @@
 # tunes as before, and refuses to run as one of several ranks rather than have each rank
 # run the whole job alone. Builds ladrc-tune alone into BUILD_DIR (default build-nompi),
 # also without the optional pagmo2 peers, so that a build with neither is checked too.
+# A BUILD_DIR already configured without MPI (scripts/test.sh passes the sanitizer build,
+# which leaves MPI and pagmo2 out, rather than compile the project a third time) is used as
+# it is: only ladrc-tune is brought up to date.
 set -euo pipefail
 LADRC_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${1:-$LADRC_ROOT/build-nompi}"
-(cd "$LADRC_ROOT" && cmake --preset no-mpi -B "$BUILD_DIR" >/dev/null)  # CMakePresets.json
+if ! grep -qE '^LADRC_WITH_MPI:[A-Z]+=OFF$' "$BUILD_DIR/CMakeCache.txt" 2>/dev/null; then
+  (cd "$LADRC_ROOT" && cmake --preset no-mpi -B "$BUILD_DIR" >/dev/null)  # CMakePresets.json
+fi
 cmake --build "$BUILD_DIR" -j"$(nproc)" --target ladrc-tune >/dev/null
 tool="$BUILD_DIR/bin/ladrc-tune"
 out="$(mktemp -d)"
