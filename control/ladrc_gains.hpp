@@ -2,7 +2,7 @@
 // The three tunables of one LADRC loop (DESIGN.md section 3) and the choice of how its
 // observer is discretised.
 
-#include "control/enum_names.hpp"
+#include "enum_names.hpp"
 
 namespace ladrc::control {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string_view>
 
-#include "control/enum_names.hpp"
+#include "enum_names.hpp"
 
 namespace ladrc::control {
 
