@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "config/input_error.hpp"
@@ -72,18 +73,35 @@ simulation::ReferenceSignal parse_reference(const Json& json, const std::string&
   return ref;
 }
 
-plant::DisturbanceChannel parse_disturbance_channel(ObjectReader& r, bool& ok) {
-  static const std::vector<std::string> allowed = {"roll", "pitch", "yaw", "x", "y", "z"};
-  const std::string name = r.string("channel", "");
-  for (std::size_t i = 0; i < allowed.size(); ++i) {
-    if (name == allowed[i]) return static_cast<plant::DisturbanceChannel>(i);
+// How scenario files name a disturbance's channel and kind (docs/scenarios.md).
+constexpr control::EnumNames<plant::DisturbanceChannel, 6> kDisturbanceChannelNames{
+    {{plant::DisturbanceChannel::kRoll, "roll"},
+     {plant::DisturbanceChannel::kPitch, "pitch"},
+     {plant::DisturbanceChannel::kYaw, "yaw"},
+     {plant::DisturbanceChannel::kX, "x"},
+     {plant::DisturbanceChannel::kY, "y"},
+     {plant::DisturbanceChannel::kZ, "z"}}};
+constexpr control::EnumNames<plant::DisturbanceKind, 4> kDisturbanceKindNames{
+    {{plant::DisturbanceKind::kConstant, "constant"},
+     {plant::DisturbanceKind::kStep, "step"},
+     {plant::DisturbanceKind::kPulse, "pulse"},
+     {plant::DisturbanceKind::kSine, "sine"}}};
+
+// A required key naming a `what` of `table`: its value, or nullopt once reported missing or
+// unknown (with the table's names as the accepted ones).
+template <typename E, std::size_t N>
+std::optional<E> required_enum(ObjectReader& r, const char* key, const char* what,
+                               const control::EnumNames<E, N>& table) {
+  const std::string name = r.string(key, "");
+  if (const auto value = control::from_name(table, name)) return value;
+  if (r.has(key)) {
+    add_unknown_name(r.issues(), r.pointer(key), what, name, table);
+  } else {
+    std::string accepted;
+    for (const control::EnumName<E>& entry : table) accepted += std::string(" ") + entry.name;
+    r.issues().add(r.pointer(key), "is required: one of" + accepted);
   }
-  ok = false;
-  if (!r.has("channel"))
-    r.issues().add(r.pointer("channel"), "is required: one of roll pitch yaw x y z");
-  else
-    add_unknown_name(r.issues(), r.pointer("channel"), "disturbance channel", name, allowed);
-  return plant::DisturbanceChannel::kRoll;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -180,24 +198,15 @@ simulation::Scenario parse_scenario(const Json& json, const std::string& pointer
   }
 
   if (const Json* list = r.array("disturbances")) {
-    static const std::vector<std::string> kinds = {"constant", "step", "pulse", "sine"};
     for (std::size_t i = 0; i < list->size(); ++i) {
       ObjectReader d((*list)[i], child_pointer(r.pointer("disturbances"), i), issues);
       if (!d.valid()) continue;
       plant::DisturbanceComponent c;
-      bool ok = true;
-      c.channel = parse_disturbance_channel(d, ok);
-      const std::string kind = d.string("kind", "");
-      const auto it = std::find(kinds.begin(), kinds.end(), kind);
-      if (it == kinds.end()) {
-        ok = false;
-        if (!d.has("kind"))
-          issues.add(d.pointer("kind"), "is required: one of constant step pulse sine");
-        else
-          add_unknown_name(issues, d.pointer("kind"), "disturbance kind", kind, kinds);
-      } else {
-        c.kind = static_cast<plant::DisturbanceKind>(it - kinds.begin());
-      }
+      const auto channel = required_enum(d, "channel", "disturbance channel", kDisturbanceChannelNames);
+      const auto kind = required_enum(d, "kind", "disturbance kind", kDisturbanceKindNames);
+      const bool ok = channel && kind;
+      if (channel) c.channel = *channel;
+      if (kind) c.kind = *kind;
       c.amplitude = d.number("amplitude", 0.0);
       c.start = d.non_negative("start", 0.0);
       c.duration = d.positive("duration", 0.0);

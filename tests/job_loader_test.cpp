@@ -116,18 +116,12 @@ TEST(JobLoader, ListsTheAcceptedNamesOfAnUnknownEnumValue) {
   job["ensemble"] = {{"aggregate", "everything"}};
   job["stages"][0]["loops"] = {"z", "altitude"};
   const std::string message = problems_of(job);
-  EXPECT_NE(message.find(":/eso: unknown ESO discretisation \"bilinear\"; expected one of zoh euler"),
-            std::string::npos)
-      << message;
-  EXPECT_NE(message.find(":/cost/criterion: unknown criterion \"quadratic\"; expected one of itae iae ise itse"),
-            std::string::npos)
-      << message;
-  EXPECT_NE(message.find(":/ensemble/aggregate: unknown aggregate \"everything\"; expected one of mean worst cvar"),
-            std::string::npos)
-      << message;
-  EXPECT_NE(message.find(":/stages/0/loops/1: unknown loop \"altitude\"; expected one of x y z vx vy vz theta phi psi"),
-            std::string::npos)
-      << message;
+  for (const char* expected :
+       {":/eso: unknown ESO discretisation \"bilinear\"; expected one of zoh euler",
+        ":/cost/criterion: unknown criterion \"quadratic\"; expected one of itae iae ise itse",
+        ":/ensemble/aggregate: unknown aggregate \"everything\"; expected one of mean worst cvar",
+        ":/stages/0/loops/1: unknown loop \"altitude\"; expected one of x y z vx vy vz theta phi psi"})
+    EXPECT_NE(message.find(expected), std::string::npos) << expected << "\n" << message;
 }
 
 }  // namespace

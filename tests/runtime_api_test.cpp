@@ -17,17 +17,18 @@ namespace {
 template <class T>
 void expect_periods_noexcept() {
   using namespace control;
-  static_assert(noexcept(std::declval<const LadrcCascade<T>&>().step(
-      std::declval<typename LadrcCascade<T>::State&>(), std::declval<const Measurement<T>&>(),
-      std::declval<const Setpoint<T>&>())));
+  static_assert(noexcept(std::declval<const LadrcCascade<T>&>().step(std::declval<typename LadrcCascade<T>::State&>(),
+                                                                     std::declval<const Measurement<T>&>(),
+                                                                     std::declval<const Setpoint<T>&>())));
   static_assert(noexcept(std::declval<const LadrcCascade<T>&>().initial_state(std::declval<const Measurement<T>&>())));
   static_assert(noexcept(std::declval<const PidCascade<T>&>().step(std::declval<typename PidCascade<T>::State&>(),
-                                                                    std::declval<const Measurement<T>&>(),
-                                                                    std::declval<const Setpoint<T>&>())));
-  static_assert(noexcept(std::declval<const FaultProcessor<T>&>().step(
-      std::declval<FaultProcessorState<T>&>(), std::declval<const Measurement<T>&>(),
-      std::declval<const std::array<T, 4>&>())));
-  static_assert(noexcept(std::declval<const Ladrc<T, 2>&>().step(std::declval<typename Ladrc<T, 2>::State&>(), T{}, T{})));
+                                                                   std::declval<const Measurement<T>&>(),
+                                                                   std::declval<const Setpoint<T>&>())));
+  static_assert(noexcept(std::declval<const FaultProcessor<T>&>().step(std::declval<FaultProcessorState<T>&>(),
+                                                                       std::declval<const Measurement<T>&>(),
+                                                                       std::declval<const std::array<T, 4>&>())));
+  static_assert(
+      noexcept(std::declval<const Ladrc<T, 2>&>().step(std::declval<typename Ladrc<T, 2>::State&>(), T{}, T{})));
 }
 
 TEST(RuntimeApi, EveryPeriodStepIsNoexceptInFloatAndDouble) {

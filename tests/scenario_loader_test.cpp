@@ -41,5 +41,18 @@ TEST(ScenarioLoader, ReportsACrossFieldRuleAtThePathValidateNames) {
   EXPECT_NE(message.find("weird.json:/metrics/rise_low: must satisfy"), std::string::npos) << message;
 }
 
+TEST(ScenarioLoader, ListsTheAcceptedDisturbanceChannelsAndKindsOfAWrongOne) {
+  Json scenario = config::read_json_file(testing::source_path("configs/scenarios/paper_disturbance.json"));
+  ASSERT_EQ(problems_of(scenario), "");
+  scenario["disturbances"] = Json::array(
+      {{{"channel", "surge"}, {"kind", "step"}, {"amplitude", 1.0}}, {{"kind", "ramp"}, {"amplitude", 1.0}}});
+  const std::string message = problems_of(scenario);
+  for (const char* expected :
+       {":/disturbances/0/channel: unknown disturbance channel \"surge\"; expected one of roll pitch yaw x y z",
+        ":/disturbances/1/channel: is required: one of roll pitch yaw x y z",
+        ":/disturbances/1/kind: unknown disturbance kind \"ramp\"; expected one of constant step pulse sine"})
+    EXPECT_NE(message.find(expected), std::string::npos) << expected << "\n" << message;
+}
+
 }  // namespace
 }  // namespace ladrc
