@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "config/input_error.hpp"
@@ -37,7 +38,7 @@ simulation::ReferenceSignal parse_reference(const Json& json, const std::string&
   ref.initial = r.number("initial", hold);
   if (const Json* steps = r.array("steps")) {
     for (std::size_t i = 0; i < steps->size(); ++i) {
-      ObjectReader s((*steps)[i], r.pointer("steps") + "/" + std::to_string(i), issues);
+      ObjectReader s((*steps)[i], child_pointer(r.pointer("steps"), i), issues);
       if (!s.valid()) continue;
       simulation::LevelStep step;
       step.time = s.non_negative("t", 0.0);
@@ -72,18 +73,35 @@ simulation::ReferenceSignal parse_reference(const Json& json, const std::string&
   return ref;
 }
 
-plant::DisturbanceChannel parse_disturbance_channel(ObjectReader& r, bool& ok) {
-  static const std::vector<std::string> allowed = {"roll", "pitch", "yaw", "x", "y", "z"};
-  const std::string name = r.string("channel", "");
-  for (std::size_t i = 0; i < allowed.size(); ++i) {
-    if (name == allowed[i]) return static_cast<plant::DisturbanceChannel>(i);
+// How scenario files name a disturbance's channel and kind (docs/scenarios.md).
+constexpr control::EnumNames<plant::DisturbanceChannel, 6> kDisturbanceChannelNames{
+    {{plant::DisturbanceChannel::kRoll, "roll"},
+     {plant::DisturbanceChannel::kPitch, "pitch"},
+     {plant::DisturbanceChannel::kYaw, "yaw"},
+     {plant::DisturbanceChannel::kX, "x"},
+     {plant::DisturbanceChannel::kY, "y"},
+     {plant::DisturbanceChannel::kZ, "z"}}};
+constexpr control::EnumNames<plant::DisturbanceKind, 4> kDisturbanceKindNames{
+    {{plant::DisturbanceKind::kConstant, "constant"},
+     {plant::DisturbanceKind::kStep, "step"},
+     {plant::DisturbanceKind::kPulse, "pulse"},
+     {plant::DisturbanceKind::kSine, "sine"}}};
+
+// A required key naming a `what` of `table`: its value, or nullopt once reported missing or
+// unknown (with the table's names as the accepted ones).
+template <typename E, std::size_t N>
+std::optional<E> required_enum(ObjectReader& r, const char* key, const char* what,
+                               const control::EnumNames<E, N>& table) {
+  const std::string name = r.string(key, "");
+  if (const auto value = control::from_name(table, name)) return value;
+  if (r.has(key)) {
+    add_unknown_name(r.issues(), r.pointer(key), what, name, table);
+  } else {
+    std::string accepted;
+    for (const control::EnumName<E>& entry : table) accepted += std::string(" ") + entry.name;
+    r.issues().add(r.pointer(key), "is required: one of" + accepted);
   }
-  ok = false;
-  if (!r.has("channel"))
-    r.issues().add(r.pointer("channel"), "is required: one of roll pitch yaw x y z");
-  else
-    add_unknown_name(r.issues(), r.pointer("channel"), "disturbance channel", name, allowed);
-  return plant::DisturbanceChannel::kRoll;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -101,10 +119,7 @@ plant::QuadrotorParams parse_plant_params(ObjectReader& r, plant::QuadrotorParam
   p.sample_time = r.positive("sample_time", p.sample_time);
   p.rotor_speed_max = r.non_negative("rotor_speed_max", p.rotor_speed_max);
   p.substeps = static_cast<int>(r.integer("substeps", p.substeps, 1, 1000));
-  for (const std::string& e : p.validate()) {
-    const auto colon = e.find(':');
-    r.issues().add(r.pointer(e.substr(0, colon)), e.substr(colon + 2));
-  }
+  add_validation_issues(r.issues(), r.pointer(), p.validate());
   return p;
 }
 
@@ -165,7 +180,7 @@ simulation::Scenario parse_scenario(const Json& json, const std::string& pointer
       s.noise.applies.fill(false);
       for (std::size_t i = 0; i < signals->size(); ++i) {
         const Json& v = (*signals)[i];
-        const std::string at = noise->pointer("signals") + "/" + std::to_string(i);
+        const std::string at = child_pointer(noise->pointer("signals"), i);
         const int idx = v.is_string() ? state_index(v.get<std::string>()) : -1;
         if (!v.is_string())
           issues.add(at, "must be a state name, got " + describe(v));
@@ -183,24 +198,15 @@ simulation::Scenario parse_scenario(const Json& json, const std::string& pointer
   }
 
   if (const Json* list = r.array("disturbances")) {
-    static const std::vector<std::string> kinds = {"constant", "step", "pulse", "sine"};
     for (std::size_t i = 0; i < list->size(); ++i) {
-      ObjectReader d((*list)[i], r.pointer("disturbances") + "/" + std::to_string(i), issues);
+      ObjectReader d((*list)[i], child_pointer(r.pointer("disturbances"), i), issues);
       if (!d.valid()) continue;
       plant::DisturbanceComponent c;
-      bool ok = true;
-      c.channel = parse_disturbance_channel(d, ok);
-      const std::string kind = d.string("kind", "");
-      const auto it = std::find(kinds.begin(), kinds.end(), kind);
-      if (it == kinds.end()) {
-        ok = false;
-        if (!d.has("kind"))
-          issues.add(d.pointer("kind"), "is required: one of constant step pulse sine");
-        else
-          add_unknown_name(issues, d.pointer("kind"), "disturbance kind", kind, kinds);
-      } else {
-        c.kind = static_cast<plant::DisturbanceKind>(it - kinds.begin());
-      }
+      const auto channel = required_enum(d, "channel", "disturbance channel", kDisturbanceChannelNames);
+      const auto kind = required_enum(d, "kind", "disturbance kind", kDisturbanceKindNames);
+      const bool ok = channel && kind;
+      if (channel) c.channel = *channel;
+      if (kind) c.kind = *kind;
       c.amplitude = d.number("amplitude", 0.0);
       c.start = d.non_negative("start", 0.0);
       c.duration = d.positive("duration", 0.0);
@@ -221,7 +227,7 @@ simulation::Scenario parse_scenario(const Json& json, const std::string& pointer
 
   if (const Json* list = r.array("faults")) {
     for (std::size_t i = 0; i < list->size(); ++i) {
-      ObjectReader f((*list)[i], r.pointer("faults") + "/" + std::to_string(i), issues);
+      ObjectReader f((*list)[i], child_pointer(r.pointer("faults"), i), issues);
       if (!f.valid()) continue;
       plant::RotorFault fault;
       fault.rotor = static_cast<int>(f.integer("rotor", 1, 1, 4));
@@ -272,12 +278,7 @@ simulation::Scenario parse_scenario(const Json& json, const std::string& pointer
   r.finish();
 
   // Cross-field rules the readers cannot see (ordering, consistency), named by field.
-  if (issues.empty()) {
-    for (const std::string& e : s.validate()) {
-      const auto colon = e.find(':');
-      issues.add(pointer + "/" + e.substr(0, colon), e.substr(colon + 2));
-    }
-  }
+  if (issues.empty()) add_validation_issues(issues, pointer, s.validate());
   return s;
 }
 
@@ -292,7 +293,7 @@ void check_control_periods(const simulation::Scenario& s, const plant::Quadrotor
     std::ostringstream m;
     m << "flies round(duration / sample_time) = round(" << s.duration << " / " << p.sample_time << ") = " << periods
       << " control periods; must be in [1, " << kMaxControlPeriods << "]";
-    issues.add(pointer + "/duration", m.str());
+    issues.add(child_pointer(pointer, "duration"), m.str());
   }
 }
 
