@@ -55,4 +55,19 @@ bool is_finite(T v) {
   return std::isfinite(v);
 }
 
+// Every (all_true) or any (any_true) of several truths, each evaluated in full as & and | do
+// (a lane type has no single truth to stop at), for bool and a lane mask alike. Spelled as a
+// call so that a compiler does not read a bitwise & of two calls on bools as a mistaken &&
+// (clang's -Wbitwise-instead-of-logical).
+template <class M, class... More>
+constexpr M all_true(M first, More... more) {
+  ((first = first & more), ...);
+  return first;
+}
+template <class M, class... More>
+constexpr M any_true(M first, More... more) {
+  ((first = first | more), ...);
+  return first;
+}
+
 }  // namespace ladrc::control

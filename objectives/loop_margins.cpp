@@ -208,6 +208,20 @@ StateSpace sampled_plant(int order, double b, double ts, int delay) {
 
 }  // namespace
 
+std::array<LoopMargins, control::kLoopCount> cascade_margins(const plant::QuadrotorParams& nominal,
+                                                             const LadrcGainSet& gains,
+                                                             control::EsoDiscretisation discretisation) {
+  const std::array<double, control::kLoopCount> plant_gain = nominal_b0(nominal);
+  std::array<LoopMargins, control::kLoopCount> margins{};
+  for (const control::Loop l : control::kAllLoops) {
+    const int i = control::loop_index(l);
+    const std::optional<SampledLoop> loop =
+        sampled_ladrc_loop({control::loop_order(l), plant_gain[i], gains[i], nominal.sample_time, discretisation, 0});
+    if (loop) margins[i] = margins_of(*loop);
+  }
+  return margins;
+}
+
 std::optional<SampledLoop> sampled_ladrc_loop(const LadrcLoopUnderTest& spec) {
   if (spec.delay < 0 || !(std::isfinite(spec.plant_gain) && spec.plant_gain > 0)) return std::nullopt;
   std::optional<StateSpace> controller;

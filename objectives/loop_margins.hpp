@@ -22,9 +22,13 @@
 // Frequencies run up to the Nyquist frequency pi / Ts. An unstable closed loop has no margins.
 
 #include <Eigen/Dense>
+#include <array>
 #include <optional>
 
 #include "control/ladrc_gains.hpp"
+#include "control/loops.hpp"
+#include "objectives/controller_setup.hpp"
+#include "plant/quadrotor_params.hpp"
 
 namespace ladrc::objectives {
 
@@ -65,5 +69,12 @@ struct LadrcLoopUnderTest {
 
 // nullopt when the runtime refuses the gains (non-finite or <= 0) or order is not 1 or 2.
 std::optional<SampledLoop> sampled_ladrc_loop(const LadrcLoopUnderTest& loop);
+
+// Every loop of a gain set on the nominal airframe (the plant gains of objectives::nominal_b0,
+// the airframe's sample time, no delay), in control::Loop order; a loop the runtime refuses
+// is reported unstable.
+std::array<LoopMargins, control::kLoopCount> cascade_margins(const plant::QuadrotorParams& nominal,
+                                                             const LadrcGainSet& gains,
+                                                             control::EsoDiscretisation discretisation);
 
 }  // namespace ladrc::objectives

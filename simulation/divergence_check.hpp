@@ -41,16 +41,16 @@ auto divergence_flags(const DivergenceGuard& g, const X& x, const double* positi
   DivergenceFlags<control::MaskOf<V>> f;
   f.non_finite = !is_finite(x[0]);
   for (int i = 1; i < plant::kStateSize; ++i) f.non_finite = f.non_finite | !is_finite(x[i]);
-  f.tilt = (abs(x[plant::kPhi]) > g.max_tilt) | (abs(x[plant::kTheta]) > g.max_tilt);
+  f.tilt = control::any_true(abs(x[plant::kPhi]) > g.max_tilt, abs(x[plant::kTheta]) > g.max_tilt);
   f.ground_impact = x[plant::kZ] < g.ground_z;
   const V ex = attitude_mode ? V(0.0) : V(x[plant::kX] - position_ref[0]);
   const V ey = attitude_mode ? V(0.0) : V(x[plant::kY] - position_ref[1]);
   const V ez = x[plant::kZ] - position_ref[2];
   const double limit = g.max_position_error;
   const V speed2 = x[plant::kDx] * x[plant::kDx] + x[plant::kDy] * x[plant::kDy] + x[plant::kDz] * x[plant::kDz];
-  f.runaway = (ex * ex + ey * ey + ez * ez > limit * limit) | (speed2 > g.max_speed * g.max_speed);
-  f.spin =
-      (abs(x[plant::kDphi]) > g.max_rate) | (abs(x[plant::kDtheta]) > g.max_rate) | (abs(x[plant::kDpsi]) > g.max_rate);
+  f.runaway = control::any_true(ex * ex + ey * ey + ez * ez > limit * limit, speed2 > g.max_speed * g.max_speed);
+  f.spin = control::any_true(abs(x[plant::kDphi]) > g.max_rate, abs(x[plant::kDtheta]) > g.max_rate,
+                             abs(x[plant::kDpsi]) > g.max_rate);
   return f;
 }
 

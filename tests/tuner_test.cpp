@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "config/input_error.hpp"
 #include "config/job_loader.hpp"
+#include "objectives/loop_margins.hpp"
 #include "test_support.hpp"
 #include "tuning/checkpoint.hpp"
 #include "tuning/stage_evaluator.hpp"
@@ -193,6 +195,33 @@ TEST(Tuner, OutcomeHoldsEveryStagesCostsAndMetricsThatTuneWrites) {
       EXPECT_EQ(entry["wc"].get<double>(), outcome.gains[control::loop_index(l)].wc);
     }
   }
+}
+
+TEST(Tuner, OutputsGiveTheMarginsOfEveryLoopOfTheFinalGains) {
+  const config::Job job = tiny_job();
+  Checkpoint log = fresh_checkpoint(job);
+  const TuneOutcome outcome = tune(job, 2, log);
+  const auto expected = objectives::cascade_margins(job.plant, outcome.gains, job.eso);
+  const config::Json margins = metrics_json(job, outcome)["margins"];
+  ASSERT_EQ(margins.size(), static_cast<std::size_t>(control::kLoopCount));
+  for (control::Loop l : control::kAllLoops) {
+    SCOPED_TRACE(control::loop_name(l));
+    const objectives::LoopMargins& m = expected[control::loop_index(l)];
+    const config::Json& entry = margins[control::loop_name(l)];
+    // quick.json's gains fly: every loop closes stably on its nominal plant.
+    EXPECT_TRUE(entry["stable"].get<bool>());
+    ASSERT_TRUE(m.phase_margin_deg);
+    EXPECT_EQ(entry["phase_margin_deg"].get<double>(), *m.phase_margin_deg);
+    EXPECT_EQ(entry["gain_margin_lower_db"].is_null(), !m.gain_margin_lower_db);
+    EXPECT_EQ(entry["bandwidth_rad_s"].is_null(), !m.bandwidth_rad_s);
+  }
+  // table.md: three margin columns on every row of a tuned loop.
+  const std::string table = table_markdown(job, outcome);
+  EXPECT_NE(table.find("| phase margin [deg] | gain margin [dB] | bandwidth [rad/s] |"), std::string::npos);
+  char phase[32];
+  const int theta = control::loop_index(control::Loop::kTheta);
+  std::snprintf(phase, sizeof phase, "| %.1f | ", *expected[theta].phase_margin_deg);
+  EXPECT_NE(table.find(phase), std::string::npos) << table;
 }
 
 TEST(Tuner, OnlyStageTunesThatStageAloneFromTheInitialGains) {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "objectives/cost.hpp"
+#include "objectives/loop_margins.hpp"
 #include "optimizer/enums.hpp"
 #include "output/atomic_file.hpp"
 #include "output/metrics_json.hpp"
@@ -90,21 +91,42 @@ config::Json gains_json(const config::Job& job, const TuneOutcome& outcome) {
             {"evaluations", outcome.evaluations}}}};
 }
 
+// A margin for table.md: "inf" where the loop never reaches the crossing that defines it.
+std::string margin_cell(const std::optional<double>& v, const char* format) {
+  if (!v) return "inf";
+  char cell[32];
+  std::snprintf(cell, sizeof cell, format, *v);
+  return cell;
+}
+
+// Phase margin, gain margins and bandwidth of a loop, as table.md's last three columns.
+std::string margin_cells(const objectives::LoopMargins& m) {
+  if (!m.stable) return "unstable | unstable | unstable";
+  std::string gain = margin_cell(m.gain_margin_upper_db, "%.1f");
+  if (m.gain_margin_lower_db) gain += " / " + margin_cell(m.gain_margin_lower_db, "%.1f");
+  return margin_cell(m.phase_margin_deg, "%.1f") + " | " + gain + " | " + margin_cell(m.bandwidth_rad_s, "%.3g");
+}
+
 std::string table_markdown(const config::Job& job, const TuneOutcome& outcome) {
   std::ostringstream out;
   out << "# Tuned LADRC gains: " << comment_safe(job.name) << "\n\n";
-  out << "| cascade | loop | order | b0 | w0 [rad/s] | wc [rad/s] | stage cost before | stage cost after |\n";
-  out << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: |\n";
+  out << "| cascade | loop | order | b0 | w0 [rad/s] | wc [rad/s] | stage cost before | stage cost after | "
+         "phase margin [deg] | gain margin [dB] | bandwidth [rad/s] |\n";
+  out << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   char line[512];
   for (const StageOutcome& s : outcome.stages) {
+    const auto margins = objectives::cascade_margins(job.plant, s.after, job.eso);
     for (control::Loop l : s.loops) {
       const auto& g = s.after[control::loop_index(l)];
-      std::snprintf(line, sizeof line, "| %s | %s | %d | %.4g | %.4g | %.4g | %.6g | %.6g%s |\n", s.name.c_str(),
+      std::snprintf(line, sizeof line, "| %s | %s | %d | %.4g | %.4g | %.4g | %.6g | %.6g%s | ", s.name.c_str(),
                     control::loop_name(l), control::loop_order(l), g.b0, g.w0, g.wc, s.cost_before, s.cost_after,
                     s.improved ? "" : " (no improvement: kept)");
-      out << line;
+      out << line << margin_cells(margins[control::loop_index(l)]) << " |\n";
     }
   }
+  out << "\nMargins: each loop alone on its nominal plant, sampled as it flies (docs/model.md, \"Loop "
+         "margins\"); gain margin upper / lower where the loop is conditionally stable, inf where L never "
+         "crosses.\n";
   out << "\n" << outcome.evaluations << " evaluations on ";
   if (outcome.ranks > 1) {
     out << outcome.layout;
@@ -204,7 +226,7 @@ std::string history_csv(const TuneOutcome& outcome) {
   return out;
 }
 
-config::Json metrics_json(const TuneOutcome& outcome) {
+config::Json metrics_json(const config::Job& job, const TuneOutcome& outcome) {
   config::Json stages = config::Json::array();
   for (const StageOutcome& s : outcome.stages) {
     config::Json scenarios = config::Json::array();
@@ -226,7 +248,20 @@ config::Json metrics_json(const TuneOutcome& outcome) {
                       {"cost_final", s.cost_final},
                       {"scenarios", scenarios}});
   }
-  return {{"stages", stages}};
+  config::Json margins = config::Json::object();
+  const auto final_margins = objectives::cascade_margins(job.plant, outcome.gains, job.eso);
+  const auto or_null = [](const std::optional<double>& v) { return v ? config::Json(*v) : config::Json(nullptr); };
+  for (const control::Loop l : control::kAllLoops) {
+    const objectives::LoopMargins& m = final_margins[control::loop_index(l)];
+    margins[control::loop_name(l)] = {{"stable", m.stable},
+                                      {"gain_margin_upper_db", or_null(m.gain_margin_upper_db)},
+                                      {"gain_margin_lower_db", or_null(m.gain_margin_lower_db)},
+                                      {"phase_margin_deg", or_null(m.phase_margin_deg)},
+                                      {"crossover_rad_s", or_null(m.crossover_rad_s)},
+                                      {"delay_margin_s", or_null(m.delay_margin_s)},
+                                      {"bandwidth_rad_s", or_null(m.bandwidth_rad_s)}};
+  }
+  return {{"stages", stages}, {"margins", margins}};
 }
 
 void write_tune_outputs(const std::string& dir, const config::Job& job, const TuneOutcome& outcome) {
@@ -235,7 +270,7 @@ void write_tune_outputs(const std::string& dir, const config::Job& job, const Tu
   output::write_file_atomically(dir + "/table.csv", table_csv(outcome));
   output::write_file_atomically(dir + "/gains.hpp", gains_header(job, outcome));
   output::write_file_atomically(dir + "/history.csv", history_csv(outcome));
-  output::write_file_atomically(dir + "/metrics.json", metrics_json(outcome).dump(2) + "\n");
+  output::write_file_atomically(dir + "/metrics.json", metrics_json(job, outcome).dump(2) + "\n");
 }
 
 }  // namespace ladrc::tuning

@@ -22,7 +22,9 @@ std::string table_markdown(const config::Job& job, const TuneOutcome& outcome);
 std::string table_csv(const TuneOutcome& outcome);
 std::string gains_header(const config::Job& job, const TuneOutcome& outcome);
 std::string history_csv(const TuneOutcome& outcome);
-config::Json metrics_json(const TuneOutcome& outcome);
+// Per stage and scenario the metrics and costs; "margins": each loop of the final gains
+// (objectives/loop_margins.hpp), null where a margin is infinite or the loop unstable.
+config::Json metrics_json(const config::Job& job, const TuneOutcome& outcome);
 
 // Writes all six; throws InputError if DIR is not writable.
 void write_tune_outputs(const std::string& dir, const config::Job& job, const TuneOutcome& outcome);
