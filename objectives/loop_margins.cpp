@@ -80,7 +80,7 @@ double bisect_sign_change(const F& f, double lo, double hi) {
   return std::sqrt(lo * hi);
 }
 
-constexpr int kGridPoints = 6000;
+constexpr int kGridPoints = 1500;     // 250 a decade; crossings are then refined by bisection
 constexpr double kGridDecades = 6.0;  // below Nyquist
 
 }  // namespace
@@ -211,15 +211,19 @@ StateSpace sampled_plant(int order, double b, double ts, int delay) {
 std::array<LoopMargins, control::kLoopCount> cascade_margins(const plant::QuadrotorParams& nominal,
                                                              const LadrcGainSet& gains,
                                                              control::EsoDiscretisation discretisation) {
-  const std::array<double, control::kLoopCount> plant_gain = nominal_b0(nominal);
   std::array<LoopMargins, control::kLoopCount> margins{};
   for (const control::Loop l : control::kAllLoops) {
-    const int i = control::loop_index(l);
-    const std::optional<SampledLoop> loop =
-        sampled_ladrc_loop({control::loop_order(l), plant_gain[i], gains[i], nominal.sample_time, discretisation, 0});
-    if (loop) margins[i] = margins_of(*loop);
+    margins[control::loop_index(l)] = tuned_loop_margins(nominal, gains, discretisation, l);
   }
   return margins;
+}
+
+LoopMargins tuned_loop_margins(const plant::QuadrotorParams& nominal, const LadrcGainSet& gains,
+                               control::EsoDiscretisation discretisation, control::Loop loop) {
+  const int i = control::loop_index(loop);
+  const std::optional<SampledLoop> sampled = sampled_ladrc_loop(
+      {control::loop_order(loop), nominal_b0(nominal)[i], gains[i], nominal.sample_time, discretisation, 0});
+  return sampled ? margins_of(*sampled) : LoopMargins{};
 }
 
 std::optional<SampledLoop> sampled_ladrc_loop(const LadrcLoopUnderTest& spec) {

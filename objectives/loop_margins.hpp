@@ -70,9 +70,12 @@ struct LadrcLoopUnderTest {
 // nullopt when the runtime refuses the gains (non-finite or <= 0) or order is not 1 or 2.
 std::optional<SampledLoop> sampled_ladrc_loop(const LadrcLoopUnderTest& loop);
 
-// Every loop of a gain set on the nominal airframe (the plant gains of objectives::nominal_b0,
-// the airframe's sample time, no delay), in control::Loop order; a loop the runtime refuses
-// is reported unstable.
+// Loop `loop` of a gain set on the nominal airframe (the plant gain of objectives::nominal_b0,
+// the airframe's sample time, no delay); a loop the runtime refuses is reported unstable.
+LoopMargins tuned_loop_margins(const plant::QuadrotorParams& nominal, const LadrcGainSet& gains,
+                               control::EsoDiscretisation discretisation, control::Loop loop);
+
+// tuned_loop_margins of every loop, in control::Loop order.
 std::array<LoopMargins, control::kLoopCount> cascade_margins(const plant::QuadrotorParams& nominal,
                                                              const LadrcGainSet& gains,
                                                              control::EsoDiscretisation discretisation);

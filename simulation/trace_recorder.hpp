@@ -45,8 +45,9 @@ class TraceRecorder {
     push(r.command.vz_ref);
     push(r.command.ux);
     push(r.command.uy);
-    const control::Measurement<double>& y = r.measurement;  // the _meas columns, in state order
-    for (const double v : {y.phi, y.dphi, y.theta, y.dtheta, y.psi, y.dpsi, y.x, y.dx, y.y, y.dy, y.z, y.dz}) push(v);
+    for (double control::Measurement<double>::*signal : control::kMeasurementSignals<double>) {
+      push(r.measurement.*signal);  // the _meas columns, in state order
+    }
     for (int i = 0; i < 4; ++i) push(r.mixer_command[i]);
     if constexpr (std::is_same_v<State, control::LadrcCascade<double>::State>) {
       if (with_estimates_) {

@@ -115,13 +115,12 @@ std::string table_markdown(const config::Job& job, const TuneOutcome& outcome) {
   out << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   char line[512];
   for (const StageOutcome& s : outcome.stages) {
-    const auto margins = objectives::cascade_margins(job.plant, s.after, job.eso);
     for (control::Loop l : s.loops) {
       const auto& g = s.after[control::loop_index(l)];
       std::snprintf(line, sizeof line, "| %s | %s | %d | %.4g | %.4g | %.4g | %.6g | %.6g%s | ", s.name.c_str(),
                     control::loop_name(l), control::loop_order(l), g.b0, g.w0, g.wc, s.cost_before, s.cost_after,
                     s.improved ? "" : " (no improvement: kept)");
-      out << line << margin_cells(margins[control::loop_index(l)]) << " |\n";
+      out << line << margin_cells(objectives::tuned_loop_margins(job.plant, s.after, job.eso, l)) << " |\n";
     }
   }
   out << "\nMargins: each loop alone on its nominal plant, sampled as it flies (docs/model.md, \"Loop "
