@@ -17,6 +17,7 @@
 #include "config/job_loader.hpp"
 #include "output/output_directory.hpp"
 #include "output/progress.hpp"
+#include "tuning/box_walls.hpp"
 #include "tuning/checkpoint.hpp"
 #include "tuning/tune_outputs.hpp"
 #include "tuning/tuner.hpp"
@@ -127,6 +128,9 @@ int run(const TuneOptions& o) {
     outcome.layout = cluster->layout();
   }
   tuning::write_tune_outputs(out_dir, job, outcome);
+  // Said even with --quiet: a wall is a fact about the gains, not progress.
+  for (const tuning::GainAtWall& w : tuning::gains_at_walls(job, outcome))
+    std::cerr << "ladrc-tune: warning: " << tuning::describe(w) << ": the box, not the flights, chose it\n";
   if (cluster && !o.quiet) std::cerr << "ladrc-tune: " << cluster->statistics(outcome.wall_seconds) << "\n";
   if (!o.quiet) {
     std::cout << tuning::table_markdown(job, outcome);

@@ -148,6 +148,24 @@ TEST(CliTune, StageOptionRunsOneStageAlone) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("bad")));
 }
 
+TEST(CliTune, GainPushedAgainstItsBoxIsWarnedAboutAndListedAtBound) {
+  TempDir dir;
+  Json job = paper_job();
+  // The yaw loop tunes psi wc to about 9 rad/s; a box ending at 6.05 holds it on the wall.
+  for (Json& stage : job["stages"]) {
+    if (stage["name"] == "yaw") stage["bounds"] = {{"psi", {{"wc", {3.0, 6.05}}}}};
+  }
+  const auto r = run_cli("tune " + write_job(dir, job) + " --stage yaw --quiet --out " + dir.file("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: stage yaw: psi wc = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(upper wall)"), std::string::npos) << r.output;
+  const Json metrics = Json::parse(read_text(dir.file("out/metrics.json")));
+  ASSERT_EQ(metrics["at_bound"].size(), 1u) << metrics["at_bound"].dump();
+  EXPECT_EQ(metrics["at_bound"][0]["loop"], "psi");
+  EXPECT_EQ(metrics["at_bound"][0]["gain"], "wc");
+  EXPECT_NE(read_text(dir.file("out/table.md")).find("† On a wall"), std::string::npos);
+}
+
 TEST(CliTune, GeneratedHeaderCompilesAndHoldsTheTunedGains) {
   TempDir dir;
   ASSERT_EQ(run_cli("tune " + quick_job() + " --stage yaw --quiet --out " + dir.file("out")).exit_code, 0);

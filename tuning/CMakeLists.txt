@@ -10,4 +10,5 @@ ladrc_library(tuning
   stage_batches.cpp
   tuner.cpp
   tune_outputs.cpp
+  box_walls.cpp
   LINKS ladrc::config ladrc::output ladrc::objectives ladrc::optimizer ladrc::parallel Eigen3::Eigen)

@@ -10,6 +10,7 @@
 #include "output/metrics_json.hpp"
 #include "output/number_format.hpp"
 #include "output/version.hpp"
+#include "tuning/box_walls.hpp"
 
 namespace ladrc::tuning {
 namespace {
@@ -107,7 +108,21 @@ std::string margin_cells(const objectives::LoopMargins& m) {
   return margin_cell(m.phase_margin_deg, "%.1f") + " | " + gain + " | " + margin_cell(m.bandwidth_rad_s, "%.3g");
 }
 
+// A gain's table cell, marked when it sits on a wall of its box.
+std::string gain_cell(double value, bool at_wall) {
+  char cell[32];
+  std::snprintf(cell, sizeof cell, "%.4g%s", value, at_wall ? " †" : "");
+  return cell;
+}
+
 std::string table_markdown(const config::Job& job, const TuneOutcome& outcome) {
+  const std::vector<GainAtWall> walls = gains_at_walls(job, outcome);
+  const auto at_wall = [&](const std::string& stage, control::Loop l, objectives::GainField f) {
+    for (const GainAtWall& w : walls) {
+      if (w.stage == stage && w.loop == l && w.field == f) return true;
+    }
+    return false;
+  };
   std::ostringstream out;
   out << "# Tuned LADRC gains: " << comment_safe(job.name) << "\n\n";
   out << "| cascade | loop | order | b0 | w0 [rad/s] | wc [rad/s] | stage cost before | stage cost after | "
@@ -117,8 +132,12 @@ std::string table_markdown(const config::Job& job, const TuneOutcome& outcome) {
   for (const StageOutcome& s : outcome.stages) {
     for (control::Loop l : s.loops) {
       const auto& g = s.after[control::loop_index(l)];
-      std::snprintf(line, sizeof line, "| %s | %s | %d | %.4g | %.4g | %.4g | %.6g | %.6g%s | ", s.name.c_str(),
-                    control::loop_name(l), control::loop_order(l), g.b0, g.w0, g.wc, s.cost_before, s.cost_after,
+      using objectives::GainField;
+      std::snprintf(line, sizeof line, "| %s | %s | %d | %s | %s | %s | %.6g | %.6g%s | ", s.name.c_str(),
+                    control::loop_name(l), control::loop_order(l),
+                    gain_cell(g.b0, at_wall(s.name, l, GainField::kB0)).c_str(),
+                    gain_cell(g.w0, at_wall(s.name, l, GainField::kW0)).c_str(),
+                    gain_cell(g.wc, at_wall(s.name, l, GainField::kWc)).c_str(), s.cost_before, s.cost_after,
                     s.improved ? "" : " (no improvement: kept)");
       out << line << margin_cells(objectives::tuned_loop_margins(job.plant, s.after, job.eso, l)) << " |\n";
     }
@@ -126,6 +145,11 @@ std::string table_markdown(const config::Job& job, const TuneOutcome& outcome) {
   out << "\nMargins: each loop alone on its nominal plant, sampled as it flies (docs/model.md, \"Loop "
          "margins\"); gain margin upper / lower where the loop is conditionally stable, inf where L never "
          "crosses.\n";
+  if (!walls.empty()) {
+    out << "\n† On a wall of its search box (within " << 100.0 * kWallTolerance
+        << " % of an edge in the box's search scale): the box, not the flights, chose this value; widen the box "
+           "or say why the wall is physical (docs/jobs.md, \"Box walls\"; metrics.json \"at_bound\").\n";
+  }
   out << "\n" << outcome.evaluations << " evaluations on ";
   if (outcome.ranks > 1) {
     out << outcome.layout;
@@ -260,7 +284,18 @@ config::Json metrics_json(const config::Job& job, const TuneOutcome& outcome) {
                                       {"delay_margin_s", or_null(m.delay_margin_s)},
                                       {"bandwidth_rad_s", or_null(m.bandwidth_rad_s)}};
   }
-  return {{"stages", stages}, {"margins", margins}};
+  config::Json at_bound = config::Json::array();
+  for (const GainAtWall& w : gains_at_walls(job, outcome)) {
+    at_bound.push_back({{"stage", w.stage},
+                        {"loop", control::loop_name(w.loop)},
+                        {"gain", objectives::gain_field_name(w.field)},
+                        {"value", w.value},
+                        {"lower", w.lower},
+                        {"upper", w.upper},
+                        {"position", w.position},
+                        {"wall", w.upper_wall ? "upper" : "lower"}});
+  }
+  return {{"stages", stages}, {"margins", margins}, {"at_bound", at_bound}};
 }
 
 void write_tune_outputs(const std::string& dir, const config::Job& job, const TuneOutcome& outcome) {
