@@ -19,6 +19,8 @@ void parse_cost(ObjectReader& r, objectives::CostSpec& c) {
   c.settling_weight = r.non_negative("settling_weight", c.settling_weight);
   c.effort_weight = r.non_negative("effort_weight", c.effort_weight);
   c.saturation_weight = r.non_negative("saturation_weight", c.saturation_weight);
+  c.smoothness_weight = r.non_negative("smoothness_weight", c.smoothness_weight);
+  c.tilt_weight = r.non_negative("tilt_weight", c.tilt_weight);
   c.divergence_penalty = r.positive("divergence_penalty", c.divergence_penalty);
   add_validation_issues(r.issues(), r.pointer(), c.validate());
 }

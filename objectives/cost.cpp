@@ -32,6 +32,8 @@ std::vector<std::string> CostSpec::validate() const {
   check("settling_weight", settling_weight);
   check("effort_weight", effort_weight);
   check("saturation_weight", saturation_weight);
+  check("smoothness_weight", smoothness_weight);
+  check("tilt_weight", tilt_weight);
   if (!std::isfinite(divergence_penalty) || divergence_penalty <= 0.0 || divergence_penalty > 1e200) {
     std::ostringstream m;
     m << "divergence_penalty: must be a positive finite number <= 1e200, got " << divergence_penalty;
@@ -57,6 +59,9 @@ double rollout_cost(const CostSpec& spec, const simulation::RolloutMetrics& m) {
     }
   }
   cost += spec.effort_weight * m.effort + spec.saturation_weight * m.saturation_fraction;
+  // Added only when weighted, so that a job without them scores exactly as before.
+  if (spec.smoothness_weight > 0.0) cost += spec.smoothness_weight * (m.rotor_rate_rms / m.hover_rotor_speed);
+  if (spec.tilt_weight > 0.0) cost += spec.tilt_weight * m.tilt_excess;
   // A finite flight can still produce an overflowing integral; keep the order total.
   return std::isfinite(cost) ? cost : spec.divergence_penalty;
 }

@@ -27,6 +27,13 @@ struct CostSpec {
   double settling_weight = 0.0;    // per second of the worst settling time (unsettled: flown time)
   double effort_weight = 0.0;      // per unit of RolloutMetrics::effort
   double saturation_weight = 0.0;  // per unit of saturation fraction
+  // Per unit of rotor_rate_rms / w_hover: the typical period-to-period change of the rotor
+  // speeds as a fraction of hover speed, the scale effort uses too, so that one weight means
+  // the same on any airframe. RMS rather than the largest step: every period's change moves
+  // the cost, which an optimiser can follow; a single worst step moves it only there.
+  double smoothness_weight = 0.0;
+  // Per rad s of tilt_excess, the attitude flown beyond the cascade's tilt command limit.
+  double tilt_weight = 0.0;
   // Cost of a rollout that diverged at t_d of T: penalty * (2 - t_d / T), in [penalty,
   // 2 penalty]. It must exceed any flown cost; 1e6 is far above ITAE of a flight that holds.
   double divergence_penalty = 1e6;

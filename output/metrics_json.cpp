@@ -39,6 +39,13 @@ config::Json metrics_to_json(const simulation::RolloutMetrics& m, const simulati
       {"steps", m.steps},
       {"effort", m.effort},
       {"saturation_fraction", m.saturation_fraction},
+      {"rotor_rate_rms", m.rotor_rate_rms},
+      {"max_rotor_step", m.max_rotor_step},
+      {"max_abs_phi", m.max_abs_phi},
+      {"max_abs_theta", m.max_abs_theta},
+      {"tilt_excess", m.tilt_excess},
+      {"tilt_limit", m.tilt_limit},
+      {"hover_rotor_speed", m.hover_rotor_speed},
       {"channels", channels},
   };
 }

@@ -35,10 +35,13 @@ StepProgress lane_of(const StepProgressOf<Lanes>& p, int l) {
 ErrorIntegrals<double> lane_of(const ErrorIntegrals<Lanes>& e, int l) {
   return {e.iae[l], e.ise[l], e.itae[l], e.itse[l], e.max_abs[l]};
 }
+FlightTotals<double> lane_of(const FlightTotals<Lanes>& f, int l) {
+  return {f.effort[l],      f.saturated_steps[l], f.rotor_step_squares[l], f.max_rotor_step[l],
+          f.max_abs_phi[l], f.max_abs_theta[l],   f.tilt_excess[l]};
+}
 
 struct Workspace {
-  explicit Workspace(const PreparedScenario& p)
-      : metrics(p.scenario, p.events, p.nominal.sample_time, p.hover_rotor_speed) {}
+  explicit Workspace(const PreparedScenario& p) : metrics(p.scenario, p.events, metric_scales(p)) {}
 
   LaneState x;
   LaneState y;  // the measurement, in the plant's state order
@@ -174,13 +177,12 @@ class LaneFlight {
     const MetricsAccumulatorOf<Lanes>& lanes = w.metrics;
     const double ts = p_.nominal.sample_time;
     m.steps = lanes.steps();
-    m.effort = lanes.effort()[l];
     for (int c = 0; c < kChannelCount; ++c) {
       ChannelMetrics& ch = m.channels[c];
       if (ch.tracked) set_error_integrals(lane_of(lanes.errors(c), l), ch);
       finish_channel(p_.events[c], lane_of(lanes.progress(c), l), ts, m.steps, ch);
     }
-    finish_totals(static_cast<int>(lanes.saturated_steps()[l]), ts, m);
+    finish_totals(lane_of(lanes.totals(), l), metric_scales(p_), m);
     for (int i = 0; i < plant::kStateSize; ++i) m.final_state[i] = w.x[i][l];
     out[static_cast<std::size_t>(l)] = m;
   }

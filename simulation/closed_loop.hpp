@@ -61,11 +61,16 @@ control::Setpoint<V> setpoint_from(const Scenario& s, const ChannelValues& r) {
   return sp;
 }
 
+// What the metrics of a flight of p are measured against (simulation/rollout_metrics.hpp).
+inline MetricScales metric_scales(const PreparedScenario& p) {
+  return {p.nominal.sample_time, p.hover_rotor_speed, p.tilt_limit};
+}
+
 template <class Controller, class Recorder = NullRecorder>
 RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Recorder&& recorder = Recorder{}) {
   const Scenario& s = p.scenario;
   const double ts = p.nominal.sample_time;
-  MetricsAccumulator metrics(s, p.events, ts, p.hover_rotor_speed);
+  MetricsAccumulator metrics(s, p.events, metric_scales(p));
 
   plant::StateVector x = s.initial_state;
   control::Measurement<double> y{};

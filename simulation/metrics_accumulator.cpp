@@ -51,9 +51,18 @@ void finish_channel(const std::vector<StepEvent>& events, const StepProgress& p,
   ch.rms_error = flown > 0.0 ? std::sqrt(ch.ise / flown) : 0.0;
 }
 
-void finish_totals(int saturated_steps, double ts, RolloutMetrics& m) {
-  m.flown_time = m.steps * ts;
-  m.saturation_fraction = m.steps > 0 ? static_cast<double>(saturated_steps) / m.steps : 0.0;
+void finish_totals(const FlightTotals<double>& totals, const MetricScales& scales, RolloutMetrics& m) {
+  m.flown_time = m.steps * scales.sample_time;
+  m.effort = totals.effort;
+  m.saturation_fraction = m.steps > 0 ? totals.saturated_steps / m.steps : 0.0;
+  const int changes = 4 * (m.steps - 1);
+  m.rotor_rate_rms = changes > 0 ? std::sqrt(totals.rotor_step_squares / changes) : 0.0;
+  m.max_rotor_step = totals.max_rotor_step;
+  m.max_abs_phi = totals.max_abs_phi;
+  m.max_abs_theta = totals.max_abs_theta;
+  m.tilt_excess = totals.tilt_excess;
+  m.hover_rotor_speed = scales.hover_rotor_speed;
+  m.tilt_limit = scales.tilt_limit;
 }
 
 void set_error_integrals(const ErrorIntegrals<double>& s, ChannelMetrics& ch) {
@@ -66,17 +75,15 @@ void set_error_integrals(const ErrorIntegrals<double>& s, ChannelMetrics& ch) {
 
 MetricsAccumulator::MetricsAccumulator(const Scenario& scenario,
                                        const std::array<std::vector<StepEvent>, kChannelCount>& events,
-                                       double sample_time, double hover_rotor_speed)
-    : periods_(scenario, events, sample_time, hover_rotor_speed),
-      events_(events),
-      ts_(sample_time),
-      m_(initial_metrics(scenario, events)) {}
+                                       const MetricScales& scales)
+    : periods_(scenario, events, scales), events_(events), scales_(scales), m_(initial_metrics(scenario, events)) {}
 
 void MetricsAccumulator::add(double t, const ChannelValues& r, const ChannelValues& y, const double* rotor_speeds,
                              bool saturated) {
   const std::array<double, 4> speeds = {rotor_speeds[0], rotor_speeds[1], rotor_speeds[2], rotor_speeds[3]};
-  periods_.add(t, r, y, speeds, saturated,
-               [this](int c, const StepProgress& p) { close_step(events_[c], p, ts_, m_.channels[c]); });
+  periods_.add(t, r, y, speeds, saturated, [this](int c, const StepProgress& p) {
+    close_step(events_[c], p, scales_.sample_time, m_.channels[c]);
+  });
 }
 
 void MetricsAccumulator::diverge(double t, DivergenceReason reason) {
@@ -87,12 +94,11 @@ void MetricsAccumulator::diverge(double t, DivergenceReason reason) {
 
 RolloutMetrics MetricsAccumulator::finish() {
   m_.steps = periods_.steps();
-  m_.effort = periods_.effort();
   for (int c = 0; c < kChannelCount; ++c) {
     if (periods_.tracked(c)) set_error_integrals(periods_.errors(c), m_.channels[c]);
-    finish_channel(events_[c], periods_.progress(c), ts_, m_.steps, m_.channels[c]);
+    finish_channel(events_[c], periods_.progress(c), scales_.sample_time, m_.steps, m_.channels[c]);
   }
-  finish_totals(static_cast<int>(periods_.saturated_steps()), ts_, m_);
+  finish_totals(periods_.totals(), scales_, m_);
   return m_;
 }
 

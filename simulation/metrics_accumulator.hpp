@@ -2,11 +2,11 @@
 // Builds RolloutMetrics online, one control period at a time, so a rollout never stores its
 // trajectory. Step events are precomputed per channel; the accumulator only walks them.
 //
-// The per-period arithmetic -- error integrals, step tracking, effort, saturation -- is
-// MetricsAccumulatorOf<V>, a template over the value type: double for one rollout
-// (MetricsAccumulator below), lanes::Lanes for a lane group (simulation/batched_rollout.cpp),
-// where the event walk is shared because every lane flies the same references. A lane's
-// numbers are then the scalar accumulator's bit for bit.
+// The per-period arithmetic -- error integrals, step tracking, effort, saturation, rotor
+// steps, attitude beyond the tilt limit -- is MetricsAccumulatorOf<V>, a template over the
+// value type: double for one rollout (MetricsAccumulator below), lanes::Lanes for a lane
+// group (simulation/batched_rollout.cpp), where the event walk is shared because every lane
+// flies the same references. A lane's numbers are then the scalar accumulator's bit for bit.
 
 #include <array>
 #include <cmath>
@@ -20,6 +20,13 @@
 namespace ladrc::simulation {
 
 using ChannelValues = std::array<double, kChannelCount>;
+
+// The constants of the controller's nominal model that the figures are measured against.
+struct MetricScales {
+  double sample_time = 0.0;        // Ts [s]: the rectangle width of every integral
+  double hover_rotor_speed = 0.0;  // w_hover [rad/s]: effort's reference speed
+  double tilt_limit = 0.0;         // L [rad]: tilt_excess counts |phi|, |theta| beyond it
+};
 
 // How far one channel has come through its current step event, per value type V.
 template <class V>
@@ -40,16 +47,28 @@ struct ErrorIntegrals {
   V iae = V(0.0), ise = V(0.0), itae = V(0.0), itse = V(0.0), max_abs = V(0.0);
 };
 
+// The whole-flight sums so far, which finish_totals turns into RolloutMetrics's figures.
+template <class V>
+struct FlightTotals {
+  V effort = V(0.0);                               // sum_k sum_i ((w_i - w_hover) / w_hover)^2 Ts
+  V saturated_steps = V(0.0);                      // periods with a clamped rotor
+  V rotor_step_squares = V(0.0);                   // sum_{k>=1} sum_i (w_i(k) - w_i(k-1))^2 [rad^2/s^2]
+  V max_rotor_step = V(0.0);                       // [rad/s]
+  V max_abs_phi = V(0.0), max_abs_theta = V(0.0);  // [rad]
+  V tilt_excess = V(0.0);                          // [rad s]
+};
+
 // The parts of the bookkeeping done per rollout once a step or the flight ends, shared by
 // the scalar accumulator and the lane flight so that both end in the same numbers.
 //   close_step: folds the finished step p (of events[p.active]) into ch's worst-of figures.
 //   finish_channel: closes the last step, marks steps never reached as unsettled, sets the
 //     RMS error over `steps` periods.
-//   finish_totals: flown time and saturation fraction.
+//   finish_totals: flown time, effort, saturation fraction, rotor steps, attitude figures
+//     (m.steps already set).
 void close_step(const std::vector<StepEvent>& events, const StepProgress& p, double ts, ChannelMetrics& ch);
 void finish_channel(const std::vector<StepEvent>& events, const StepProgress& p, double ts, int steps,
                     ChannelMetrics& ch);
-void finish_totals(int saturated_steps, double ts, RolloutMetrics& m);
+void finish_totals(const FlightTotals<double>& totals, const MetricScales& scales, RolloutMetrics& m);
 // A fresh RolloutMetrics for the scenario: tracked flags, step counts, worst-of starts.
 RolloutMetrics initial_metrics(const Scenario& scenario,
                                const std::array<std::vector<StepEvent>, kChannelCount>& events);
@@ -61,17 +80,22 @@ class MetricsAccumulatorOf {
   using Events = std::array<std::vector<StepEvent>, kChannelCount>;
 
   // `events` must outlive the accumulator (they live in the prepared scenario).
-  MetricsAccumulatorOf(const Scenario& scenario, const Events& events, double sample_time, double hover_rotor_speed)
-      : events_(events), options_(scenario.metrics), ts_(sample_time), hover_speed_(hover_rotor_speed) {
+  MetricsAccumulatorOf(const Scenario& scenario, const Events& events, const MetricScales& scales)
+      : events_(events),
+        options_(scenario.metrics),
+        ts_(scales.sample_time),
+        hover_speed_(scales.hover_rotor_speed),
+        tilt_limit_(scales.tilt_limit) {
     for (int c = 0; c < kChannelCount; ++c) {
       tracked_[c] = scenario.tracked(static_cast<Channel>(c));
       active_[c].next_time = events[c].empty() ? std::numeric_limits<double>::infinity() : events[c][0].time;
     }
   }
 
-  // Control period at time t: references r and true values y per channel, the applied rotor
-  // speeds [rad/s], and whether any rotor command was clamped. When a channel's step ends,
-  // close(c, progress) folds it into the rollout's (or each lane's) figures.
+  // Control period at time t: references r and true values y per channel (phi and theta are
+  // channels, so y carries the true attitude whether or not they are tracked), the applied
+  // rotor speeds [rad/s], and whether any rotor command was clamped. When a channel's step
+  // ends, close(c, progress) folds it into the rollout's (or each lane's) figures.
   template <class Close>
   void add(double t, const ChannelValues& r, const std::array<V, kChannelCount>& y,
            const std::array<V, 4>& rotor_speeds, const Mask& saturated, Close&& close) {
@@ -109,21 +133,37 @@ class MetricsAccumulatorOf {
       p.inside_now = abs(y[c] - a.to) <= a.band;
       p.last_outside = select(p.inside_now, p.last_outside, V(t));
     }
+    FlightTotals<V>& f = totals_;
     V effort = V(0.0);
     for (int i = 0; i < 4; ++i) {
       const V relative = (rotor_speeds[i] - hover_speed_) / hover_speed_;
       effort += relative * relative;
     }
-    effort_ += effort * dt;
-    saturated_steps_ += select(saturated, V(1.0), V(0.0));
+    f.effort += effort * dt;
+    f.saturated_steps += select(saturated, V(1.0), V(0.0));
+    // The first period has no predecessor: its change is not counted (RolloutMetrics).
+    if (steps_ > 0) {
+      V squares = V(0.0);
+      for (int i = 0; i < 4; ++i) {
+        const V step = rotor_speeds[i] - previous_speeds_[i];
+        squares += step * step;
+        f.max_rotor_step = max(f.max_rotor_step, abs(step));
+      }
+      f.rotor_step_squares += squares;
+    }
+    previous_speeds_ = rotor_speeds;
+    const V phi = abs(y[static_cast<int>(Channel::kPhi)]);
+    const V theta = abs(y[static_cast<int>(Channel::kTheta)]);
+    f.max_abs_phi = max(f.max_abs_phi, phi);
+    f.max_abs_theta = max(f.max_abs_theta, theta);
+    f.tilt_excess += (max(V(0.0), phi - tilt_limit_) + max(V(0.0), theta - tilt_limit_)) * dt;
     ++steps_;
   }
 
   bool tracked(int c) const { return tracked_[c]; }
   const ErrorIntegrals<V>& errors(int c) const { return errors_[c]; }
   const StepProgressOf<V>& progress(int c) const { return progress_[c]; }
-  const V& effort() const { return effort_; }
-  const V& saturated_steps() const { return saturated_steps_; }
+  const FlightTotals<V>& totals() const { return totals_; }
   int steps() const { return steps_; }
 
  private:
@@ -156,12 +196,13 @@ class MetricsAccumulatorOf {
   MetricOptions options_;
   double ts_;
   double hover_speed_;
+  double tilt_limit_;
   std::array<bool, kChannelCount> tracked_{};
   std::array<ErrorIntegrals<V>, kChannelCount> errors_{};
   std::array<StepProgressOf<V>, kChannelCount> progress_{};
   std::array<ActiveStep, kChannelCount> active_{};
-  V effort_ = V(0.0);
-  V saturated_steps_ = V(0.0);
+  FlightTotals<V> totals_{};
+  std::array<V, 4> previous_speeds_{};  // w_i(k-1), valid once steps_ > 0
   int steps_ = 0;
 };
 
@@ -170,7 +211,7 @@ class MetricsAccumulator {
  public:
   // `events` must outlive the accumulator (they live in the prepared scenario).
   MetricsAccumulator(const Scenario& scenario, const std::array<std::vector<StepEvent>, kChannelCount>& events,
-                     double sample_time, double hover_rotor_speed);
+                     const MetricScales& scales);
 
   // Control period at time t: references r and true values y per channel, the applied
   // rotor speeds [rad/s], and whether any rotor command was clamped.
@@ -181,7 +222,7 @@ class MetricsAccumulator {
  private:
   MetricsAccumulatorOf<double> periods_;
   const std::array<std::vector<StepEvent>, kChannelCount>& events_;
-  double ts_;
+  MetricScales scales_;
   RolloutMetrics m_;
 };
 

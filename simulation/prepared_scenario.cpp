@@ -23,7 +23,7 @@ PreparedScenario prepare_scenario(const Scenario& scenario, const plant::Quadrot
   throw_if_any(nominal.validate(), "plant parameters");
   throw_if_any(scenario.validate(), "scenario '" + scenario.name + "'");
 
-  PreparedScenario p{scenario, nominal, plant::QuadrotorPlant(nominal, scenario.variation), {}, {}, {}, {}, 0.0, 0,
+  PreparedScenario p{scenario, nominal, plant::QuadrotorPlant(nominal, scenario.variation), {}, {}, {}, {}, 0.0, 0.0, 0,
                      {},       {}};
   p.steps = static_cast<int>(std::llround(scenario.duration / nominal.sample_time));
   if (p.steps < 1) throw std::invalid_argument("scenario '" + scenario.name + "': duration is shorter than one sample");
@@ -33,6 +33,9 @@ PreparedScenario prepare_scenario(const Scenario& scenario, const plant::Quadrot
     for (int c = 0; c < kChannelCount; ++c) p.references[k][c] = scenario.references[c].value(k * nominal.sample_time);
   }
   p.mixer = nominal.airframe().mixer();
+  // Every controller is configured with the nominal airframe's limits
+  // (control/airframe_config.hpp), so this is the tilt limit of whichever cascade flies p.
+  p.tilt_limit = nominal.airframe().limits().tilt_max;
 
   for (int c = 0; c < kChannelCount; ++c) {
     const ReferenceSignal& ref = scenario.references[c];

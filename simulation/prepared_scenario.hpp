@@ -23,6 +23,7 @@ struct PreparedScenario {
   std::array<double, plant::kStateSize> noise_scale{};       // per signal, as used
   control::MixerGeometry<double> mixer{};                    // nominal allocation geometry
   double hover_rotor_speed = 0.0;                            // nominal [rad/s]
+  double tilt_limit = 0.0;                                   // the cascades' tilt command limit [rad]
   int steps = 0;                                             // control periods to fly
   // r(t_k) per channel for every period, evaluated once: a reference is a pure function of
   // time, and evaluating steps, waves and sines in every rollout cost 4 % of its instructions.

@@ -45,8 +45,30 @@ struct RolloutMetrics {
   std::array<ChannelMetrics, kChannelCount> channels{};
   // Effort: integral of sum_i ((w_i - w_hover) / w_hover)^2 dt [s], dimensionless speeds.
   double effort = 0.0;
-  // Fraction of control periods in which at least one rotor command was clamped.
+  // Fraction of control periods in which at least one rotor command was clamped, i.e. a
+  // rotor sat at 0 or at w_max: the clamp (simulation/rotor_allocation.hpp) is the only way a
+  // speed reaches either bound, short of a command landing on it exactly.
   double saturation_fraction = 0.0;
+  // How hard the rotor commands jump, from the applied (clamped) speeds w_i(k) [rad/s] of
+  // periods k = 1 .. steps-1 (period 0 has no predecessor in the flight, so it is skipped
+  // rather than compared with an assumed hover speed):
+  //   rotor_rate_rms = sqrt(sum_k sum_i (w_i(k) - w_i(k-1))^2 / (4 (steps - 1)))  [rad/s]
+  //   max_rotor_step = max_k,i |w_i(k) - w_i(k-1)|                                 [rad/s]
+  // Both 0 when fewer than two periods were flown.
+  double rotor_rate_rms = 0.0;
+  double max_rotor_step = 0.0;
+  // Attitude of the true state x_k over the flown periods k = 0 .. steps-1 (the state that
+  // tripped a divergence guard is final_state, not counted): max |phi|, max |theta| [rad],
+  // and the time integral beyond the cascade's tilt command limit L (tilt_limit below), by
+  // the rectangle rule like the error integrals:
+  //   tilt_excess = sum_k (max(0, |phi_k| - L) + max(0, |theta_k| - L)) Ts   [rad s]
+  double max_abs_phi = 0.0;
+  double max_abs_theta = 0.0;
+  double tilt_excess = 0.0;
+  // The scales the figures above were measured against (the controller's nominal model):
+  // w_hover [rad/s], which the cost divides rotor_rate_rms by, and L [rad].
+  double hover_rotor_speed = 0.0;
+  double tilt_limit = 0.0;
   bool diverged = false;
   DivergenceReason reason = DivergenceReason::kNone;
   double divergence_time = std::numeric_limits<double>::quiet_NaN();  // [s]

@@ -382,6 +382,8 @@ TEST_F(BadInputCli, InvertedBoundsZeroNegativeSizesAndAbsurdBudgetsExitTwoNaming
       {"/plant/mass", -1.0, ""},
       {"/plant/substeps", 0, ""},
       {"/cost/divergence_penalty", 0, ""},
+      {"/cost/smoothness_weight", -1.0, ""},
+      {"/stages/2/cost/tilt_weight", -0.5, ""},
       {"/ensemble/cvar_alpha", 0, ""},
       {"/stages/0/loops", Json::array(), ""},
       {"/stages/0/scenarios", Json::array(), ""},

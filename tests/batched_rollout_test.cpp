@@ -81,6 +81,15 @@ void expect_same(const simulation::RolloutMetrics& lane, const simulation::Rollo
   EXPECT_TRUE(same_bits(lane.duration, alone.duration)) << what;
   EXPECT_TRUE(same_bits(lane.effort, alone.effort)) << what << ": effort " << lane.effort << " vs " << alone.effort;
   EXPECT_TRUE(same_bits(lane.saturation_fraction, alone.saturation_fraction)) << what;
+  for (auto [name, x, y] : {std::tuple{"rotor_rate_rms", lane.rotor_rate_rms, alone.rotor_rate_rms},
+                            std::tuple{"max_rotor_step", lane.max_rotor_step, alone.max_rotor_step},
+                            std::tuple{"max_abs_phi", lane.max_abs_phi, alone.max_abs_phi},
+                            std::tuple{"max_abs_theta", lane.max_abs_theta, alone.max_abs_theta},
+                            std::tuple{"tilt_excess", lane.tilt_excess, alone.tilt_excess},
+                            std::tuple{"hover_rotor_speed", lane.hover_rotor_speed, alone.hover_rotor_speed},
+                            std::tuple{"tilt_limit", lane.tilt_limit, alone.tilt_limit}}) {
+    EXPECT_TRUE(same_bits(x, y)) << what << " " << name << ": " << x << " vs " << y;
+  }
   for (int c = 0; c < simulation::kChannelCount; ++c) {
     const simulation::ChannelMetrics& a = lane.channels[c];
     const simulation::ChannelMetrics& b = alone.channels[c];
@@ -106,6 +115,7 @@ void expect_same(const simulation::RolloutMetrics& lane, const simulation::Rollo
 
 struct Coverage {
   int flights = 0, diverged = 0, held = 0;
+  int tilted = 0;  // flights with attitude beyond the tilt limit (tilt_excess > 0)
 };
 
 void expect_lanes_equal_scalar(const simulation::PreparedScenario& p, const std::vector<LadrcGainSet>& sets,
@@ -115,13 +125,18 @@ void expect_lanes_equal_scalar(const simulation::PreparedScenario& p, const std:
   std::vector<simulation::RolloutMetrics> lanes(cascades.size());
   simulation::fly_lanes(p, cascades, lanes);
   const CostSpec cost;
+  CostSpec smooth;  // the optional terms too
+  smooth.smoothness_weight = 3.0;
+  smooth.tilt_weight = 5.0;
   for (std::size_t i = 0; i < cascades.size(); ++i) {
     const simulation::RolloutMetrics alone = simulation::fly(p, cascades[i]);
     const std::string lane = what + " lane " + std::to_string(i);
     expect_same(lanes[i], alone, lane);
     EXPECT_TRUE(same_bits(rollout_cost(cost, lanes[i]), rollout_cost(cost, alone))) << lane;
+    EXPECT_TRUE(same_bits(rollout_cost(smooth, lanes[i]), rollout_cost(smooth, alone))) << lane;
     ++coverage.flights;
     (alone.diverged ? coverage.diverged : coverage.held) += 1;
+    coverage.tilted += alone.tilt_excess > 0.0 ? 1 : 0;
   }
 }
 
@@ -142,6 +157,7 @@ TEST(BatchedRollout, LanesEqualScalarRolloutsOnEveryShippedScenario) {
   // The comparison must have covered both outcomes, and lanes dying at different periods.
   EXPECT_GT(coverage.held, coverage.flights / 4);
   EXPECT_GT(coverage.diverged, coverage.flights / 8);
+  EXPECT_GT(coverage.tilted, coverage.flights / 8);
   std::sort(divergence_times.begin(), divergence_times.end());
   EXPECT_GT(std::unique(divergence_times.begin(), divergence_times.end()) - divergence_times.begin(), 5);
 }

@@ -38,6 +38,23 @@ TEST(CliSimulate, WritesMetricsJsonWithEveryTrackedChannel) {
   EXPECT_GT(j["channels"]["x"]["itae"].get<double>(), 0.0);
 }
 
+TEST(CliSimulate, ReportsAndWritesTheRotorStepAndTiltFigures) {
+  TempDir dir;
+  const auto r = run_cli("simulate " + source_path("configs/scenarios/paper_hover_noise.json") + " --metrics " +
+                         dir.file("m.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* line :
+       {"rotor speed change per period: RMS ", "attitude: max |phi| ", "beyond the tilt limit 0.5 rad"})
+    EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
+  const auto j = nlohmann::json::parse(ladrc::testing::read_text(dir.file("m.json")));
+  // A noisy hover moves the rotors and tilts; the hand-picked gains stay within the limit.
+  for (const char* key : {"rotor_rate_rms", "max_rotor_step", "max_abs_phi", "max_abs_theta"})
+    EXPECT_GT(j[key].get<double>(), 0.0) << key;
+  EXPECT_GE(j["tilt_excess"].get<double>(), 0.0);
+  EXPECT_EQ(j["tilt_limit"].get<double>(), 0.5);
+  EXPECT_GE(j["max_rotor_step"].get<double>(), j["rotor_rate_rms"].get<double>());
+}
+
 TEST(CliSimulate, UnknownKeyExitsTwoNamingFileFieldAndSuggestion) {
   TempDir dir;
   const std::string bad = dir.write("bad.json", R"({"duration": 5, "refrences": {}})");

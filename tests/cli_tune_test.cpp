@@ -104,6 +104,9 @@ TEST(CliTune, TunedGainsBeatHandPickedOnEveryScenarioTheyWereTunedOn) {
     EXPECT_LT(stage["cost_final"].get<double>(), stage["cost_job_initial"].get<double>()) << stage["stage"];
     for (const Json& s : stage["scenarios"]) {
       EXPECT_FALSE(s["final"]["diverged"].get<bool>()) << stage["stage"] << " / " << s["scenario"];
+      // The smoothness and attitude figures travel with every scenario's metrics.
+      for (const char* key : {"rotor_rate_rms", "max_rotor_step", "max_abs_phi", "max_abs_theta", "tilt_excess"})
+        EXPECT_TRUE(s["final"][key].is_number()) << key << " of " << stage["stage"] << " / " << s["scenario"];
       EXPECT_LT(s["final"]["cost"].get<double>(), s["job_initial"]["cost"].get<double>())
           << stage["stage"] << " / " << s["scenario"];
     }

@@ -47,6 +47,17 @@ TEST(CliValidate, ReportsEveryProblemWithItsJsonPointer) {
   }
 }
 
+TEST(CliValidate, NegativeSmoothnessAndTiltWeightsExitTwoNamingTheirPointers) {
+  TempDir dir;
+  Json job = paper_job();
+  job["cost"]["smoothness_weight"] = -0.5;
+  job["stages"][1]["cost"]["tilt_weight"] = -3;
+  const auto r = run_cli("validate " + write_job(dir, job));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  for (const char* expected : {"/cost/smoothness_weight: ", "/stages/1/cost/tilt_weight: "})
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "missing: " << expected << "\n" << r.output;
+}
+
 TEST(CliValidate, TuneWritesNothingForABadJob) {
   TempDir dir;
   Json job = paper_job();

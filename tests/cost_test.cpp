@@ -1,6 +1,11 @@
-// The rollout cost (objectives/cost.cpp): which integral each criterion scores.
+// The rollout cost (objectives/cost.cpp): which integral each criterion scores, and the
+// optional penalty terms as their hand-computed weighted sum.
 
 #include <gtest/gtest.h>
+
+#include <limits>
+#include <string>
+#include <vector>
 
 #include "objectives/cost.hpp"
 
@@ -26,6 +31,46 @@ TEST(Cost, ScoresTheIntegralItsCriterionNames) {
     spec.criterion = criterion;
     EXPECT_EQ(objectives::rollout_cost(spec, m), 0.5 * integral) << objectives::criterion_name(criterion);
   }
+}
+
+TEST(Cost, AddsTheSmoothnessAndTiltTermsToTheCriterionAsTheirWeightedSum) {
+  simulation::RolloutMetrics m;
+  simulation::ChannelMetrics& z = m.channels[static_cast<int>(simulation::Channel::kZ)];
+  z.tracked = true;
+  z.itae = 4.0;
+  m.rotor_rate_rms = 50.0;
+  m.hover_rotor_speed = 400.0;
+  m.tilt_excess = 0.25;
+  m.saturation_fraction = 0.5;
+  objectives::CostSpec spec;
+  spec.weights.fill(0.0);
+  spec.weights[static_cast<int>(simulation::Channel::kZ)] = 1.0;
+  spec.saturation_weight = 2.0;
+  spec.smoothness_weight = 8.0;
+  spec.tilt_weight = 16.0;
+  // 4 + 2 * 0.5 + 8 * 50 / 400 + 16 * 0.25: every term exact in binary.
+  EXPECT_EQ(objectives::rollout_cost(spec, m), 4.0 + 1.0 + 1.0 + 4.0);
+}
+
+TEST(Cost, UnweightedSmoothnessAndTiltLeaveTheCostUnchanged) {
+  simulation::RolloutMetrics m;
+  simulation::ChannelMetrics& z = m.channels[static_cast<int>(simulation::Channel::kZ)];
+  z.tracked = true;
+  z.itae = 3.0;
+  m.rotor_rate_rms = 123.0;
+  m.hover_rotor_speed = 0.0;  // would divide by zero if the unweighted term were computed
+  m.tilt_excess = 7.0;
+  EXPECT_EQ(objectives::rollout_cost(objectives::CostSpec{}, m), 3.0);
+}
+
+TEST(Cost, ValidateNamesANegativeOrNonFiniteSmoothnessOrTiltWeight) {
+  objectives::CostSpec spec;
+  spec.smoothness_weight = -1.0;
+  spec.tilt_weight = std::numeric_limits<double>::infinity();
+  const std::vector<std::string> errors = spec.validate();
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0].rfind("smoothness_weight: must be a finite weight >= 0, got -1", 0), 0u) << errors[0];
+  EXPECT_EQ(errors[1].rfind("tilt_weight: must be a finite weight >= 0, got inf", 0), 0u) << errors[1];
 }
 
 }  // namespace

@@ -203,6 +203,11 @@ void expect_identical(const simulation::RolloutMetrics& a, const simulation::Rol
   }
   EXPECT_EQ(a.effort, b.effort);
   EXPECT_EQ(a.saturation_fraction, b.saturation_fraction);
+  EXPECT_EQ(a.rotor_rate_rms, b.rotor_rate_rms);
+  EXPECT_EQ(a.max_rotor_step, b.max_rotor_step);
+  EXPECT_EQ(a.max_abs_phi, b.max_abs_phi);
+  EXPECT_EQ(a.max_abs_theta, b.max_abs_theta);
+  EXPECT_EQ(a.tilt_excess, b.tilt_excess);
   EXPECT_EQ(a.diverged, b.diverged);
   EXPECT_EQ(a.steps, b.steps);
 }

@@ -100,6 +100,31 @@ TEST(JobLoader, StageOverridesStartFromTheJobSettings) {
   EXPECT_EQ(parsed.stages[0].optimizer.pso.swarm_size, 6u);
 }
 
+TEST(JobLoader, ReadsSmoothnessAndTiltWeightsAtTheJobLevelAndLetsAStageOverrideThem) {
+  Json job = small_job();
+  job["cost"] = {{"smoothness_weight", 2.5}, {"tilt_weight", 40.0}};
+  const config::Job inherited = config::parse_job(job.dump(), "small.json", source_path("configs"));
+  EXPECT_EQ(inherited.stages[0].cost.smoothness_weight, 2.5);
+  EXPECT_EQ(inherited.stages[0].cost.tilt_weight, 40.0);
+  job["stages"][0]["cost"]["tilt_weight"] = 7.0;
+  const config::Job overridden = config::parse_job(job.dump(), "small.json", source_path("configs"));
+  EXPECT_EQ(overridden.stages[0].cost.smoothness_weight, 2.5);
+  EXPECT_EQ(overridden.stages[0].cost.tilt_weight, 7.0);
+  // Unnamed, they stay 0: a job without them scores as before.
+  const config::Job plain = config::parse_job(small_job().dump(), "small.json", source_path("configs"));
+  EXPECT_EQ(plain.stages[0].cost.smoothness_weight, 0.0);
+  EXPECT_EQ(plain.stages[0].cost.tilt_weight, 0.0);
+}
+
+TEST(JobLoader, NamesANegativeSmoothnessOrTiltWeightByItsPointer) {
+  Json job = small_job();
+  job["cost"] = {{"smoothness_weight", -1.0}};
+  job["stages"][0]["cost"]["tilt_weight"] = "steep";
+  const std::string message = problems_of(job);
+  EXPECT_NE(message.find("small.json:/cost/smoothness_weight:"), std::string::npos) << message;
+  EXPECT_NE(message.find("small.json:/stages/0/cost/tilt_weight:"), std::string::npos) << message;
+}
+
 TEST(JobLoader, NamesAnOptimizerIssueByTheJobKeyOfItsField) {
   // validate() names fields after the struct ("stop.iterations"); the struct fields carry the
   // job's key names, so the message points at the key the user wrote.
