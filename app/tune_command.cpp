@@ -45,6 +45,21 @@ void report_cluster_stop(const std::string& what, const std::string& out_dir) {
   std::cerr << message << std::flush;
 }
 
+// The validation flights decide nothing, but where the final gains do worse on them than
+// the job's initial gains the user should hear of it, --quiet or not.
+void warn_validated_worse(const tuning::ValidationOutcome& v) {
+  for (const tuning::StageValidationOutcome& s : v.stages) {
+    for (const tuning::ScenarioValidation& sc : s.scenarios) {
+      if (!sc.worse_than_job_initial()) continue;
+      std::cerr << "ladrc-tune: warning: stage " << s.stage << ", scenario " << sc.scenario
+                << ": the final gains validate worse than the job-initial gains (mean cost " << sc.final.mean
+                << " against " << sc.job_initial.mean << " over " << sc.flights
+                << (sc.unseen ? " validation flights" : " training flights: the scenario has no noise")
+                << "; metrics.json \"validation\")\n";
+    }
+  }
+}
+
 int run(const TuneOptions& o) {
   if (o.threads < 0)
     throw config::InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
@@ -127,6 +142,7 @@ int run(const TuneOptions& o) {
     outcome.layout = cluster->layout();
   }
   tuning::write_tune_outputs(out_dir, job, outcome);
+  warn_validated_worse(outcome.validation);
   if (cluster && !o.quiet) std::cerr << "ladrc-tune: " << cluster->statistics(outcome.wall_seconds) << "\n";
   if (!o.quiet) {
     std::cout << tuning::table_markdown(job, outcome);

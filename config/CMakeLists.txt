@@ -10,6 +10,7 @@ ladrc_library(config
   overrides_loader.cpp
   stage_scenarios_loader.cpp
   stage_loader.cpp
+  validation_loader.cpp
   job_loader.cpp
   LINKS ladrc::objectives ladrc::simulation ladrc::optimizer ladrc::plant ladrc::control
         nlohmann_json::nlohmann_json)

@@ -33,6 +33,9 @@ struct StageScenarioSpec {
   simulation::Scenario scenario;
   plant::QuadrotorParams plant;  // nominal model the scenario is flown with
   double weight = 1.0;
+  // Position of the stage's "scenarios" entry this flight came from: the variants of one
+  // entry share it, and validation (tuning/stage_validation.hpp) groups flights by it.
+  std::size_t entry = 0;
 };
 
 struct StageSpec {
@@ -47,6 +50,15 @@ struct StageSpec {
   optimizer::OptimizerOptions optimizer;
   // Overrides every scenario's own "fault_processor" when the job or the stage sets one.
   std::optional<simulation::FaultProcessorSpec> fault_processor;
+};
+
+// Validation flights (docs/jobs.md, "Validation"): every noisy scenario flown with fresh
+// noise seeds after each stage and at the end. They decide nothing.
+struct ValidationSpec {
+  // Disjoint from every noise seed of every flight of the job's stages, no repeats; empty
+  // switches validation off.
+  std::vector<std::uint64_t> noise_seeds;
+  std::string off_reason;  // why noise_seeds is empty, for metrics.json
 };
 
 struct Job {
@@ -66,6 +78,7 @@ struct Job {
   double no_regression_weight = 1000.0;
   std::string header_namespace = "tuned_gains";  // C++ namespace of gains.hpp
   std::vector<StageSpec> stages;
+  ValidationSpec validation;
 };
 
 // Default box of each loop's gains: b0 within a factor 10 of its nominal value, bandwidths

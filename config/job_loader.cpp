@@ -9,6 +9,7 @@
 #include "config/overrides_loader.hpp"
 #include "config/scenario_loader.hpp"
 #include "config/stage_loader.hpp"
+#include "config/validation_loader.hpp"
 
 namespace ladrc::config {
 namespace {
@@ -96,6 +97,7 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
   defaults.optimizer.seed = job.seed;
   parse_overrides(r, defaults);
   parse_stages(r, defaults, base_dir, job);
+  parse_validation(r, job);  // after the stages: its seeds avoid theirs
   r.finish();
   issues.throw_if_any();
   return job;

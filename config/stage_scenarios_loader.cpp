@@ -12,8 +12,8 @@
 namespace ladrc::config {
 namespace {
 
-void add_variants(const simulation::Scenario& base, const plant::QuadrotorParams& plant, double weight, ObjectReader& v,
-                  std::vector<StageScenarioSpec>& out) {
+void add_variants(const simulation::Scenario& base, const plant::QuadrotorParams& plant, double weight,
+                  std::size_t entry, ObjectReader& v, std::vector<StageScenarioSpec>& out) {
   // Cross product of the listed variations; a list that is absent contributes the base value.
   std::vector<std::uint64_t> seeds{base.noise.seed};
   std::vector<double> masses{base.variation.mass_scale}, inertias{base.variation.inertia_scale};
@@ -65,7 +65,7 @@ void add_variants(const simulation::Scenario& base, const plant::QuadrotorParams
     for (double mass : masses) {
       for (double inertia : inertias) {
         for (const auto& faults : fault_sets) {
-          StageScenarioSpec spec{base.name, base, plant, weight};
+          StageScenarioSpec spec{base.name, base, plant, weight, entry};
           spec.scenario.noise.seed = seed;
           spec.scenario.variation.mass_scale = mass;
           spec.scenario.variation.inertia_scale = inertia;
@@ -157,10 +157,10 @@ void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIss
       continue;
     }
     if (entry && entry->has("variants")) {
-      if (auto v = entry->object("variants")) add_variants(scenario, plant, weight, *v, out);
+      if (auto v = entry->object("variants")) add_variants(scenario, plant, weight, i, *v, out);
     } else {
       if (entry) entry->mark_known("variants");
-      out.push_back({scenario.name, scenario, plant, weight});
+      out.push_back({scenario.name, scenario, plant, weight, i});
     }
     if (entry) entry->finish();
   }

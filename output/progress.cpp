@@ -86,10 +86,43 @@ void Progress::iteration(std::size_t completed, std::size_t total) {
   iterations_total_ = total;
 }
 
+namespace {
+
+// " (validated V, job-initial gains W)" from two keys of `j`, or "" when they are null.
+std::string validated_text(const config::Json& j, const char* validated, const char* job_initial) {
+  if (!j.contains(validated) || !j[validated].is_number()) return "";
+  char text[96];
+  std::snprintf(text, sizeof text, ", validated %.6g (job-initial gains %.6g)", j[validated].get<double>(),
+                j.value(job_initial, 0.0));
+  return text;
+}
+
+}  // namespace
+
 void Progress::end_stage(const config::Json& summary) {
-  if (terminal_) std::fprintf(stderr, "\r\033[K");
+  if (terminal_) {
+    std::fprintf(stderr, "\r\033[K[%d/%d %s] cost %.6g -> %.6g on the training draws%s\n", index_ + 1, count_,
+                 stage_.c_str(), summary.value("cost_before", 0.0), summary.value("cost_after", 0.0),
+                 validated_text(summary, "validated_after", "validated_job_initial").c_str());
+  }
   config::Json line = summary;
   line["event"] = "stage_end";
+  write_line(line);
+}
+
+void Progress::end_run(const config::Json& summary) {
+  if (terminal_) {
+    std::string text = "final gains, cost on the training draws:";
+    for (const config::Json& s : summary.value("stages", config::Json::array())) {
+      char cell[64];
+      std::snprintf(cell, sizeof cell, " %.6g", s.value("train_cost", 0.0));
+      text += (text.back() == ':' ? " " : "; ") + s.value("stage", std::string()) + cell +
+              validated_text(s, "validated", "validated_job_initial");
+    }
+    std::fprintf(stderr, "\r\033[K%s\n", text.c_str());
+  }
+  config::Json line = summary;
+  line["event"] = "run_end";
   write_line(line);
 }
 

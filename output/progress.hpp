@@ -1,7 +1,8 @@
 #pragma once
 // Progress of a tuning run: a status line on stderr when it is a terminal (stage,
-// iteration, evaluations, best cost, evaluations per second, ETA), and/or one JSON object per line in
-// a --log-jsonl file for machines.
+// iteration, evaluations, best cost, evaluations per second, ETA; at each stage's end and at
+// the run's end the training and validated costs), and/or one JSON object per line in a
+// --log-jsonl file for machines.
 
 #include <chrono>
 #include <cstdio>
@@ -23,7 +24,13 @@ class Progress {
   void batch(std::size_t evaluations, double best_cost, bool replayed);
   // Iterations the optimiser has completed, of `total` (0: no iteration limit).
   void iteration(std::size_t completed, std::size_t total);
+  // `summary`: stage, cost_before, cost_after (training draws), validated_after and
+  // validated_job_initial (null: validation off), evaluations, stop_reason, improved. On a
+  // terminal, a line with the training and validated costs stays on screen.
   void end_stage(const config::Json& summary);
+  // The run's last line: `summary` holds "stages", each with stage, train_cost and, when
+  // validation is on, validated and validated_job_initial.
+  void end_run(const config::Json& summary);
   void message(const std::string& text);
 
  private:

@@ -8,6 +8,7 @@ ladrc_library(tuning
   stage_setup.cpp
   stage_guard.cpp
   stage_batches.cpp
+  stage_validation.cpp
   tuner.cpp
   tune_outputs.cpp
   LINKS ladrc::config ladrc::output ladrc::objectives ladrc::optimizer ladrc::parallel Eigen3::Eigen)

@@ -107,12 +107,47 @@ std::string margin_cells(const objectives::LoopMargins& m) {
   return margin_cell(m.phase_margin_deg, "%.1f") + " | " + gain + " | " + margin_cell(m.bandwidth_rad_s, "%.3g");
 }
 
+namespace {
+
+std::string number_cell(double v) {
+  char cell[32];
+  std::snprintf(cell, sizeof cell, "%.6g", v);
+  return cell;
+}
+
+// Below table.md's table: what "validated" means, and per stage the final gains' training
+// cost beside their validated cost and the job-initial gains' validated cost.
+std::string validation_paragraph(const ValidationOutcome& v) {
+  if (!v.enabled()) return "\nValidation off: " + v.off_reason + ".\n";
+  std::ostringstream out;
+  out << "\nValidated: the stage's cost on " << v.seeds.size()
+      << " noise seeds the optimiser never saw (metrics.json \"validation\"); a scenario without noise is "
+         "validated on its training flights. Final gains, training cost / validated cost (job-initial gains "
+         "validated):";
+  for (const StageValidationOutcome& s : v.stages)
+    out << " " << s.stage << " " << number_cell(s.train_cost) << " / " << number_cell(s.final) << " ("
+        << number_cell(s.job_initial) << ")" << (&s == &v.stages.back() ? "." : ";");
+  std::size_t worse = 0;
+  for (const StageValidationOutcome& s : v.stages) {
+    for (const ScenarioValidation& sc : s.scenarios) worse += sc.worse_than_job_initial() ? 1 : 0;
+  }
+  if (worse > 0)
+    out << " Warning: on " << worse
+        << " scenario(s) the final gains validate worse than the job-initial gains (metrics.json "
+           "\"worse_than_job_initial\").";
+  out << "\n";
+  return out.str();
+}
+
+}  // namespace
+
 std::string table_markdown(const config::Job& job, const TuneOutcome& outcome) {
   std::ostringstream out;
   out << "# Tuned LADRC gains: " << comment_safe(job.name) << "\n\n";
   out << "| cascade | loop | order | b0 | w0 [rad/s] | wc [rad/s] | stage cost before | stage cost after | "
-         "phase margin [deg] | gain margin [dB] | bandwidth [rad/s] |\n";
-  out << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+         "validated after | phase margin [deg] | gain margin [dB] | bandwidth [rad/s] |\n";
+  out << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  const bool validated = outcome.validation.enabled();
   char line[512];
   for (const StageOutcome& s : outcome.stages) {
     for (control::Loop l : s.loops) {
@@ -120,9 +155,11 @@ std::string table_markdown(const config::Job& job, const TuneOutcome& outcome) {
       std::snprintf(line, sizeof line, "| %s | %s | %d | %.4g | %.4g | %.4g | %.6g | %.6g%s | ", s.name.c_str(),
                     control::loop_name(l), control::loop_order(l), g.b0, g.w0, g.wc, s.cost_before, s.cost_after,
                     s.improved ? "" : " (no improvement: kept)");
-      out << line << margin_cells(objectives::tuned_loop_margins(job.plant, s.after, job.eso, l)) << " |\n";
+      out << line << (validated ? number_cell(s.validated_after) : std::string("off")) << " | "
+          << margin_cells(objectives::tuned_loop_margins(job.plant, s.after, job.eso, l)) << " |\n";
     }
   }
+  out << validation_paragraph(outcome.validation);
   out << "\nMargins: each loop alone on its nominal plant, sampled as it flies (docs/model.md, \"Loop "
          "margins\"); gain margin upper / lower where the loop is conditionally stable, inf where L never "
          "crosses.\n";
@@ -225,6 +262,59 @@ std::string history_csv(const TuneOutcome& outcome) {
   return out;
 }
 
+namespace {
+
+config::Json stats_json(const ValidationStats& s) { return {{"mean", s.mean}, {"p90", s.p90}, {"worst", s.worst}}; }
+
+// metrics.json's "validation" (docs/jobs.md, "Validation").
+config::Json validation_json(const ValidationOutcome& v) {
+  config::Json stages = config::Json::array(), worse = config::Json::array();
+  for (const StageValidationOutcome& s : v.stages) {
+    config::Json scenarios = config::Json::array();
+    for (const ScenarioValidation& sc : s.scenarios) {
+      scenarios.push_back({{"scenario", sc.scenario},
+                           {"weight", sc.weight},
+                           {"unseen", sc.unseen},
+                           {"flights", sc.flights},
+                           {"train_cost", sc.train_cost},
+                           {"final", stats_json(sc.final)},
+                           {"job_initial", stats_json(sc.job_initial)},
+                           {"stage_tuned", stats_json(sc.stage_tuned)}});
+      if (sc.worse_than_job_initial())
+        worse.push_back({{"stage", s.stage},
+                         {"scenario", sc.scenario},
+                         {"final_mean", sc.final.mean},
+                         {"job_initial_mean", sc.job_initial.mean}});
+    }
+    stages.push_back({{"stage", s.stage},
+                      {"train_cost", s.train_cost},
+                      {"cost_final", s.final},
+                      {"cost_job_initial", s.job_initial},
+                      {"cost_stage_tuned", s.stage_tuned},
+                      {"scenarios", scenarios}});
+  }
+  config::Json out = {{"seeds", v.seeds}, {"stages", stages}, {"worse_than_job_initial", worse}};
+  if (!v.enabled()) {
+    out["off"] = v.off_reason;
+  } else {
+    const std::vector<std::string> seen = v.seen_only();
+    std::size_t entries = 0;
+    for (const StageValidationOutcome& s : v.stages) entries += s.scenarios.size();
+    if (!seen.empty()) {
+      out["note"] = seen.size() == entries
+                        ? std::string(
+                              "no scenario of the job has noise: it is validated on its variants only, which "
+                              "are its training flights (\"unseen\": false)")
+                        : std::string(
+                              "scenarios without noise are validated on their training flights "
+                              "(\"unseen\": false)");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 config::Json metrics_json(const config::Job& job, const TuneOutcome& outcome) {
   config::Json stages = config::Json::array();
   for (const StageOutcome& s : outcome.stages) {
@@ -260,7 +350,7 @@ config::Json metrics_json(const config::Job& job, const TuneOutcome& outcome) {
                                       {"delay_margin_s", or_null(m.delay_margin_s)},
                                       {"bandwidth_rad_s", or_null(m.bandwidth_rad_s)}};
   }
-  return {{"stages", stages}, {"margins", margins}};
+  return {{"stages", stages}, {"margins", margins}, {"validation", validation_json(outcome.validation)}};
 }
 
 void write_tune_outputs(const std::string& dir, const config::Job& job, const TuneOutcome& outcome) {

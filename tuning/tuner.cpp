@@ -1,5 +1,6 @@
 #include "tuning/tuner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -101,15 +102,118 @@ StageOutcome run_stage(const Run& run, std::size_t position, const objectives::S
   stage.cost_after = stage.improved ? candidate_cost : stage.cost_before;
   stage.scenario_costs_after = objective.scenario_costs(stage.after);
   stage.metrics_after = objective.metrics(stage.after);
-  if (progress) {
-    progress->end_stage({{"stage", spec.name},
-                         {"cost_before", stage.cost_before},
-                         {"cost_after", stage.cost_after},
-                         {"evaluations", stage.summary.evaluations},
-                         {"stop_reason", optimizer::to_string(stage.summary.stop_reason)},
-                         {"improved", stage.improved}});
-  }
   return stage;
+}
+
+// The stage's end on the progress line: its training costs, and its validated costs when
+// validation is on.
+void report_stage_end(output::Progress* progress, const StageOutcome& stage, bool validated) {
+  if (!progress) return;
+  const auto or_null = [validated](double v) { return validated ? config::Json(v) : config::Json(nullptr); };
+  progress->end_stage({{"stage", stage.name},
+                       {"cost_before", stage.cost_before},
+                       {"cost_after", stage.cost_after},
+                       {"validated_after", or_null(stage.validated_after)},
+                       {"validated_job_initial", or_null(stage.validated_job_initial)},
+                       {"evaluations", stage.summary.evaluations},
+                       {"stop_reason", optimizer::to_string(stage.summary.stop_reason)},
+                       {"improved", stage.improved}});
+}
+
+// What validation keeps of a stage between its end and the run's end.
+struct StageValidationRun {
+  std::unique_ptr<StageValidation> flights;
+  std::vector<ValidationStats> stage_tuned, job_initial;
+};
+
+// The stage's validation flights flown with its kept gains and the job's initial gains.
+StageValidationRun validate_stage(const config::Job& job, const config::StageSpec& spec, int threads,
+                                  StageOutcome& stage) {
+  StageValidationRun run{std::make_unique<StageValidation>(job, spec, threads), {}, {}};
+  const objectives::LadrcGainSet gains[] = {stage.after, job.initial_gains};
+  const std::vector<double> costs = run.flights->fly(gains);
+  const std::size_t n = run.flights->flight_count();
+  run.stage_tuned = run.flights->entry_stats(std::span<const double>(costs).first(n));
+  run.job_initial = run.flights->entry_stats(std::span<const double>(costs).subspan(n, n));
+  stage.validated_after = run.flights->stage_cost(run.stage_tuned);
+  stage.validated_job_initial = run.flights->stage_cost(run.job_initial);
+  return run;
+}
+
+// Every stage's validation flights flown with the final gains, beside what its end left.
+// `runs[i]` validated outcome.stages[i].
+void validate_final_gains(const std::vector<StageValidationRun>& runs, TuneOutcome& outcome) {
+  ValidationOutcome& v = outcome.validation;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const StageOutcome& stage = outcome.stages[i];
+    const StageValidation& flights = *runs[i].flights;
+    const std::vector<double> costs = flights.fly(std::span<const objectives::LadrcGainSet>(&outcome.gains, 1));
+    const std::vector<ValidationStats> final_stats = flights.entry_stats(costs);
+    StageValidationOutcome s;
+    s.stage = stage.name;
+    s.train_cost = stage.cost_final;
+    s.final = flights.stage_cost(final_stats);
+    s.job_initial = stage.validated_job_initial;
+    s.stage_tuned = stage.validated_after;
+    for (std::size_t e = 0; e < flights.entries().size(); ++e) {
+      const ValidationEntry& entry = flights.entries()[e];
+      double train = 0.0;
+      for (std::size_t f : entry.training) train += stage.scenario_costs_final[f];
+      s.scenarios.push_back({entry.scenario, entry.weight, entry.unseen, entry.count,
+                             train / static_cast<double>(entry.training.size()), final_stats[e], runs[i].job_initial[e],
+                             runs[i].stage_tuned[e]});
+    }
+    v.stages.push_back(std::move(s));
+  }
+}
+
+// The run's last progress line: per stage the final gains' training cost and, when
+// validation is on, their validated cost and the job-initial gains' validated cost.
+config::Json final_summary(const TuneOutcome& outcome) {
+  config::Json stages = config::Json::array(), worse = config::Json::array();
+  for (std::size_t i = 0; i < outcome.stages.size(); ++i) {
+    config::Json s = {{"stage", outcome.stages[i].name}, {"train_cost", outcome.stages[i].cost_final}};
+    if (outcome.validation.enabled()) {
+      const StageValidationOutcome& v = outcome.validation.stages[i];
+      s["validated"] = v.final;
+      s["validated_job_initial"] = v.job_initial;
+      for (const ScenarioValidation& sc : v.scenarios) {
+        if (sc.worse_than_job_initial()) worse.push_back(v.stage + "/" + sc.scenario);
+      }
+    }
+    stages.push_back(std::move(s));
+  }
+  return {{"stages", stages}, {"validation_seeds", outcome.validation.seeds.size()}, {"worse_than_job_initial", worse}};
+}
+
+// Said once, before the first stage: what validation will fly, and which scenarios offer no
+// unseen flight.
+void announce_validation(output::Progress* progress, const config::Job& job, const std::vector<std::size_t>& stages) {
+  if (!progress) return;
+  if (job.validation.noise_seeds.empty()) {
+    progress->message("validation off: " + job.validation.off_reason);
+    return;
+  }
+  std::vector<std::string> quiet;
+  bool any_noise = false;
+  for (std::size_t i : stages) {
+    for (const config::StageScenarioSpec& f : job.stages[i].scenarios) {
+      any_noise |= f.scenario.noise.level > 0.0;
+      if (f.scenario.noise.level <= 0.0 && std::find(quiet.begin(), quiet.end(), f.scenario.name) == quiet.end())
+        quiet.push_back(f.scenario.name);
+    }
+  }
+  std::string text =
+      "validation: " + std::to_string(job.validation.noise_seeds.size()) + " fresh noise seeds on every noisy scenario";
+  if (!any_noise) {
+    text =
+        "validation: no scenario of the job has noise, so it flies the job's variants only: every validation "
+        "flight is a training flight";
+  } else if (!quiet.empty()) {
+    text += "; without noise, validated on their training flights only:";
+    for (const std::string& q : quiet) text += " " + q;
+  }
+  progress->message(text);
 }
 
 // Every stage's scenarios flown with the job's initial gains and with the final gains, so
@@ -163,12 +267,21 @@ TuneOutcome run_tune(const config::Job& job, const TuneSettings& settings, Check
                 checkpoint, checkpoints};
 
   // The stage loop: each stage starts from the gains the previous one left.
+  // Validation flights decide nothing: they are flown here, on this process, after a stage
+  // is decided, and never reach the evaluator, the log or the guard.
+  const bool validating = !job.validation.noise_seeds.empty();
+  outcome.validation.seeds = job.validation.noise_seeds;
+  outcome.validation.off_reason = job.validation.off_reason;
+  announce_validation(settings.progress, job, stages);
   std::vector<std::unique_ptr<objectives::StageObjective>> objectives;
+  std::vector<StageValidationRun> validations;
   for (std::size_t position = 0; position < stages.size(); ++position) {
     const config::StageSpec& spec = job.stages[stages[position]];
     objectives.push_back(make_stage_objective(job, spec, outcome.gains, threads));
     run.evaluator.begin_stage(stages[position], *objectives.back());
     StageOutcome stage = run_stage(run, position, *objectives.back());
+    if (validating) validations.push_back(validate_stage(job, spec, threads, stage));
+    report_stage_end(settings.progress, stage, validating);
     outcome.gains = stage.after;
     for (control::Loop l : spec.loops) outcome.tuned_by[control::loop_index(l)] = spec.name;
     outcome.evaluations += stage.summary.evaluations;
@@ -176,6 +289,8 @@ TuneOutcome run_tune(const config::Job& job, const TuneSettings& settings, Check
     checkpoints.save();
   }
   score_initial_and_final_gains(job, objectives, outcome);
+  if (validating) validate_final_gains(validations, outcome);
+  if (settings.progress) settings.progress->end_run(final_summary(outcome));
   checkpoint.complete = true;
   checkpoints.save();
   outcome.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -14,9 +14,11 @@
 // the gains the previous one left: it flies the stage's scenarios with its starting gains,
 // minimises over the stage's gains with the stage's optimiser, replaying the checkpoint's
 // batches of the stage first and flying the rest (stage_batches.hpp), and keeps the optimum
-// only if its guarded cost beats the start's. Last, every stage's scenarios are flown with the
-// job's initial and final gains. The checkpoint is written at every stage's end, now and
-// then during a stage, on a stop request and at the end.
+// only if its guarded cost beats the start's; then its validation flights, unseen by the
+// optimiser, are flown with the kept gains and the job's initial ones (stage_validation.hpp),
+// for the progress line only. Last, every stage's scenarios are flown with the job's initial
+// and final gains, and its validation flights with the final gains. The checkpoint is written
+// at every stage's end, now and then during a stage, on a stop request and at the end.
 //
 // Deterministic: the outcome depends on the job (with its seed) alone, never on the thread
 // count, the StageEvaluator, or whether the run was interrupted and resumed — a resumed run
@@ -32,6 +34,7 @@
 #include "optimizer/summary.hpp"
 #include "simulation/rollout_metrics.hpp"
 #include "tuning/checkpoint.hpp"
+#include "tuning/stage_validation.hpp"
 
 namespace ladrc::output {
 class Progress;
@@ -69,6 +72,9 @@ struct StageOutcome {
   std::vector<simulation::RolloutMetrics> metrics_job_initial, metrics_final;
   std::vector<double> scenario_costs_job_initial, scenario_costs_final;
   double cost_job_initial = 0.0, cost_final = 0.0;
+  // The stage's validated cost (stage_validation.hpp) of `after` and of the job's initial
+  // gains when the stage ended; 0 when validation is off.
+  double validated_after = 0.0, validated_job_initial = 0.0;
   optimizer::Summary summary;
   std::uint64_t seed = 0;
 };
@@ -87,6 +93,9 @@ struct TuneOutcome {
   int ranks = 1;                    // processes (MPI ranks) that flew the rollouts
   std::string layout;               // ranks, threads and hosts in words when ranks > 1
   std::size_t guarded_flights = 0;  // flights no stage may regress on (0: guard off)
+  // Every stage's validation flights flown with the final, the job-initial and the stage's
+  // own tuned gains (stage_validation.hpp); they changed nothing above.
+  ValidationOutcome validation;
 };
 
 struct TuneSettings {
