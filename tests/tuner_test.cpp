@@ -14,6 +14,7 @@
 #include "config/job_loader.hpp"
 #include "objectives/loop_margins.hpp"
 #include "test_support.hpp"
+#include "tune_test_support.hpp"
 #include "tuning/checkpoint.hpp"
 #include "tuning/stage_evaluator.hpp"
 #include "tuning/stage_setup.hpp"
@@ -26,34 +27,6 @@ namespace {
 using namespace ladrc::testing;
 using Json = nlohmann::json;
 
-// configs/quick.json (four stages, the guard, HPSO) on a budget of a second or two: the
-// same stages, scenarios and code paths, a few dozen evaluations per stage. Built by
-// editing the job's JSON, whose keys are the stable interface, and parsed as `tune` does.
-config::Job tiny_job(std::uint64_t seed = 1) {
-  Json job = Json::parse(read_text(source_path("configs/quick.json")));
-  job["seed"] = seed;
-  job["optimizer"]["swarm_size"] = 6;
-  job["optimizer"]["iterations"] = 3;
-  job["optimizer"]["budget"] = 120;
-  return config::parse_job(job.dump(), "tiny quick.json", source_path("configs"));
-}
-
-// A fresh checkpoint for `job`, as `tune JOB` starts one.
-Checkpoint fresh_checkpoint(const config::Job& job) {
-  Checkpoint c;
-  c.job_text = job.text;
-  c.job_source = job.source;
-  c.job_base_dir = source_path("configs");
-  return c;
-}
-
-TuneOutcome tune(const config::Job& job, int threads, Checkpoint& checkpoint, StageEvaluator* evaluator = nullptr) {
-  TuneSettings settings;
-  settings.threads = threads;
-  settings.evaluator = evaluator;
-  return run_tune(job, settings, checkpoint);
-}
-
 // Bit for bit: == on doubles.
 void expect_same_gains(const objectives::LadrcGainSet& a, const objectives::LadrcGainSet& b) {
   for (control::Loop l : control::kAllLoops) {
@@ -63,26 +36,6 @@ void expect_same_gains(const objectives::LadrcGainSet& a, const objectives::Ladr
     EXPECT_EQ(a[i].wc, b[i].wc) << control::loop_name(l);
   }
 }
-
-// Flies every batch locally, and after `stop_after` live batches requests a stop, as
-// SIGINT would: the tuner must write its checkpoint and throw Interrupted at the next one.
-class StoppingEvaluator final : public StageEvaluator {
- public:
-  explicit StoppingEvaluator(std::size_t stop_after) : stop_after_(stop_after) {}
-  void begin_stage(std::size_t stage_index, const objectives::StageObjective& objective) override {
-    local_.begin_stage(stage_index, objective);
-  }
-  void evaluate(const objectives::StageObjective& objective, const Eigen::MatrixXd& points, std::span<double> costs,
-                std::span<double> per_flight) override {
-    local_.evaluate(objective, points, costs, per_flight);
-    if (++batches_ == stop_after_) g_stop_requested = 1;
-  }
-
- private:
-  LocalStageEvaluator local_;
-  std::size_t stop_after_;
-  std::size_t batches_ = 0;
-};
 
 TEST(Tuner, SameJobAndSeedGiveBitIdenticalGainsOnOneAndTwoThreads) {
   const config::Job job = tiny_job();
