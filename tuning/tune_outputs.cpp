@@ -171,7 +171,12 @@ std::string table_markdown(const config::Job& job, const TuneOutcome& outcome) {
   }
   out << " in ";
   std::snprintf(line, sizeof line, "%.2f", outcome.wall_seconds);
-  out << line << " s; seed " << job.seed << "; ladrc-tune " << output::kToolVersion << ".\n";
+  out << line << " s";
+  if (outcome.validation.enabled()) {
+    std::snprintf(line, sizeof line, "%.2f", outcome.validation_seconds);
+    out << " (" << line << " s of it on the validation flights)";
+  }
+  out << "; seed " << job.seed << "; ladrc-tune " << output::kToolVersion << ".\n";
   return out.str();
 }
 

@@ -22,6 +22,10 @@ namespace {
 
 void request_stop(int) { g_stop_requested = 1; }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 std::size_t expected_evaluations(const optimizer::OptimizerOptions& o) {
   if (o.stop.budget > 0) return o.stop.budget;
   if (o.name == "pso" || o.name == "hpso") return o.pso.swarm_size * (o.stop.iterations + 1);
@@ -280,7 +284,11 @@ TuneOutcome run_tune(const config::Job& job, const TuneSettings& settings, Check
     objectives.push_back(make_stage_objective(job, spec, outcome.gains, threads));
     run.evaluator.begin_stage(stages[position], *objectives.back());
     StageOutcome stage = run_stage(run, position, *objectives.back());
-    if (validating) validations.push_back(validate_stage(job, spec, threads, stage));
+    if (validating) {
+      const auto validation_start = std::chrono::steady_clock::now();
+      validations.push_back(validate_stage(job, spec, threads, stage));
+      outcome.validation_seconds += seconds_since(validation_start);
+    }
     report_stage_end(settings.progress, stage, validating);
     outcome.gains = stage.after;
     for (control::Loop l : spec.loops) outcome.tuned_by[control::loop_index(l)] = spec.name;
@@ -289,11 +297,15 @@ TuneOutcome run_tune(const config::Job& job, const TuneSettings& settings, Check
     checkpoints.save();
   }
   score_initial_and_final_gains(job, objectives, outcome);
-  if (validating) validate_final_gains(validations, outcome);
+  if (validating) {
+    const auto validation_start = std::chrono::steady_clock::now();
+    validate_final_gains(validations, outcome);
+    outcome.validation_seconds += seconds_since(validation_start);
+  }
   if (settings.progress) settings.progress->end_run(final_summary(outcome));
   checkpoint.complete = true;
   checkpoints.save();
-  outcome.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.wall_seconds = seconds_since(start);
   return outcome;
 }
 

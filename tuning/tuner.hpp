@@ -84,6 +84,7 @@ struct TuneOutcome {
   objectives::LadrcGainSet gains{};
   std::array<std::string, control::kLoopCount> tuned_by{};  // stage that tuned each loop, "" if none
   double wall_seconds = 0.0;
+  double validation_seconds = 0.0;  // of wall_seconds, spent on the validation flights
   std::size_t evaluations = 0;
   int threads = 1;  // per process
   // What was asked for: --threads, else the job's `threads` (0: every core). Unlike the
