@@ -11,4 +11,5 @@ ladrc_library(tuning
   stage_validation.cpp
   tuner.cpp
   tune_outputs.cpp
+  box_walls.cpp
   LINKS ladrc::config ladrc::output ladrc::objectives ladrc::optimizer ladrc::parallel Eigen3::Eigen)
