@@ -107,7 +107,8 @@ TEST(BoxWalls, StageThatKeptItsEntryGainsIsNotChecked) {
   const control::Loop first = job.stages.front().loops.front();
   const TuneOutcome outcome = first_stage_kept(
       job,
-      mid_box_gains(job, [&](objectives::LadrcGainSet& g) { g[control::loop_index(first)].w0 = at_position(job, 1, 0.0); }),
+      mid_box_gains(job,
+                    [&](objectives::LadrcGainSet& g) { g[control::loop_index(first)].w0 = at_position(job, 1, 0.0); }),
       /*improved=*/false);
   EXPECT_TRUE(gains_at_walls(job, outcome).empty());
 }
@@ -115,8 +116,9 @@ TEST(BoxWalls, StageThatKeptItsEntryGainsIsNotChecked) {
 TEST(BoxWalls, TableMarksTheWallGainAndMetricsListIt) {
   const config::Job job = quick_job();
   const control::Loop first = job.stages.front().loops.front();
-  const TuneOutcome outcome = first_stage_kept(
-      job, mid_box_gains(job, [&](objectives::LadrcGainSet& g) { g[control::loop_index(first)].b0 = at_position(job, 0, 1.0); }));
+  const TuneOutcome outcome = first_stage_kept(job, mid_box_gains(job, [&](objectives::LadrcGainSet& g) {
+                                                 g[control::loop_index(first)].b0 = at_position(job, 0, 1.0);
+                                               }));
   const std::string table = table_markdown(job, outcome);
   EXPECT_NE(table.find(" † |"), std::string::npos) << table;
   EXPECT_NE(table.find("\n† On a wall of its search box"), std::string::npos) << table;
