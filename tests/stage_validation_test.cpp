@@ -79,12 +79,13 @@ TEST(Validation, BadNoiseSeedsAreRefusedNamingTheField) {
   EXPECT_NE(refusal(job).find("/validation/noise_seed"), std::string::npos);
 }
 
-TEST(Validation, P90IsTheNearestRank) {
+TEST(Validation, StatsAreMeanNearestRankP90WorstAndBest) {
   const std::vector<double> ten{10, 9, 8, 7, 6, 5, 4, 3, 2, 1};
   const ValidationStats s = validation_stats(ten);
   EXPECT_DOUBLE_EQ(s.mean, 5.5);
   EXPECT_EQ(s.p90, 9.0);  // ceil(0.9 x 10) = 9th smallest
   EXPECT_EQ(s.worst, 10.0);
+  EXPECT_EQ(s.best, 1.0);
   std::vector<double> twenty;
   for (int i = 1; i <= 20; ++i) twenty.push_back(i);
   EXPECT_EQ(validation_stats(twenty).p90, 18.0);

@@ -22,7 +22,7 @@ ValidationStats validation_stats(std::span<const double> costs) {
   const auto n = sorted.size();
   // Nearest rank: the smallest cost with at least 90 % of the flights at or below it.
   const auto rank = static_cast<std::size_t>(std::ceil(0.9 * static_cast<double>(n)));
-  return {sum / static_cast<double>(n), sorted[std::max<std::size_t>(rank, 1) - 1], sorted.back()};
+  return {sum / static_cast<double>(n), sorted[std::max<std::size_t>(rank, 1) - 1], sorted.back(), sorted.front()};
 }
 
 StageValidation::StageValidation(const config::Job& job, const config::StageSpec& stage, int threads)

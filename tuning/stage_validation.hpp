@@ -31,9 +31,10 @@ struct ValidationStats {
   double mean = 0.0;
   double p90 = 0.0;    // nearest rank
   double worst = 0.0;  // largest
+  double best = 0.0;   // smallest: worst / best is the spread one draw of noise makes
 };
 
-// Mean, nearest-rank 90th percentile and largest of `costs` (not empty).
+// Mean, nearest-rank 90th percentile, largest and smallest of `costs` (not empty).
 ValidationStats validation_stats(std::span<const double> costs);
 
 // One entry of a stage's "scenarios" list and its validation flights.

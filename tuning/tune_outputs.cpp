@@ -293,7 +293,9 @@ std::string history_csv(const TuneOutcome& outcome) {
 
 namespace {
 
-config::Json stats_json(const ValidationStats& s) { return {{"mean", s.mean}, {"p90", s.p90}, {"worst", s.worst}}; }
+config::Json stats_json(const ValidationStats& s) {
+  return {{"mean", s.mean}, {"p90", s.p90}, {"worst", s.worst}, {"best", s.best}};
+}
 
 // metrics.json's "validation" (docs/jobs.md, "Validation").
 config::Json validation_json(const ValidationOutcome& v) {
