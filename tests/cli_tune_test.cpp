@@ -100,7 +100,15 @@ TEST(CliTune, TunedGainsBeatHandPickedOnEveryScenarioTheyWereTunedOn) {
     // Each stage improves on what it was handed, and the final gains beat the job's
     // initial, hand-picked gains on every stage's cost and on every scenario of every
     // stage, although later stages retune loops that earlier stages' flights use.
-    EXPECT_LT(stage["cost_after"].get<double>(), stage["cost_before"].get<double>()) << stage["stage"];
+    // A stage handed gains that already regress one of its flights may trade its own cost for
+    // removing that regression (the guard, docs/jobs.md): quick.json's x stage does, 7.92 ->
+    // 8.12, handed an attitude-step flight 0.2 % worse than the hand-picked gains fly it.
+    bool handed_a_regression = false;
+    for (const Json& s : stage["scenarios"])
+      handed_a_regression |= s["stage_entry"]["cost"].get<double>() > s["job_initial"]["cost"].get<double>();
+    if (!handed_a_regression) {
+      EXPECT_LT(stage["cost_after"].get<double>(), stage["cost_before"].get<double>()) << stage["stage"];
+    }
     EXPECT_LT(stage["cost_final"].get<double>(), stage["cost_job_initial"].get<double>()) << stage["stage"];
     for (const Json& s : stage["scenarios"]) {
       EXPECT_FALSE(s["final"]["diverged"].get<bool>()) << stage["stage"] << " / " << s["scenario"];
@@ -154,14 +162,16 @@ TEST(CliTune, StageOptionRunsOneStageAlone) {
 TEST(CliTune, GainPushedAgainstItsBoxIsWarnedAboutAndListedAtBound) {
   TempDir dir;
   Json job = paper_job();
-  // The yaw loop tunes psi wc to about 9 rad/s; a box ending at 6.05 holds it on the wall.
+  // Alone, the yaw stage tunes psi wc to 5-10 rad/s; a box starting at 12 holds it on the
+  // lower wall (measured: 12.02, 0.0 % of the box in its log scale). The box is wide so
+  // that 1 % of it is a clear margin (a factor 1.047) for a swarm that never lands exactly.
   for (Json& stage : job["stages"]) {
-    if (stage["name"] == "yaw") stage["bounds"] = {{"psi", {{"wc", {3.0, 6.05}}}}};
+    if (stage["name"] == "yaw") stage["bounds"] = {{"psi", {{"wc", {12.0, 1200.0}}}}};
   }
   const auto r = run_cli("tune " + write_job(dir, job) + " --stage yaw --quiet --out " + dir.file("out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("warning: stage yaw: psi wc = "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("(upper wall)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(lower wall)"), std::string::npos) << r.output;
   const Json metrics = Json::parse(read_text(dir.file("out/metrics.json")));
   ASSERT_EQ(metrics["at_bound"].size(), 1u) << metrics["at_bound"].dump();
   EXPECT_EQ(metrics["at_bound"][0]["loop"], "psi");
