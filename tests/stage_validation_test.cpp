@@ -12,6 +12,8 @@
 
 #include "config/input_error.hpp"
 #include "config/validation_loader.hpp"
+#include "objectives/cost.hpp"
+#include "simulation/closed_loop.hpp"
 #include "test_support.hpp"
 #include "tune_test_support.hpp"
 #include "tuning/stage_validation.hpp"
@@ -118,6 +120,29 @@ TEST(Validation, FlightsAreTheSeedsTimesTheEntrysOtherVariants) {
 // The validation part of metrics.json, which holds every validated number.
 Json validation_of(const config::Job& job, const TuneOutcome& outcome) {
   return metrics_json(job, outcome)["validation"];
+}
+
+TEST(Validation, FlightFliesTheScenarioWithItsValidationSeedNotTheTrainingDraw) {
+  Json job = one_stage_job(Json::array({"scenarios/paper_disturbance.json"}));
+  job["validation"] = {{"noise_seeds", {7}}};
+  const config::Job parsed = parse_tiny_job(job);
+  const config::StageSpec& stage = parsed.stages.front();
+  const StageValidation validation(parsed, stage, 1);
+  ASSERT_EQ(validation.flight_count(), 1u);
+  const std::vector<objectives::LadrcGainSet> gains{parsed.initial_gains};
+  const double validated = validation.fly(gains).front();
+  // The same flight built here from the training flight's scenario, as `simulate` flies a
+  // scenario file whose noise seed is 7.
+  const auto cost_with_seed = [&](std::uint64_t seed) {
+    simulation::Scenario scenario = stage.scenarios.front().scenario;
+    scenario.noise.seed = seed;
+    const simulation::PreparedScenario p = simulation::prepare_scenario(scenario, stage.scenarios.front().plant);
+    return objectives::rollout_cost(
+        stage.cost, simulation::fly(p, objectives::make_ladrc_cascade(p.nominal, gains[0], parsed.eso)));
+  };
+  ASSERT_EQ(stage.scenarios.front().scenario.noise.seed, 3u);
+  EXPECT_EQ(validated, cost_with_seed(7));
+  EXPECT_NE(validated, cost_with_seed(3)) << "flew the training draw";
 }
 
 TEST(Validation, SameOnOneAndTwoThreads) {
