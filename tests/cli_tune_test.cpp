@@ -109,6 +109,15 @@ TEST(CliTune, TunedGainsBeatHandPickedOnEveryScenarioTheyWereTunedOn) {
     if (!handed_a_regression) {
       EXPECT_LT(stage["cost_after"].get<double>(), stage["cost_before"].get<double>()) << stage["stage"];
     }
+    // A stage whose own cost rose says why in table.md, on each of its rows.
+    if (stage["cost_after"].get<double>() > stage["cost_before"].get<double>()) {
+      const std::string row = "| " + stage["stage"].get<std::string>() + " | ";
+      const std::string table = read_text(dir.file("out/table.md"));
+      const std::size_t at = table.find(row);
+      ASSERT_NE(at, std::string::npos) << table;
+      EXPECT_NE(table.substr(at, table.find('\n', at) - at).find("accepted to undo a regression"), std::string::npos)
+          << table;
+    }
     EXPECT_LT(stage["cost_final"].get<double>(), stage["cost_job_initial"].get<double>()) << stage["stage"];
     for (const Json& s : stage["scenarios"]) {
       EXPECT_FALSE(s["final"]["diverged"].get<bool>()) << stage["stage"] << " / " << s["scenario"];

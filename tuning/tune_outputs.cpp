@@ -149,6 +149,15 @@ std::string gain_cell(double value, bool at_wall) {
   return cell;
 }
 
+// Beside a stage's cost after: why it did not fall, where it did not. The stage accepts on
+// its guarded cost (docs/jobs.md), so it can take gains that cost it more on its own flights
+// to undo a regression it was handed; unmarked, that reads as an improvement.
+const char* stage_cost_note(const StageOutcome& s) {
+  if (!s.improved) return " (no improvement: kept)";
+  if (s.cost_after > s.cost_before) return " (higher: accepted to undo a regression on a guarded flight)";
+  return "";
+}
+
 std::string table_markdown(const config::Job& job, const TuneOutcome& outcome) {
   const std::vector<GainAtWall> walls = gains_at_walls(job, outcome);
   const auto at_wall = [&](const std::string& stage, control::Loop l, objectives::GainField f) {
@@ -168,12 +177,11 @@ std::string table_markdown(const config::Job& job, const TuneOutcome& outcome) {
     for (control::Loop l : s.loops) {
       const auto& g = s.after[control::loop_index(l)];
       using objectives::GainField;
-      std::snprintf(line, sizeof line, "| %s | %s | %d | %s | %s | %s | %.6g | %.6g%s | ", s.name.c_str(),
-                    control::loop_name(l), control::loop_order(l),
-                    gain_cell(g.b0, at_wall(s.name, l, GainField::kB0)).c_str(),
-                    gain_cell(g.w0, at_wall(s.name, l, GainField::kW0)).c_str(),
-                    gain_cell(g.wc, at_wall(s.name, l, GainField::kWc)).c_str(), s.cost_before, s.cost_after,
-                    s.improved ? "" : " (no improvement: kept)");
+      std::snprintf(
+          line, sizeof line, "| %s | %s | %d | %s | %s | %s | %.6g | %.6g%s | ", s.name.c_str(), control::loop_name(l),
+          control::loop_order(l), gain_cell(g.b0, at_wall(s.name, l, GainField::kB0)).c_str(),
+          gain_cell(g.w0, at_wall(s.name, l, GainField::kW0)).c_str(),
+          gain_cell(g.wc, at_wall(s.name, l, GainField::kWc)).c_str(), s.cost_before, s.cost_after, stage_cost_note(s));
       out << line << (validated ? number_cell(s.validated_after) : std::string("off")) << " | "
           << margin_cells(objectives::tuned_loop_margins(job.plant, s.after, job.eso, l)) << " |\n";
     }
