@@ -20,7 +20,7 @@ std::set<std::uint64_t> training_noise_seeds(const std::vector<StageSpec>& stage
   std::set<std::uint64_t> seeds;
   for (const StageSpec& stage : stages) {
     for (const StageScenarioSpec& flight : stage.scenarios) {
-      if (flight.scenario.noise.level > 0.0) seeds.insert(flight.scenario.noise.seed);
+      if (flight.scenario.noise.enabled()) seeds.insert(flight.scenario.noise.seed);
     }
   }
   return seeds;

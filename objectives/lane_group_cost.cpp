@@ -5,6 +5,11 @@
 
 namespace ladrc::objectives {
 
+double flight_cost(const simulation::PreparedScenario& p, const LadrcGainSet& gains, control::EsoDiscretisation eso,
+                   const CostSpec& cost) {
+  return rollout_cost(cost, simulation::fly(p, make_ladrc_cascade(p.nominal, gains, eso)));
+}
+
 void lane_group_costs(const simulation::PreparedScenario& p, std::span<const LadrcGainSet* const> gains,
                       control::EsoDiscretisation eso, const CostSpec& cost, std::span<double> out) {
   constexpr int kLanes = simulation::kRolloutLanes;

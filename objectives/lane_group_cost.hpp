@@ -12,6 +12,12 @@
 
 namespace ladrc::objectives {
 
+// The cost of one gain set flown over p, one rollout: what lane_group_costs gives each lane.
+// Throws std::invalid_argument (from make_ladrc_cascade) for a gain that is not positive and
+// finite.
+double flight_cost(const simulation::PreparedScenario& p, const LadrcGainSet& gains, control::EsoDiscretisation eso,
+                   const CostSpec& cost);
+
 // The cost of each gain set flown over p (gains.size() <= simulation::kRolloutLanes,
 // out.size() >= gains.size()): in lanes when at least simulation::kMinLanesFilled are given
 // and lanes_support holds, else one by one with fly(). Throws std::invalid_argument (from

@@ -14,13 +14,6 @@
 namespace ladrc::objectives {
 namespace {
 
-// The member each GainField names, indexed by GainField (kGainFieldNames's order).
-constexpr double control::LadrcGains<double>::*kGainMember[] = {
-    &control::LadrcGains<double>::b0, &control::LadrcGains<double>::w0, &control::LadrcGains<double>::wc};
-static_assert(std::size(kGainMember) == kGainFieldNames.size(), "one member per gain field");
-
-double& field_of(control::LadrcGains<double>& g, GainField f) { return g.*kGainMember[static_cast<int>(f)]; }
-
 // (outer, inner) pairs of the cascades of DESIGN.md section 3.
 constexpr std::pair<control::Loop, control::Loop> kCascadePairs[] = {{control::Loop::kX, control::Loop::kVx},
                                                                      {control::Loop::kVx, control::Loop::kTheta},
@@ -102,9 +95,7 @@ double StageObjective::constraint_violation(const LadrcGainSet& g) const {
 }
 
 double StageObjective::scenario_cost(const LadrcGainSet& gains, std::size_t scenario) const {
-  const simulation::PreparedScenario& p = scenarios_[scenario].prepared;
-  const control::LadrcCascade<double> cascade = make_ladrc_cascade(p.nominal, gains, eso_);
-  return rollout_cost(cost_, simulation::fly(p, cascade));
+  return flight_cost(scenarios_[scenario].prepared, gains, eso_, cost_);
 }
 
 std::vector<double> StageObjective::scenario_costs(const LadrcGainSet& gains) const {

@@ -9,6 +9,7 @@
 // order after the parallel loop, so a batch's costs are the same on any thread count.
 
 #include <Eigen/Core>
+#include <iterator>
 #include <span>
 #include <string>
 #include <vector>
@@ -30,6 +31,16 @@ inline constexpr control::EnumNames<GainField, 3> kGainFieldNames{
     {{GainField::kB0, "b0"}, {GainField::kW0, "w0"}, {GainField::kWc, "wc"}}};
 static_assert(control::lists_in_enumerator_order(kGainFieldNames), "one name per gain, in enumerator order");
 constexpr const char* gain_field_name(GainField f) { return control::name_of(kGainFieldNames, f); }
+
+// The member each GainField names, indexed by GainField (kGainFieldNames's order).
+inline constexpr double control::LadrcGains<double>::*kGainMember[] = {
+    &control::LadrcGains<double>::b0, &control::LadrcGains<double>::w0, &control::LadrcGains<double>::wc};
+static_assert(std::size(kGainMember) == kGainFieldNames.size(), "one member per gain field");
+
+inline double& field_of(control::LadrcGains<double>& g, GainField f) { return g.*kGainMember[static_cast<int>(f)]; }
+inline double field_of(const control::LadrcGains<double>& g, GainField f) {
+  return g.*kGainMember[static_cast<int>(f)];
+}
 
 struct TunedGain {
   control::Loop loop;

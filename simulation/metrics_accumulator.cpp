@@ -76,13 +76,13 @@ void set_error_integrals(const ErrorIntegrals<double>& s, ChannelMetrics& ch) {
 MetricsAccumulator::MetricsAccumulator(const Scenario& scenario,
                                        const std::array<std::vector<StepEvent>, kChannelCount>& events,
                                        const MetricScales& scales)
-    : periods_(scenario, events, scales), events_(events), scales_(scales), m_(initial_metrics(scenario, events)) {}
+    : periods_(scenario, events, scales), events_(events), m_(initial_metrics(scenario, events)) {}
 
 void MetricsAccumulator::add(double t, const ChannelValues& r, const ChannelValues& y, const double* rotor_speeds,
                              bool saturated) {
   const std::array<double, 4> speeds = {rotor_speeds[0], rotor_speeds[1], rotor_speeds[2], rotor_speeds[3]};
   periods_.add(t, r, y, speeds, saturated, [this](int c, const StepProgress& p) {
-    close_step(events_[c], p, scales_.sample_time, m_.channels[c]);
+    close_step(events_[c], p, periods_.scales().sample_time, m_.channels[c]);
   });
 }
 
@@ -96,9 +96,9 @@ RolloutMetrics MetricsAccumulator::finish() {
   m_.steps = periods_.steps();
   for (int c = 0; c < kChannelCount; ++c) {
     if (periods_.tracked(c)) set_error_integrals(periods_.errors(c), m_.channels[c]);
-    finish_channel(events_[c], periods_.progress(c), scales_.sample_time, m_.steps, m_.channels[c]);
+    finish_channel(events_[c], periods_.progress(c), periods_.scales().sample_time, m_.steps, m_.channels[c]);
   }
-  finish_totals(periods_.totals(), scales_, m_);
+  finish_totals(periods_.totals(), periods_.scales(), m_);
   return m_;
 }
 

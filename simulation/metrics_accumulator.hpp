@@ -81,11 +81,7 @@ class MetricsAccumulatorOf {
 
   // `events` must outlive the accumulator (they live in the prepared scenario).
   MetricsAccumulatorOf(const Scenario& scenario, const Events& events, const MetricScales& scales)
-      : events_(events),
-        options_(scenario.metrics),
-        ts_(scales.sample_time),
-        hover_speed_(scales.hover_rotor_speed),
-        tilt_limit_(scales.tilt_limit) {
+      : events_(events), options_(scenario.metrics), scales_(scales) {
     for (int c = 0; c < kChannelCount; ++c) {
       tracked_[c] = scenario.tracked(static_cast<Channel>(c));
       active_[c].next_time = events[c].empty() ? std::numeric_limits<double>::infinity() : events[c][0].time;
@@ -102,7 +98,7 @@ class MetricsAccumulatorOf {
     using control::max;
     using control::select;
     using std::abs;
-    const double dt = ts_;
+    const double dt = scales_.sample_time;
     for (int c = 0; c < kChannelCount; ++c) {
       // Untracked channels are never scored or reported (x, y in attitude mode, ...).
       if (!tracked_[c]) continue;
@@ -136,7 +132,7 @@ class MetricsAccumulatorOf {
     FlightTotals<V>& f = totals_;
     V effort = V(0.0);
     for (int i = 0; i < 4; ++i) {
-      const V relative = (rotor_speeds[i] - hover_speed_) / hover_speed_;
+      const V relative = (rotor_speeds[i] - scales_.hover_rotor_speed) / scales_.hover_rotor_speed;
       effort += relative * relative;
     }
     f.effort += effort * dt;
@@ -156,7 +152,8 @@ class MetricsAccumulatorOf {
     const V theta = abs(y[static_cast<int>(Channel::kTheta)]);
     f.max_abs_phi = max(f.max_abs_phi, phi);
     f.max_abs_theta = max(f.max_abs_theta, theta);
-    f.tilt_excess += (max(V(0.0), phi - tilt_limit_) + max(V(0.0), theta - tilt_limit_)) * dt;
+    const double limit = scales_.tilt_limit;
+    f.tilt_excess += (max(V(0.0), phi - limit) + max(V(0.0), theta - limit)) * dt;
     ++steps_;
   }
 
@@ -164,6 +161,7 @@ class MetricsAccumulatorOf {
   const ErrorIntegrals<V>& errors(int c) const { return errors_[c]; }
   const StepProgressOf<V>& progress(int c) const { return progress_[c]; }
   const FlightTotals<V>& totals() const { return totals_; }
+  const MetricScales& scales() const { return scales_; }
   int steps() const { return steps_; }
 
  private:
@@ -194,9 +192,7 @@ class MetricsAccumulatorOf {
 
   const Events& events_;
   MetricOptions options_;
-  double ts_;
-  double hover_speed_;
-  double tilt_limit_;
+  MetricScales scales_;
   std::array<bool, kChannelCount> tracked_{};
   std::array<ErrorIntegrals<V>, kChannelCount> errors_{};
   std::array<StepProgressOf<V>, kChannelCount> progress_{};
@@ -222,7 +218,6 @@ class MetricsAccumulator {
  private:
   MetricsAccumulatorOf<double> periods_;
   const std::array<std::vector<StepEvent>, kChannelCount>& events_;
-  MetricScales scales_;
   RolloutMetrics m_;
 };
 

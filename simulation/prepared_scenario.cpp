@@ -62,7 +62,7 @@ PreparedScenario prepare_scenario(const Scenario& scenario, const plant::Quadrot
     }
     p.noise_scale[i] = scale;
   }
-  if (scenario.noise.level > 0.0) {
+  if (scenario.noise.enabled()) {
     p.noise = NoiseTable(scenario.noise, p.noise_scale, hash_name(scenario.name), purpose, p.steps);
   }
   set_fault_processor(p, scenario.fault_processor);

@@ -35,6 +35,9 @@ struct NoiseSpec {
   std::array<double, plant::kStateSize> scale{};
   // Which measured signals are noisy; all twelve by default.
   std::array<bool, plant::kStateSize> applies{true, true, true, true, true, true, true, true, true, true, true, true};
+
+  // Whether any noise is drawn: a noise-free flight has the same measurements on every seed.
+  bool enabled() const { return level > 0.0; }
 };
 
 // When a rollout is declared diverged and stopped early with a finite penalty.

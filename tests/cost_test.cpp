@@ -14,10 +14,16 @@ namespace {
 
 using objectives::Criterion;
 
-TEST(Cost, ScoresTheIntegralItsCriterionNames) {
-  simulation::RolloutMetrics m;
+// Metrics of a flight that tracks z alone; its z channel to fill in.
+simulation::ChannelMetrics& track_z_only(simulation::RolloutMetrics& m) {
   simulation::ChannelMetrics& z = m.channels[static_cast<int>(simulation::Channel::kZ)];
   z.tracked = true;
+  return z;
+}
+
+TEST(Cost, ScoresTheIntegralItsCriterionNames) {
+  simulation::RolloutMetrics m;
+  simulation::ChannelMetrics& z = track_z_only(m);
   z.iae = 1.0;
   z.ise = 2.0;
   z.itae = 4.0;
@@ -35,8 +41,7 @@ TEST(Cost, ScoresTheIntegralItsCriterionNames) {
 
 TEST(Cost, AddsTheSmoothnessAndTiltTermsToTheCriterionAsTheirWeightedSum) {
   simulation::RolloutMetrics m;
-  simulation::ChannelMetrics& z = m.channels[static_cast<int>(simulation::Channel::kZ)];
-  z.tracked = true;
+  simulation::ChannelMetrics& z = track_z_only(m);
   z.itae = 4.0;
   m.rotor_rate_rms = 50.0;
   m.hover_rotor_speed = 400.0;
@@ -54,8 +59,7 @@ TEST(Cost, AddsTheSmoothnessAndTiltTermsToTheCriterionAsTheirWeightedSum) {
 
 TEST(Cost, UnweightedSmoothnessAndTiltLeaveTheCostUnchanged) {
   simulation::RolloutMetrics m;
-  simulation::ChannelMetrics& z = m.channels[static_cast<int>(simulation::Channel::kZ)];
-  z.tracked = true;
+  simulation::ChannelMetrics& z = track_z_only(m);
   z.itae = 3.0;
   m.rotor_rate_rms = 123.0;
   m.hover_rotor_speed = 0.0;  // would divide by zero if the unweighted term were computed

@@ -163,16 +163,7 @@ TEST(Validation, BitIdenticalAfterInterruptAndResume) {
   Checkpoint uninterrupted_log = fresh_checkpoint(job);
   const TuneOutcome uninterrupted = tune(job, 2, uninterrupted_log);
   TempDir dir;
-  TuneSettings settings;
-  settings.threads = 2;
-  settings.out_dir = dir.path().string();
-  StoppingEvaluator stopping(uninterrupted_log.stage_batches[0].size() + 2);  // in the second stage
-  settings.evaluator = &stopping;
-  Checkpoint cut = fresh_checkpoint(job);
-  g_stop_requested = 0;
-  EXPECT_THROW(run_tune(job, settings, cut), Interrupted);
-  g_stop_requested = 0;
-  Checkpoint written = Checkpoint::load(settings.out_dir);
+  Checkpoint written = interrupted_checkpoint(job, uninterrupted_log.stage_batches[0].size() + 2, dir);  // stage 2
   const TuneOutcome resumed = tune(job, 1, written);
   EXPECT_EQ(validation_of(job, resumed), validation_of(job, uninterrupted));
   for (std::size_t s = 0; s < resumed.stages.size(); ++s)

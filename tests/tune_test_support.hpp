@@ -2,6 +2,8 @@
 // Small tuning jobs and a stop-requesting evaluator for the tests of the tuner as a library
 // (tuner_test.cpp, stage_validation_test.cpp).
 
+#include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -68,5 +70,20 @@ class StoppingEvaluator final : public tuning::StageEvaluator {
   std::size_t stop_after_;
   std::size_t batches_ = 0;
 };
+
+// Runs `job` on two threads until a stop is requested after `stop_after` live batches, as
+// SIGINT would, expects Interrupted, and returns the checkpoint the run wrote in `dir`.
+inline tuning::Checkpoint interrupted_checkpoint(const config::Job& job, std::size_t stop_after, const TempDir& dir) {
+  tuning::TuneSettings settings;
+  settings.threads = 2;
+  settings.out_dir = dir.path().string();
+  StoppingEvaluator stopping(stop_after);
+  settings.evaluator = &stopping;
+  tuning::Checkpoint cut = fresh_checkpoint(job);
+  tuning::g_stop_requested = 0;
+  EXPECT_THROW(tuning::run_tune(job, settings, cut), tuning::Interrupted);
+  tuning::g_stop_requested = 0;
+  return tuning::Checkpoint::load(settings.out_dir);
+}
 
 }  // namespace ladrc::testing

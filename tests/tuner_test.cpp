@@ -63,17 +63,7 @@ TEST(Tuner, ResumeFromACheckpointWrittenHalfWayGivesTheUninterruptedGains) {
       uninterrupted_log.stage_batches[0].size() + uninterrupted_log.stage_batches[1].size() / 2;
 
   TempDir dir;
-  TuneSettings settings;
-  settings.threads = 2;
-  settings.out_dir = dir.path().string();
-  StoppingEvaluator stopping(stop_after);
-  settings.evaluator = &stopping;
-  Checkpoint cut = fresh_checkpoint(job);
-  g_stop_requested = 0;
-  EXPECT_THROW(run_tune(job, settings, cut), Interrupted);
-  g_stop_requested = 0;
-
-  Checkpoint written = Checkpoint::load(settings.out_dir);
+  Checkpoint written = interrupted_checkpoint(job, stop_after, dir);
   EXPECT_FALSE(written.complete);
   ASSERT_EQ(written.stage_batches.size(), 4u);
   EXPECT_EQ(written.stage_batches[0].size(), uninterrupted_log.stage_batches[0].size());

@@ -15,25 +15,20 @@ std::vector<GainAtWall> gains_at_walls(const config::Job& job, const TuneOutcome
       if (s.name == stage.name) spec = &s;
     }
     if (spec == nullptr) continue;
+    // The box's dimensions are the stage's loops, each b0, w0, wc (stage_box).
     const optimizer::BoxScaling box = stage_box(*spec);
     Eigen::VectorXd point(static_cast<Eigen::Index>(box.dim()));
-    std::vector<GainAtWall> candidates;
+    Eigen::Index i = 0;
     for (control::Loop l : spec->loops) {
-      const control::LadrcGains<double>& g = stage.after[control::loop_index(l)];
-      const double values[3] = {g.b0, g.w0, g.wc};
-      for (int f = 0; f < 3; ++f) {
-        const auto i = static_cast<Eigen::Index>(candidates.size());
-        point[i] = values[f];
-        candidates.push_back({stage.name, l, static_cast<objectives::GainField>(f), values[f],
-                              box.lower()[static_cast<std::size_t>(i)], box.upper()[static_cast<std::size_t>(i)]});
-      }
+      for (int f = 0; f < 3; ++f)
+        point[i++] = objectives::field_of(stage.after[control::loop_index(l)], static_cast<objectives::GainField>(f));
     }
     const Eigen::VectorXd unit = box.to_unit(point);
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      GainAtWall& c = candidates[i];
-      c.position = unit[static_cast<Eigen::Index>(i)];
-      c.upper_wall = c.position >= 0.5;
-      if (c.position <= tolerance || c.position >= 1.0 - tolerance) walls.push_back(c);
+    for (i = 0; i < point.size(); ++i) {
+      if (unit[i] > tolerance && unit[i] < 1.0 - tolerance) continue;
+      const auto d = static_cast<std::size_t>(i);
+      walls.push_back({stage.name, spec->loops[d / 3], static_cast<objectives::GainField>(d % 3), point[i],
+                       box.lower()[d], box.upper()[d], unit[i], unit[i] >= 0.5});
     }
   }
   return walls;

@@ -6,10 +6,9 @@
 #include <stdexcept>
 
 #include "config/input_error.hpp"
-#include "objectives/cost.hpp"
 #include "objectives/ensemble.hpp"
+#include "objectives/lane_group_cost.hpp"
 #include "parallel/parallel_for.hpp"
-#include "simulation/closed_loop.hpp"
 
 namespace ladrc::tuning {
 
@@ -34,7 +33,7 @@ StageValidation::StageValidation(const config::Job& job, const config::StageSpec
   for (std::size_t i = 0; i < stage.scenarios.size(); ++i) {
     const config::StageScenarioSpec& flight = stage.scenarios[i];
     const auto [it, fresh] = entry_of.emplace(flight.entry, entries_.size());
-    if (fresh) entries_.push_back({flight.scenario.name, 0.0, flight.scenario.noise.level > 0.0, {}, 0, 0});
+    if (fresh) entries_.push_back({flight.scenario.name, 0.0, flight.scenario.noise.enabled(), {}, 0, 0});
     ValidationEntry& e = entries_[it->second];
     e.training.push_back(i);
     e.weight += flight.weight;
@@ -76,9 +75,7 @@ std::vector<double> StageValidation::fly(std::span<const objectives::LadrcGainSe
   const std::size_t n = flights_.size();
   std::vector<double> costs(gains.size() * n);
   parallel::parallel_for(costs.size(), threads_, [&](std::size_t task) {
-    const simulation::PreparedScenario& p = flights_[task % n];
-    costs[task] = objectives::rollout_cost(
-        cost_, simulation::fly(p, objectives::make_ladrc_cascade(p.nominal, gains[task / n], eso_)));
+    costs[task] = objectives::flight_cost(flights_[task % n], gains[task / n], eso_, cost_);
   });
   return costs;
 }

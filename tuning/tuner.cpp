@@ -202,8 +202,8 @@ void announce_validation(output::Progress* progress, const config::Job& job, con
   bool any_noise = false;
   for (std::size_t i : stages) {
     for (const config::StageScenarioSpec& f : job.stages[i].scenarios) {
-      any_noise |= f.scenario.noise.level > 0.0;
-      if (f.scenario.noise.level <= 0.0 && std::find(quiet.begin(), quiet.end(), f.scenario.name) == quiet.end())
+      any_noise |= f.scenario.noise.enabled();
+      if (!f.scenario.noise.enabled() && std::find(quiet.begin(), quiet.end(), f.scenario.name) == quiet.end())
         quiet.push_back(f.scenario.name);
     }
   }
