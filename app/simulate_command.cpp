@@ -133,7 +133,10 @@ void print_summary(std::ostream& out, const simulation::Scenario& s, const simul
   out << "effort " << format_cell(m.effort) << " s, rotor saturation " << format_cell(100.0 * m.saturation_fraction, 3)
       << " % of periods, cost (ITAE, default weights) " << format_cell(cost, 6) << "\n";
   out << "rotor speed change per period: RMS " << format_cell(m.rotor_rate_rms) << " rad/s, max "
-      << format_cell(m.max_rotor_step) << " rad/s\n";
+      << format_cell(m.max_rotor_step) << " rad/s; RMS by command axis:";
+  for (int k = 0; k < 4; ++k)
+    out << " " << simulation::kCommandAxisNames[k].name << " " << format_cell(m.rotor_rate_rms_by_axis[k]);
+  out << " rad/s\n";
   out << "attitude: max |phi| " << format_cell(m.max_abs_phi) << " rad, max |theta| " << format_cell(m.max_abs_theta)
       << " rad, beyond the tilt limit " << format_cell(m.tilt_limit) << " rad for " << format_cell(m.tilt_excess)
       << " rad s\n";

@@ -7,6 +7,33 @@
 namespace ladrc::config {
 namespace {
 
+// A non-empty list of distinct command-axis names; what is wrong is reported at its element.
+std::array<bool, 4> read_smoothness_axes(ObjectReader& r) {
+  std::array<bool, 4> axes{};
+  const std::string at = r.pointer("smoothness_axes");
+  const Json* list = r.array("smoothness_axes");
+  if (!list) return {true, true, true, true};
+  if (list->empty()) r.issues().add(at, "must name at least one command axis (thrust, roll, pitch, yaw)");
+  for (std::size_t k = 0; k < list->size(); ++k) {
+    const std::string element = child_pointer(at, std::to_string(k));
+    const Json& name = (*list)[k];
+    if (!name.is_string()) {
+      r.issues().add(element, "must be the name of a command axis (thrust, roll, pitch, yaw)");
+      continue;
+    }
+    const auto axis = control::from_name(simulation::kCommandAxisNames, name.get<std::string>());
+    if (!axis) {
+      add_unknown_name(r.issues(), element, "command axis", name.get<std::string>(), simulation::kCommandAxisNames);
+      continue;
+    }
+    bool& counted = axes[static_cast<int>(*axis)];
+    if (counted) r.issues().add(element, "names " + name.get<std::string>() + " twice");
+    counted = true;
+  }
+  if (list->empty()) return {true, true, true, true};
+  return axes;
+}
+
 void parse_cost(ObjectReader& r, objectives::CostSpec& c) {
   c.criterion = r.enumerated("criterion", "criterion", objectives::kCriterionNames, c.criterion);
   if (auto w = r.object("weights")) {
@@ -20,6 +47,7 @@ void parse_cost(ObjectReader& r, objectives::CostSpec& c) {
   c.effort_weight = r.non_negative("effort_weight", c.effort_weight);
   c.saturation_weight = r.non_negative("saturation_weight", c.saturation_weight);
   c.smoothness_weight = r.non_negative("smoothness_weight", c.smoothness_weight);
+  if (r.has("smoothness_axes")) c.smoothness_axes = read_smoothness_axes(r);
   c.tilt_weight = r.non_negative("tilt_weight", c.tilt_weight);
   c.divergence_penalty = r.positive("divergence_penalty", c.divergence_penalty);
   add_validation_issues(r.issues(), r.pointer(), c.validate());

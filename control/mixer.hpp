@@ -39,6 +39,16 @@ template <class T, class V>
 inline constexpr bool kSameScalar = !std::is_floating_point_v<V> || std::is_same_v<T, V>;
 }  // namespace mixer_detail
 
+// The command axes of U (thrust, roll, pitch, yaw), and the sign with which each reaches each
+// rotor in inverse_mix: rotor i's share of axis k is kAxisSigns[k][i] / 4. The four rows are
+// orthogonal, so any change of the four rotors splits into one part per axis whose squares
+// add up to the whole change's.
+inline constexpr int kCommandAxes = 4;
+inline constexpr std::array<std::array<double, 4>, kCommandAxes> kAxisSigns{{{1.0, 1.0, 1.0, 1.0},      // S: thrust
+                                                                             {1.0, -1.0, -1.0, 1.0},    // R: roll
+                                                                             {-1.0, -1.0, 1.0, 1.0},    // P: pitch
+                                                                             {-1.0, 1.0, -1.0, 1.0}}};  // Y: yaw
+
 // Thrust squares s_i = alpha_i w_i^2 [rad^2/s^2] to U [N, N m, N m, N m] (2.4).
 template <class T, class V = T>
 std::array<V, 4> mix(const MixerGeometry<T>& g, const std::array<V, 4>& s) {

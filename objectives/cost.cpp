@@ -17,6 +17,16 @@ static_assert(std::size(kCriterionIntegral) == kCriterionNames.size(), "one inte
 
 }  // namespace
 
+double scored_rotor_rate(const CostSpec& spec, const simulation::RolloutMetrics& m) {
+  const auto& axes = spec.smoothness_axes;
+  // All four: the whole RMS as measured, so that a job without the key scores as it did.
+  if (std::all_of(axes.begin(), axes.end(), [](bool counted) { return counted; })) return m.rotor_rate_rms;
+  double squares = 0.0;
+  for (int k = 0; k < 4; ++k)
+    if (axes[k]) squares += m.rotor_rate_rms_by_axis[k] * m.rotor_rate_rms_by_axis[k];
+  return std::sqrt(squares);
+}
+
 std::vector<std::string> CostSpec::validate() const {
   std::vector<std::string> errors;
   auto check = [&](const std::string& field, double v) {
@@ -34,6 +44,8 @@ std::vector<std::string> CostSpec::validate() const {
   check("saturation_weight", saturation_weight);
   check("smoothness_weight", smoothness_weight);
   check("tilt_weight", tilt_weight);
+  if (std::none_of(smoothness_axes.begin(), smoothness_axes.end(), [](bool counted) { return counted; }))
+    errors.push_back("smoothness_axes: must name at least one command axis");
   if (!std::isfinite(divergence_penalty) || divergence_penalty <= 0.0 || divergence_penalty > 1e200) {
     std::ostringstream m;
     m << "divergence_penalty: must be a positive finite number <= 1e200, got " << divergence_penalty;
@@ -60,7 +72,7 @@ double rollout_cost(const CostSpec& spec, const simulation::RolloutMetrics& m) {
   }
   cost += spec.effort_weight * m.effort + spec.saturation_weight * m.saturation_fraction;
   // Added only when weighted, so that a job without them scores exactly as before.
-  if (spec.smoothness_weight > 0.0) cost += spec.smoothness_weight * (m.rotor_rate_rms / m.hover_rotor_speed);
+  if (spec.smoothness_weight > 0.0) cost += spec.smoothness_weight * (scored_rotor_rate(spec, m) / m.hover_rotor_speed);
   if (spec.tilt_weight > 0.0) cost += spec.tilt_weight * m.tilt_excess;
   // A finite flight can still produce an overflowing integral; keep the order total.
   return std::isfinite(cost) ? cost : spec.divergence_penalty;

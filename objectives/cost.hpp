@@ -32,6 +32,12 @@ struct CostSpec {
   // the same on any airframe. RMS rather than the largest step: every period's change moves
   // the cost, which an optimiser can follow; a single worst step moves it only there.
   double smoothness_weight = 0.0;
+  // The command axes (thrust, roll, pitch, yaw) whose part of the rotor-speed change
+  // smoothness_weight scores: sqrt(sum over these of rotor_rate_rms_by_axis^2), which is
+  // rotor_rate_rms itself when all four count (the default). A stage that tunes one axis's
+  // loops scores that axis alone, so that the jitter the other stages' loops put on the rotors
+  // neither pulls at its gains nor moves its cost when those stages change afterwards.
+  std::array<bool, 4> smoothness_axes{true, true, true, true};
   // Per rad s of tilt_excess, the attitude flown beyond the cascade's tilt command limit.
   double tilt_weight = 0.0;
   // Cost of a rollout that diverged at t_d of T: penalty * (2 - t_d / T), in [penalty,
@@ -42,5 +48,7 @@ struct CostSpec {
 };
 
 double rollout_cost(const CostSpec& spec, const simulation::RolloutMetrics& metrics);
+// The rotor-speed change [rad/s] smoothness_weight scores: rotor_rate_rms over the axes counted.
+double scored_rotor_rate(const CostSpec& spec, const simulation::RolloutMetrics& metrics);
 
 }  // namespace ladrc::objectives

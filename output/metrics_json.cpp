@@ -28,6 +28,8 @@ config::Json metrics_to_json(const simulation::RolloutMetrics& m, const simulati
         {"settled", ch.settled},
     };
   }
+  config::Json rates_by_axis = config::Json::object();
+  for (int k = 0; k < 4; ++k) rates_by_axis[simulation::kCommandAxisNames[k].name] = m.rotor_rate_rms_by_axis[k];
   return {
       {"scenario", s.name},
       {"cost", cost},
@@ -41,6 +43,7 @@ config::Json metrics_to_json(const simulation::RolloutMetrics& m, const simulati
       {"saturation_fraction", m.saturation_fraction},
       {"rotor_rate_rms", m.rotor_rate_rms},
       {"max_rotor_step", m.max_rotor_step},
+      {"rotor_rate_rms_by_axis", rates_by_axis},
       {"max_abs_phi", m.max_abs_phi},
       {"max_abs_theta", m.max_abs_theta},
       {"tilt_excess", m.tilt_excess},

@@ -36,8 +36,14 @@ ErrorIntegrals<double> lane_of(const ErrorIntegrals<Lanes>& e, int l) {
   return {e.iae[l], e.ise[l], e.itae[l], e.itse[l], e.max_abs[l]};
 }
 FlightTotals<double> lane_of(const FlightTotals<Lanes>& f, int l) {
-  return {f.effort[l],      f.saturated_steps[l], f.rotor_step_squares[l], f.max_rotor_step[l],
-          f.max_abs_phi[l], f.max_abs_theta[l],   f.tilt_excess[l]};
+  return {f.effort[l],
+          f.saturated_steps[l],
+          f.rotor_step_squares[l],
+          f.max_rotor_step[l],
+          {f.axis_step_squares[0][l], f.axis_step_squares[1][l], f.axis_step_squares[2][l], f.axis_step_squares[3][l]},
+          f.max_abs_phi[l],
+          f.max_abs_theta[l],
+          f.tilt_excess[l]};
 }
 
 struct Workspace {

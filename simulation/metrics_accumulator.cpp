@@ -58,6 +58,8 @@ void finish_totals(const FlightTotals<double>& totals, const MetricScales& scale
   const int changes = 4 * (m.steps - 1);
   m.rotor_rate_rms = changes > 0 ? std::sqrt(totals.rotor_step_squares / changes) : 0.0;
   m.max_rotor_step = totals.max_rotor_step;
+  for (int k = 0; k < 4; ++k)
+    m.rotor_rate_rms_by_axis[k] = m.steps > 1 ? std::sqrt(totals.axis_step_squares[k] / (m.steps - 1)) : 0.0;
   m.max_abs_phi = totals.max_abs_phi;
   m.max_abs_theta = totals.max_abs_theta;
   m.tilt_excess = totals.tilt_excess;

@@ -13,6 +13,7 @@
 #include <limits>
 #include <vector>
 
+#include "control/mixer.hpp"
 #include "control/scalar_ops.hpp"
 #include "simulation/rollout_metrics.hpp"
 #include "simulation/scenario.hpp"
@@ -54,6 +55,7 @@ struct FlightTotals {
   V saturated_steps = V(0.0);                      // periods with a clamped rotor
   V rotor_step_squares = V(0.0);                   // sum_{k>=1} sum_i (w_i(k) - w_i(k-1))^2 [rad^2/s^2]
   V max_rotor_step = V(0.0);                       // [rad/s]
+  std::array<V, 4> axis_step_squares{};            // sum_{k>=1} a_axis(k)^2 per command axis [rad^2/s^2]
   V max_abs_phi = V(0.0), max_abs_theta = V(0.0);  // [rad]
   V tilt_excess = V(0.0);                          // [rad s]
 };
@@ -140,12 +142,18 @@ class MetricsAccumulatorOf {
     // The first period has no predecessor: its change is not counted (RolloutMetrics).
     if (steps_ > 0) {
       V squares = V(0.0);
+      std::array<V, 4> steps;
       for (int i = 0; i < 4; ++i) {
-        const V step = rotor_speeds[i] - previous_speeds_[i];
-        squares += step * step;
-        f.max_rotor_step = max(f.max_rotor_step, abs(step));
+        steps[i] = rotor_speeds[i] - previous_speeds_[i];
+        squares += steps[i] * steps[i];
+        f.max_rotor_step = max(f.max_rotor_step, abs(steps[i]));
       }
       f.rotor_step_squares += squares;
+      for (int k = 0; k < control::kCommandAxes; ++k) {
+        const std::array<double, 4>& sign = control::kAxisSigns[k];
+        const V part = (sign[0] * steps[0] + sign[1] * steps[1] + sign[2] * steps[2] + sign[3] * steps[3]) * 0.25;
+        f.axis_step_squares[k] += part * part;
+      }
     }
     previous_speeds_ = rotor_speeds;
     const V phi = abs(y[static_cast<int>(Channel::kPhi)]);

@@ -11,6 +11,13 @@
 
 namespace ladrc::simulation {
 
+enum class CommandAxis : int { kThrust = 0, kRoll, kPitch, kYaw };
+inline constexpr control::EnumNames<CommandAxis, 4> kCommandAxisNames{{{CommandAxis::kThrust, "thrust"},
+                                                                       {CommandAxis::kRoll, "roll"},
+                                                                       {CommandAxis::kPitch, "pitch"},
+                                                                       {CommandAxis::kYaw, "yaw"}}};
+static_assert(control::lists_in_enumerator_order(kCommandAxisNames), "one name per axis, in enumerator order");
+
 enum class DivergenceReason : int { kNone = 0, kNonFinite, kTilt, kGroundImpact, kRunaway, kSpin };
 // Metrics files and the simulate report spell the reason so ("divergence_reason": "tilt_limit").
 inline constexpr control::EnumNames<DivergenceReason, 6> kDivergenceReasonNames{
@@ -57,6 +64,15 @@ struct RolloutMetrics {
   // Both 0 when fewer than two periods were flown.
   double rotor_rate_rms = 0.0;
   double max_rotor_step = 0.0;
+  // rotor_rate_rms split by the command axis that moved the rotors (thrust, roll, pitch, yaw:
+  // control::kAxisSigns, the patterns of the inverse mixer). Axis k's part of a period's
+  // change is a_k = sum_i kAxisSigns[k][i] (w_i(k) - w_i(k-1)) / 4, the amount by which that
+  // axis moved each rotor; its RMS over the same periods is
+  //   rotor_rate_rms_by_axis[k] = sqrt(sum_k a_k^2 / (steps - 1))                   [rad/s]
+  // and, the patterns being orthogonal, the squares of the four add up to rotor_rate_rms^2.
+  // A stage that tunes one axis scores only that axis's part (CostSpec::smoothness_axes),
+  // so the jitter the other stages' loops put on the rotors does not move its cost.
+  std::array<double, 4> rotor_rate_rms_by_axis{};
   // Attitude of the true state x_k over the flown periods k = 0 .. steps-1 (the state that
   // tripped a divergence guard is final_state, not counted): max |phi|, max |theta| [rad],
   // and the time integral beyond the cascade's tilt command limit L (tilt_limit below), by

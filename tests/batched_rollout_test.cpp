@@ -87,7 +87,11 @@ void expect_same(const simulation::RolloutMetrics& lane, const simulation::Rollo
                             std::tuple{"max_abs_theta", lane.max_abs_theta, alone.max_abs_theta},
                             std::tuple{"tilt_excess", lane.tilt_excess, alone.tilt_excess},
                             std::tuple{"hover_rotor_speed", lane.hover_rotor_speed, alone.hover_rotor_speed},
-                            std::tuple{"tilt_limit", lane.tilt_limit, alone.tilt_limit}}) {
+                            std::tuple{"tilt_limit", lane.tilt_limit, alone.tilt_limit},
+                            std::tuple{"thrust rate", lane.rotor_rate_rms_by_axis[0], alone.rotor_rate_rms_by_axis[0]},
+                            std::tuple{"roll rate", lane.rotor_rate_rms_by_axis[1], alone.rotor_rate_rms_by_axis[1]},
+                            std::tuple{"pitch rate", lane.rotor_rate_rms_by_axis[2], alone.rotor_rate_rms_by_axis[2]},
+                            std::tuple{"yaw rate", lane.rotor_rate_rms_by_axis[3], alone.rotor_rate_rms_by_axis[3]}}) {
     EXPECT_TRUE(same_bits(x, y)) << what << " " << name << ": " << x << " vs " << y;
   }
   for (int c = 0; c < simulation::kChannelCount; ++c) {

@@ -2,6 +2,7 @@
 // input answered with exit code 2, the file and the field, and nothing written.
 
 #include <gtest/gtest.h>
+#include <cmath>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -53,6 +54,15 @@ TEST(CliSimulate, ReportsAndWritesTheRotorStepAndTiltFigures) {
   EXPECT_GE(j["tilt_excess"].get<double>(), 0.0);
   EXPECT_EQ(j["tilt_limit"].get<double>(), 0.5);
   EXPECT_GE(j["max_rotor_step"].get<double>(), j["rotor_rate_rms"].get<double>());
+  // The four command axes' parts of the RMS: each moves under noise, their squares add up.
+  double squares = 0.0;
+  for (const char* axis : {"thrust", "roll", "pitch", "yaw"}) {
+    const double part = j["rotor_rate_rms_by_axis"][axis].get<double>();
+    EXPECT_GT(part, 0.0) << axis;
+    squares += part * part;
+  }
+  EXPECT_NEAR(std::sqrt(squares), j["rotor_rate_rms"].get<double>(), 1e-9 * j["rotor_rate_rms"].get<double>());
+  EXPECT_NE(r.output.find("RMS by command axis: thrust "), std::string::npos) << r.output;
 }
 
 TEST(CliSimulate, UnknownKeyExitsTwoNamingFileFieldAndSuggestion) {

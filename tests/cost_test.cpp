@@ -57,6 +57,32 @@ TEST(Cost, AddsTheSmoothnessAndTiltTermsToTheCriterionAsTheirWeightedSum) {
   EXPECT_EQ(objectives::rollout_cost(spec, m), 4.0 + 1.0 + 1.0 + 4.0);
 }
 
+TEST(Cost, SmoothnessOverSomeAxesScoresTheRootSumOfSquaresOfTheirParts) {
+  simulation::RolloutMetrics m;
+  simulation::ChannelMetrics& z = track_z_only(m);
+  z.itae = 1.0;
+  m.rotor_rate_rms = 13.0;  // what all four axes would score: sqrt(3^2 + 4^2 + 12^2)
+  m.rotor_rate_rms_by_axis = {3.0, 4.0, 12.0, 0.0};
+  m.hover_rotor_speed = 2.0;
+  objectives::CostSpec spec;
+  spec.weights.fill(0.0);
+  spec.weights[static_cast<int>(simulation::Channel::kZ)] = 1.0;
+  spec.smoothness_weight = 1.0;
+  EXPECT_EQ(objectives::rollout_cost(spec, m), 1.0 + 13.0 / 2.0);
+  spec.smoothness_axes = {true, true, false, false};  // sqrt(9 + 16) = 5
+  EXPECT_EQ(objectives::rollout_cost(spec, m), 1.0 + 5.0 / 2.0);
+  spec.smoothness_axes = {false, false, true, false};
+  EXPECT_EQ(objectives::rollout_cost(spec, m), 1.0 + 12.0 / 2.0);
+}
+
+TEST(Cost, ValidateRefusesSmoothnessOverNoAxis) {
+  objectives::CostSpec spec;
+  spec.smoothness_axes = {false, false, false, false};
+  const std::vector<std::string> errors = spec.validate();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].rfind("smoothness_axes: ", 0), 0u) << errors[0];
+}
+
 TEST(Cost, UnweightedSmoothnessAndTiltLeaveTheCostUnchanged) {
   simulation::RolloutMetrics m;
   simulation::ChannelMetrics& z = track_z_only(m);

@@ -116,6 +116,32 @@ TEST(JobLoader, ReadsSmoothnessAndTiltWeightsAtTheJobLevelAndLetsAStageOverrideT
   EXPECT_EQ(plain.stages[0].cost.tilt_weight, 0.0);
 }
 
+TEST(JobLoader, ReadsSmoothnessAxesPerStageAndCountsAllFourWhenUnnamed) {
+  Json job = small_job();
+  job["stages"][0]["cost"]["smoothness_axes"] = {"yaw", "thrust"};
+  const config::Job parsed = config::parse_job(job.dump(), "small.json", source_path("configs"));
+  EXPECT_EQ(parsed.stages[0].cost.smoothness_axes, (std::array<bool, 4>{true, false, false, true}));
+  const config::Job plain = config::parse_job(small_job().dump(), "small.json", source_path("configs"));
+  EXPECT_EQ(plain.stages[0].cost.smoothness_axes, (std::array<bool, 4>{true, true, true, true}));
+}
+
+TEST(JobLoader, NamesAnUnknownRepeatedOrMissingSmoothnessAxisByItsPointer) {
+  Json job = small_job();
+  job["cost"] = {{"smoothness_axes", {"thrust", "rol", "thrust", 3}}};
+  const std::string message = problems_of(job);
+  EXPECT_NE(message.find("small.json:/cost/smoothness_axes/1: unknown command axis \"rol\""), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("did you mean \"roll\""), std::string::npos) << message;
+  EXPECT_NE(message.find("small.json:/cost/smoothness_axes/2: names thrust twice"), std::string::npos) << message;
+  EXPECT_NE(message.find("small.json:/cost/smoothness_axes/3: must be the name of a command axis"), std::string::npos)
+      << message;
+  Json empty = small_job();
+  empty["stages"][0]["cost"]["smoothness_axes"] = Json::array();
+  EXPECT_NE(problems_of(empty).find("small.json:/stages/0/cost/smoothness_axes: must name at least one"),
+            std::string::npos)
+      << problems_of(empty);
+}
+
 TEST(JobLoader, NamesANegativeSmoothnessOrTiltWeightByItsPointer) {
   Json job = small_job();
   job["cost"] = {{"smoothness_weight", -1.0}};

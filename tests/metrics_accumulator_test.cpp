@@ -98,6 +98,31 @@ TEST(MetricsAccumulator, RotorStepsAreTheRmsAndMaxOfThePeriodToPeriodChangesFrom
   EXPECT_EQ(m.hover_rotor_speed, 500.0);
 }
 
+TEST(MetricsAccumulator, RotorStepsSplitByCommandAxisIntoPartsWhoseSquaresAddUpToTheWholeRms) {
+  // Changes (+100, 0, 0, -300) and (0, +200, 0, 0): per axis a_k = sum_i sign_ki step_i / 4,
+  // signs of the inverse mixer (thrust ++++, roll +--+, pitch --++, yaw -+-+):
+  //   first:  thrust -50, roll -50, pitch -100, yaw -100; second: 50, -50, -50, 50.
+  const simulation::RolloutMetrics m = fly_periods(
+      {{{800.0, 400.0, 500.0, 900.0}}, {{900.0, 400.0, 500.0, 600.0}}, {{900.0, 600.0, 500.0, 600.0}}}, 0.01, 0.5);
+  const std::array<double, 4> expected{std::sqrt(2500.0), std::sqrt(2500.0), std::sqrt(6250.0), std::sqrt(6250.0)};
+  double squares = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_DOUBLE_EQ(m.rotor_rate_rms_by_axis[k], expected[k]) << simulation::kCommandAxisNames[k].name;
+    squares += m.rotor_rate_rms_by_axis[k] * m.rotor_rate_rms_by_axis[k];
+  }
+  EXPECT_DOUBLE_EQ(std::sqrt(squares), m.rotor_rate_rms);
+}
+
+TEST(MetricsAccumulator, ACollectiveChangeIsAllThrustAndADifferentialOneAllItsAxis) {
+  const simulation::RolloutMetrics collective =
+      fly_periods({{{500.0, 500.0, 500.0, 500.0}}, {{520.0, 520.0, 520.0, 520.0}}}, 0.01, 0.5);
+  EXPECT_EQ(collective.rotor_rate_rms_by_axis, (std::array<double, 4>{20.0, 0.0, 0.0, 0.0}));
+  // Rotors 1 and 4 up, 2 and 3 down: a roll command (control/mixer.hpp).
+  const simulation::RolloutMetrics roll =
+      fly_periods({{{500.0, 500.0, 500.0, 500.0}}, {{510.0, 490.0, 490.0, 510.0}}}, 0.01, 0.5);
+  EXPECT_EQ(roll.rotor_rate_rms_by_axis, (std::array<double, 4>{0.0, 10.0, 0.0, 0.0}));
+}
+
 TEST(MetricsAccumulator, RotorStepsAreZeroForASinglePeriodAndForHeldSpeeds) {
   EXPECT_EQ(fly_periods({{{0.0, 700.0, 0.0, 700.0}}}, 0.01, 0.5).rotor_rate_rms, 0.0);
   const simulation::RolloutMetrics held =

@@ -47,8 +47,7 @@ StageValidation::StageValidation(const config::Job& job, const config::StageSpec
     for (ValidationEntry& e : entries_) {
       e.first = flights_.size();
       if (!e.unseen) {
-        for (std::size_t i : e.training)
-          flights_.push_back(simulation::prepare_scenario(stage.scenarios[i].scenario, stage.scenarios[i].plant));
+        for (std::size_t i : e.training) flights_.push_back({stage.scenarios[i].scenario, stage.scenarios[i].plant});
       } else {
         // The entry's variants other than noise: its flights with the first flight's seed
         // (the variants are a cross product, seed outermost), each flown with every
@@ -58,14 +57,14 @@ StageValidation::StageValidation(const config::Job& job, const config::StageSpec
           for (std::size_t i : e.training) {
             const config::StageScenarioSpec& flight = stage.scenarios[i];
             if (flight.scenario.noise.seed != first_seed) continue;
-            simulation::Scenario fresh = flight.scenario;
-            fresh.noise.seed = seed;
-            flights_.push_back(simulation::prepare_scenario(fresh, flight.plant));
+            flights_.push_back({flight.scenario, flight.plant});
+            flights_.back().scenario.noise.seed = seed;
           }
         }
       }
       e.count = flights_.size() - e.first;
     }
+    for (const Flight& f : flights_) simulation::prepare_scenario(f.scenario, f.plant);
   } catch (const std::invalid_argument& e) {
     throw config::InputError(job.source + ": stage " + stage.name + ": validation flight: " + e.what());
   }
@@ -74,8 +73,10 @@ StageValidation::StageValidation(const config::Job& job, const config::StageSpec
 std::vector<double> StageValidation::fly(std::span<const objectives::LadrcGainSet> gains) const {
   const std::size_t n = flights_.size();
   std::vector<double> costs(gains.size() * n);
-  parallel::parallel_for(costs.size(), threads_, [&](std::size_t task) {
-    costs[task] = objectives::flight_cost(flights_[task % n], gains[task / n], eso_, cost_);
+  parallel::parallel_for(n, threads_, [&](std::size_t f) {
+    const simulation::PreparedScenario flight = simulation::prepare_scenario(flights_[f].scenario, flights_[f].plant);
+    for (std::size_t g = 0; g < gains.size(); ++g)
+      costs[g * n + f] = objectives::flight_cost(flight, gains[g], eso_, cost_);
   });
   return costs;
 }

@@ -13,7 +13,9 @@
 // The flights decide nothing: they never enter an optimiser, the evaluation log, a
 // checkpoint or the no-regression guard. Each is a pure function of (gains, prepared
 // flight), flown in parallel on this process with one slot per (gain set, flight), so the
-// numbers are the same on any thread or rank count and after a resume.
+// numbers are the same on any thread or rank count and after a resume. A flight is prepared
+// (its references and noise realised) only while it is flown: held prepared, 1000 seeds of a
+// four-stage job would keep about a gigabyte from the first stage to the outputs.
 // tests/stage_validation_test.cpp.
 
 #include <cstdint>
@@ -48,8 +50,9 @@ struct ValidationEntry {
 
 class StageValidation {
  public:
-  // Prepares the validation flights of `stage` for the job's validation seeds (not empty).
-  // Throws InputError naming the job and stage when a flight cannot be prepared.
+  // Lists the validation flights of `stage` for the job's validation seeds (not empty), each
+  // prepared once to check it. Throws InputError naming the job and stage when a flight
+  // cannot be prepared.
   StageValidation(const config::Job& job, const config::StageSpec& stage, int threads);
 
   const std::vector<ValidationEntry>& entries() const { return entries_; }
@@ -65,7 +68,12 @@ class StageValidation {
 
  private:
   std::vector<ValidationEntry> entries_;
-  std::vector<simulation::PreparedScenario> flights_;
+  // What prepare_scenario() needs of each validation flight.
+  struct Flight {
+    simulation::Scenario scenario;
+    plant::QuadrotorParams plant;
+  };
+  std::vector<Flight> flights_;
   objectives::CostSpec cost_;
   objectives::EnsembleSpec ensemble_;
   control::EsoDiscretisation eso_;
