@@ -155,7 +155,8 @@ std::string saturation_warning(const std::vector<Flight>& flights) {
          " of the control periods in " + std::to_string(saturated_count) + " of " + std::to_string(flights.size()) +
          " flights** (" + saturated +
          "). Where this happens the controller chatters between the rotor limits on measurement noise (Fig. 13 "
-         "shows U1 and U3); the tuning cost (ITAE of the tracking error only) neither sees nor penalises it. Numbers "
+         "shows U1 and U3); a cost of the tracking error alone (the paper's ITAE) neither sees nor penalises it; the "
+         "shipped job's saturation, smoothness and tilt terms do (docs/jobs.md). Numbers "
          "from those flights describe a bang-bang controller, not the linear LADRC of the paper.\n";
 }
 

@@ -34,7 +34,7 @@ Panel history_panel(const std::vector<HistoryRow>& history) {
   Panel b{.title = history.empty() ? "(b) cost vs iteration: no tuning history given"
                                    : "(b) best cost per stage vs iteration",
           .xlabel = "optimiser iteration",
-          .ylabel = "best stage cost (mean ITAE) [s²·unit]",
+          .ylabel = "best stage cost (the job's cost)",
           .column = 1,
           .log_y = true};
   std::vector<std::string> stages;
@@ -90,7 +90,7 @@ ClaimRow claim(const simulation::ChannelMetrics& cb, const simulation::ChannelMe
                  "Our 'before' is our hand-picked set, not the paper's (unstated) initial gains; the shape of the "
                  "comparison, not its numbers, is what can be compared."};
   if (!faster) c.note += " The tuned gains do not settle faster on this step.";
-  if (!calmer) c.note += " The tuned gains overshoot more: the job's ITAE cost has no overshoot term.";
+  if (!calmer) c.note += " The tuned gains overshoot more: the paper job's cost has no overshoot term.";
   return c;
 }
 

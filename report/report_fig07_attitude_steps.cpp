@@ -87,7 +87,8 @@ ClaimRow overshoot_claim(const Measured& m, int k) {
                " pp of the paper; partly if lower (the 'small overshoot' holds, the number does not)",
        .note = "ours " + cell(std::fabs(diff), 3) + " pp " + (diff < 0 ? "below" : "above") +
                " the paper. The paper gives neither its pulse amplitude nor usable gains (Table 3 lost rows); "
-               "our gains minimise ITAE on our 0.2 rad pulses with no overshoot term, so the overshoot is "
+               "our gains minimise the paper job's cost (IAE plus saturation, smoothness and tilt terms, docs/jobs.md) "
+               "on our 0.2 rad pulses, with no overshoot term, so the overshoot is "
                "whatever that optimum has."},
       [&](Variant v) { return pct(m.overshoot[v][k]); });
 }
