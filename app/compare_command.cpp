@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/thread_option.hpp"
 #include "compare/bench_optimizers.hpp"
 #include "compare/convergence_axis.hpp"
 #include "compare/optimizer_comparison.hpp"
@@ -76,7 +77,7 @@ int run(const CompareOptions& o) {
     throw config::InputError("--seeds: must be in [1, 1000], got " + std::to_string(o.seeds));
   if (o.budget < 1 || o.budget > 100000000)
     throw config::InputError("--budget: must be in [1, 1e8], got " + std::to_string(o.budget));
-  if (o.threads < 0) throw config::InputError("--threads: must be >= 0, got " + std::to_string(o.threads));
+  check_threads(o.threads);
   if (!std::isnan(o.target) && !std::isfinite(o.target)) throw config::InputError("--target: must be finite");
   const std::vector<std::string> names = split_names(o.optimizers);
   // The problem: one stage of a job, or a standard test function (--problem).

@@ -1,15 +1,18 @@
 // ladrc-tune: tunes cascaded LADRC flight controllers for a quadrotor (DESIGN.md).
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
 #include "cluster/launcher_env.hpp"
 #include "config/input_error.hpp"
+#include "config/json_reader.hpp"
 #include "output/version.hpp"
 
 namespace {
@@ -25,6 +28,38 @@ void refuse_ranks_outside_tune(int argc, char** argv) {
                                   launched->launcher + "), but only `tune` runs on several ranks; run `" +
                                   (command.empty() ? std::string("ladrc-tune") : "ladrc-tune " + command) +
                                   "` as one process");
+}
+
+// A command-line error in the words of every other error (the prefix), with what to do next:
+// the option or subcommand meant, when a typo is close to one, and where the list is.
+std::string parse_error_message(CLI::App& root, const CLI::ParseError& error, int argc, char** argv) {
+  const std::string command = argc > 1 ? argv[1] : "";
+  std::string text = std::string("ladrc-tune: error: ") + error.what();
+  const CLI::App* sub = nullptr;
+  std::vector<std::string> commands;
+  for (const CLI::App* s : root.get_subcommands({})) {
+    commands.push_back(s->get_name());
+    if (s->get_name() == command) sub = s;
+  }
+  if (sub == nullptr) {
+    if (!command.empty() && command[0] != '-') {
+      if (const auto s = ladrc::config::did_you_mean(command, commands)) text += " (did you mean " + *s + "?)";
+    }
+    return text + "\nrun `ladrc-tune --help` for the subcommands\n";
+  }
+  std::vector<std::string> options;
+  for (const CLI::Option* o : sub->get_options()) {
+    for (const std::string& name : o->get_lnames()) options.push_back("--" + name);
+  }
+  for (int i = 2; i < argc; ++i) {
+    std::string word = argv[i];
+    if (word.rfind("--", 0) != 0 || word == "--") continue;
+    word = word.substr(0, word.find('='));
+    if (std::find(options.begin(), options.end(), word) != options.end()) continue;
+    if (const auto s = ladrc::config::did_you_mean(word, options)) text += " (did you mean " + *s + "?)";
+    break;
+  }
+  return text + "\nrun `ladrc-tune " + command + " --help` for its options\n";
 }
 
 }  // namespace
@@ -54,7 +89,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return root.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
-    root.exit(e);
+    std::cerr << parse_error_message(root, e, argc, argv);
     return kExitBadInput;  // every argument error is bad input, whatever CLI11 calls it
   } catch (const InputError& e) {
     std::cerr << "ladrc-tune: error: " << e.what() << "\n";

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/thread_option.hpp"
 #include "compare/bench_optimizers.hpp"
 #include "config/input_error.hpp"
 #include "optimizer/batch_evaluator.hpp"
@@ -37,7 +38,6 @@ namespace opt = ladrc::optimizer;
 // would need 320 GB. The swarm holds several d x swarm_size matrices.
 constexpr std::uint64_t kMaxDim = 1000;
 constexpr std::uint64_t kMaxSwarmTimesDim = 10'000'000;  // ~80 MB per swarm matrix
-constexpr std::uint64_t kMaxThreads = 4096;
 
 // Integer options arrive as text and are parsed here: CLI11 saturates an overflowing
 // "99999999999999999999999" to 2^63 - 1 without a word, and wraps "-1" for unsigned types.
@@ -104,7 +104,8 @@ void parse_integers(OptimizeArgs& a) {
   a.dim = parse_integer(a.dim_text, "--dim", 1, kMaxDim,
                         " (the finite-difference gradient is a batch of 2 dim points of dim coordinates)");
   a.budget = parse_integer(a.budget_text, "--budget", 0, kU64Max, " (0 = no budget)");
-  a.threads = parse_integer(a.threads_text, "--threads", 0, kMaxThreads, " (0 = all cores)");
+  a.threads =
+      parse_integer(a.threads_text, "--threads", 0, static_cast<std::uint64_t>(kMaxThreads), " (0 = all cores)");
   if (a.swarm_size_text) {
     a.swarm_size = parse_integer(*a.swarm_size_text, "--swarm-size", 0, kMaxSwarmTimesDim);
     if (*a.swarm_size * a.dim > kMaxSwarmTimesDim) {

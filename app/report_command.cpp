@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/thread_option.hpp"
 #include "config/gains_file.hpp"
 #include "config/input_error.hpp"
 #include "config/job_loader.hpp"
@@ -106,6 +107,7 @@ std::string retune(const ReportOptions& o) {
   tuning::Checkpoint checkpoint;
   checkpoint.job_text = job.text;
   checkpoint.job_source = job.source;
+  checkpoint.inputs = job.inputs;
   tuning::TuneSettings settings;
   settings.out_dir = dir;
   settings.threads = o.threads;
@@ -134,8 +136,7 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   const auto started = std::chrono::steady_clock::now();
   if (o.retune && gains_given)
     throw config::InputError("--retune: reports on the gains it tunes; do not also give --gains " + o.gains);
-  if (o.threads < 0)
-    throw config::InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
+  check_threads(o.threads);
   if (o.out.empty()) throw config::InputError("--out: must name a directory");
   if (scenarios_given && !fs::is_directory(o.scenarios))
     throw config::InputError("--scenarios " + o.scenarios + ": not a directory");

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/thread_option.hpp"
 #include "config/gains_file.hpp"
 #include "config/input_error.hpp"
 #include "config/scenario_loader.hpp"
@@ -246,9 +247,8 @@ int run_sweep(const SimulateOptions& o, const config::LoadedScenario& loaded, co
   const double scenario_fault = first_fault_time(loaded.scenario);
   so.fault_time = o.fault_time >= 0.0 ? o.fault_time : std::isfinite(scenario_fault) ? scenario_fault : 20.0;
   so.processor = loaded.scenario.fault_processor;
+  check_threads(o.threads);
   so.threads = static_cast<int>(o.threads);
-  if (o.threads > 4096)
-    throw config::InputError("--threads: must be in [0, 4096] (0 = all cores), got " + std::to_string(o.threads));
   if (o.fault_time < 0.0 && o.given("--fault-time"))
     throw config::InputError("--fault-time: must be a time >= 0 s, got " + format_cell(o.fault_time));
   if (const auto problems = simulation::validate_fault_sweep(so, loaded.scenario); !problems.empty()) {

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/thread_option.hpp"
 #include "cluster/tune_cluster.hpp"
 #include "config/input_error.hpp"
 #include "config/job_loader.hpp"
@@ -29,6 +30,8 @@ struct TuneOptions {
   std::string job;
   std::string out = "out";
   std::string resume;
+  bool resume_given = false;  // --resume "" is refused, not taken for no --resume
+  bool out_given = false;
   std::string stage;
   std::string log_jsonl;
   int threads = 0;
@@ -62,8 +65,7 @@ void warn_validated_worse(const tuning::ValidationOutcome& v) {
 }
 
 int run(const TuneOptions& o) {
-  if (o.threads < 0)
-    throw config::InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
+  check_threads(o.threads);
   if (!std::isfinite(o.rank_timeout) || o.rank_timeout <= 0.0)
     throw config::InputError("--rank-timeout: must be a number of seconds > 0, got " +
                              (std::ostringstream() << o.rank_timeout).str());
@@ -74,11 +76,18 @@ int run(const TuneOptions& o) {
   tuning::Checkpoint checkpoint;
   config::Job job;
   std::string out_dir = o.out;
-  if (!o.resume.empty()) {
+  if (o.resume_given) {
+    if (o.resume.empty()) throw config::InputError("--resume: must name the directory of an interrupted run, got \"\"");
     if (!o.job.empty())
       throw config::InputError("--resume DIR takes the job from its checkpoint; do not also give " + o.job);
+    // The outputs go where the checkpoint is, beside the previous outputs of the run.
+    if (o.out_given)
+      throw config::InputError("--out " + o.out + ": a resumed run writes its outputs to its --resume directory " +
+                               o.resume + "; copy that directory first to keep it");
     checkpoint = tuning::Checkpoint::load(o.resume);
+    checkpoint.check_inputs(o.resume);
     job = config::parse_job(checkpoint.job_text, checkpoint.job_source, checkpoint.job_base_dir);
+    checkpoint.check_job(job, o.resume);
     out_dir = o.resume;
   } else {
     // Validate everything before creating or touching any output.
@@ -87,9 +96,10 @@ int run(const TuneOptions& o) {
     checkpoint.job_source = job.source;
     checkpoint.job_base_dir = o.job.empty() ? "" : std::filesystem::absolute(o.job).parent_path().string();
     checkpoint.only_stage = o.stage;
+    checkpoint.inputs = job.inputs;
   }
-  const std::string only_stage = o.resume.empty() ? o.stage : checkpoint.only_stage;
-  if (!o.stage.empty() && !o.resume.empty() && o.stage != checkpoint.only_stage)
+  const std::string only_stage = o.resume_given ? checkpoint.only_stage : o.stage;
+  if (!o.stage.empty() && o.resume_given && o.stage != checkpoint.only_stage)
     throw config::InputError(
         "--stage " + o.stage + ": the checkpoint in " + o.resume + " was for " +
         (checkpoint.only_stage.empty() ? std::string("every stage") : "stage " + checkpoint.only_stage));
@@ -162,15 +172,20 @@ void add_tune_command(CLI::App& root, int& exit_code) {
   CLI::App* sub =
       root.add_subcommand("tune", "Tune the LADRC gains of a job (default: the paper's job, configs/paper.json)");
   sub->add_option("job", options->job, "Job file (docs/jobs.md); omitted: the built-in paper job");
-  sub->add_option("--out", options->out, "Output directory (default ./out)");
-  sub->add_option("--resume", options->resume, "Continue the interrupted run whose outputs are in DIR");
+  CLI::Option* out = sub->add_option("--out", options->out, "Output directory (default ./out)");
+  CLI::Option* resume =
+      sub->add_option("--resume", options->resume, "Continue the interrupted run whose outputs are in DIR");
   sub->add_option("--stage", options->stage, "Run this stage alone, from the job's initial gains");
   sub->add_option("--threads", options->threads, "Threads (default: the job's, 0 = every core)");
   sub->add_option("--log-jsonl", options->log_jsonl, "Write progress as one JSON object per line to FILE");
   sub->add_option("--rank-timeout", options->rank_timeout,
                   "Under MPI: seconds rank 0 waits for a rank's rollouts before ending the job as lost (default 60)");
   sub->add_flag("--quiet", options->quiet, "No progress and no table on stdout");
-  sub->callback([options, &exit_code] { exit_code = run(*options); });
+  sub->callback([options, out, resume, &exit_code] {
+    options->out_given = out->count() > 0;
+    options->resume_given = resume->count() > 0;
+    exit_code = run(*options);
+  });
 }
 
 void add_validate_command(CLI::App& root, int& exit_code) {

@@ -3,6 +3,7 @@
 # (config/job.hpp) that the tuner takes, and the shipped configs compiled into the binary.
 ladrc_library(config
   SOURCES
+  input_file.cpp
   json_reader.cpp
   scenario_loader.cpp
   gains_file.cpp

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "config/job_files.hpp"
 #include "control/ladrc_gains.hpp"
 #include "control/loops.hpp"
 #include "objectives/controller_setup.hpp"
@@ -79,6 +80,10 @@ struct Job {
   std::string header_namespace = "tuned_gains";  // C++ namespace of gains.hpp
   std::vector<StageSpec> stages;
   ValidationSpec validation;
+  // Every file the job was read from: the job file (when read from one), each scenario file
+  // and the initial gains file, in reading order, a file once per reading. A checkpoint
+  // records them so that a resume refuses inputs that changed (tuning/checkpoint.hpp).
+  std::vector<InputFile> inputs;
 };
 
 // Default box of each loop's gains: b0 within a factor 10 of its nominal value, bandwidths

@@ -1,10 +1,14 @@
 #include "config/job_loader.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 #include "config/gains_file.hpp"
 #include "config/input_error.hpp"
+#include "config/input_file.hpp"
 #include "config/job_files.hpp"
 #include "config/overrides_loader.hpp"
 #include "config/scenario_loader.hpp"
@@ -25,15 +29,22 @@ void parse_initial_gains(ObjectReader& r, Job& job, const std::string& base_dir)
     return;
   }
   const std::string file = v->get<std::string>();
-  const std::optional<std::string> text = read_job_file(file, base_dir);
+  std::optional<JobFile> text;
+  try {
+    text = read_job_file(file, base_dir);
+  } catch (const InputError& e) {
+    r.issues().add(r.pointer("initial_gains"), e.what());
+    return;
+  }
   if (!text) {
     r.issues().add(r.pointer("initial_gains"), "gains file \"" + file + "\" not found");
     return;
   }
   try {
-    const GainsFile g = overlay(hand_picked_gains(), parse_gains(parse_json_text(*text, file), file));
+    const GainsFile g = overlay(hand_picked_gains(), parse_gains(parse_json_text(text->text, file), file));
     job.initial_gains = g.ladrc;
     job.initial_gains_source = file;
+    job.inputs.push_back({text->path, fnv1a64(text->text)});
   } catch (const InputError& e) {
     r.issues().add(r.pointer("initial_gains"), e.what());
   } catch (const Json::exception& e) {
@@ -54,8 +65,53 @@ void parse_stages(ObjectReader& r, const StageSettings& defaults, const std::str
   for (std::size_t i = 0; i < stages->size(); ++i) {
     ObjectReader s((*stages)[i], child_pointer(r.pointer("stages"), i), r.issues());
     if (!s.valid()) continue;
-    StageSpec stage = parse_stage(s, i, StageContext{defaults, job.plant, base_dir, job.stages});
+    StageSpec stage = parse_stage(s, i, StageContext{defaults, job.plant, base_dir, job.stages, job.inputs});
     job.stages.push_back(std::move(stage));
+  }
+}
+
+double control_periods(const StageScenarioSpec& flight) {
+  return std::round(flight.scenario.duration / flight.plant.sample_time);
+}
+
+// Every flight of a run is prepared once and kept (its references and noise, about 150
+// bytes a period) while the run lasts: the training flights of every stage, and after each
+// stage its validation flights. Counted here, so that validate refuses what would exhaust
+// memory at the pointer that asks for it.
+void check_work_limits(const Job& job, JsonIssues& issues) {
+  double periods = 0.0;
+  for (std::size_t i = 0; i < job.stages.size(); ++i) {
+    for (const StageScenarioSpec& f : job.stages[i].scenarios) periods += control_periods(f);
+    if (periods > static_cast<double>(kMaxJobControlPeriods)) {
+      std::ostringstream m;
+      m << "the job's flights up to this stage fly " << periods << " control periods in all; a job may fly at most "
+        << kMaxJobControlPeriods << " (each is kept in memory for the run): fewer variants or shorter scenarios";
+      issues.add(child_pointer(child_pointer("/stages", i), "scenarios"), m.str());
+      return;
+    }
+  }
+  const double seeds = static_cast<double>(job.validation.noise_seeds.size());
+  for (const StageSpec& stage : job.stages) {
+    for (std::size_t f = 0; f < stage.scenarios.size(); ++f) {
+      const StageScenarioSpec& flight = stage.scenarios[f];
+      // A noisy entry is flown with every validation seed per variant of its first seed
+      // (tuning/stage_validation.cpp), a quiet one on its training flights.
+      const bool first_seed = stage.scenarios[f].scenario.noise.seed ==
+                              std::find_if(stage.scenarios.begin(), stage.scenarios.end(), [&](const auto& o) {
+                                return o.entry == flight.entry;
+                              })->scenario.noise.seed;
+      if (!flight.scenario.noise.enabled())
+        periods += control_periods(flight);
+      else if (first_seed)
+        periods += seeds * control_periods(flight);
+    }
+  }
+  if (periods > static_cast<double>(kMaxJobControlPeriods)) {
+    std::ostringstream m;
+    m << "with " << seeds << " validation seeds the job flies " << periods
+      << " control periods in all (training and validation); a job may fly at most " << kMaxJobControlPeriods
+      << ": fewer validation seeds";
+    issues.add("/validation/noise_seeds", m.str());
   }
 }
 
@@ -99,20 +155,27 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
   parse_stages(r, defaults, base_dir, job);
   parse_validation(r, job);  // after the stages: its seeds avoid theirs
   r.finish();
+  if (issues.empty()) check_work_limits(job, issues);
   issues.throw_if_any();
   return job;
 }
 
 Job load_job(const std::string& path) {
-  const std::string text = read_text_file(path);  // names a missing, unreadable or directory job
-  const std::string dir = std::filesystem::absolute(path).parent_path().string();
-  return parse_job(text, path, dir);
+  const std::filesystem::path absolute = std::filesystem::absolute(path);
+  // The job's name and directory reach checkpoints and outputs.
+  require_utf8_path(absolute.string(), "job file");
+  const std::string text = read_text_file(path);  // names a missing, unreadable or special job file
+  Job job = parse_job(text, path, absolute.parent_path().string());
+  job.inputs.insert(job.inputs.begin(), InputFile{absolute.lexically_normal().string(), fnv1a64(text)});
+  return job;
 }
 
 Job builtin_job() {
   const std::optional<std::string> text = embedded_config("paper.json");
   if (!text) throw std::logic_error("configs/paper.json was not embedded");
-  return parse_job(*text, kBuiltinJobName, "");
+  Job job = parse_job(*text, kBuiltinJobName, "");
+  job.inputs.insert(job.inputs.begin(), InputFile{kBuiltinJobName, fnv1a64(*text)});
+  return job;
 }
 
 }  // namespace ladrc::config

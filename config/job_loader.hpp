@@ -13,6 +13,11 @@ namespace ladrc::config {
 
 inline constexpr const char* kBuiltinJobName = "built-in configs/paper.json";
 
+// Most control periods all the flights of a job may fly together, training and validation
+// (config/scenario_loader.hpp bounds one flight): each flight is prepared once and kept for
+// the run at about 150 bytes a period, so this is about 1.5 GB.
+inline constexpr long long kMaxJobControlPeriods = 10000000;
+
 // Throws InputError listing every problem.
 Job load_job(const std::string& path);
 // The paper's job compiled into the binary (configs/paper.json).

@@ -3,28 +3,36 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
+#include <set>
 #include <sstream>
 
 #include "config/input_error.hpp"
+#include "config/input_file.hpp"
 
 namespace ladrc::config {
 
 namespace {
 
-// Re-reads text that failed to parse, only to say where: the JSON pointer of the value being
-// read when the parser gave up ("/stages/0/optimizer/budget" for a 1e400 there), and the line
-// and column of the byte. A syntax error alone tells the user a byte offset in a file they
-// edit by lines and keys.
+// Walks the text as the parser does, keeping the JSON pointer of the value being read. Run
+// before the document is built, it stops at what the parser accepts but we refuse: nesting
+// deeper than kMaxJsonDepth (the document, copied or printed, would recurse that deep) and a
+// key repeated in one object (the parser keeps the last silently). Run on text that failed to
+// parse, it says where: "/stages/0/optimizer/budget" for a 1e400 there, where a syntax error
+// alone tells the user a byte offset in a file they edit by lines and keys.
 class ErrorLocator : public nlohmann::json_sax<Json> {
  public:
-  std::string pointer() const {
+  enum class Refusal { kNone, kTooDeep, kDuplicateKey };
+  Refusal refusal() const { return refusal_; }
+
+  // The value being read; with `last_value`, the value just finished when the parser is
+  // between values (a number followed by garbage, "0x2" or "02", is that value's error).
+  std::string pointer(bool last_value = false) const {
     std::string p;
     for (const Frame& f : frames_) {
+      const bool last = &f == &frames_.back();
       if (f.array)
-        p = child_pointer(p, f.index);
-      else if (f.has_key && !(&f == &frames_.back() && f.done))
+        p = child_pointer(p, last && last_value && f.index > 0 ? f.index - 1 : f.index);
+      else if (f.has_key && !(last && f.done && !last_value))
         p = child_pointer(p, f.key);
     }
     return p;
@@ -38,17 +46,20 @@ class ErrorLocator : public nlohmann::json_sax<Json> {
   bool string(string_t&) override { return value(); }
   bool binary(binary_t&) override { return value(); }
   bool start_object(std::size_t) override {
+    if (too_deep()) return false;
     frames_.push_back({});
     return true;
   }
   bool key(string_t& k) override {
+    if (!frames_.back().keys.insert(k).second) refusal_ = Refusal::kDuplicateKey;
     frames_.back().key = k;
     frames_.back().has_key = true;
     frames_.back().done = false;
-    return true;
+    return refusal_ == Refusal::kNone;
   }
   bool end_object() override { return close(); }
   bool start_array(std::size_t) override {
+    if (too_deep()) return false;
     Frame array;
     array.array = true;
     frames_.push_back(array);
@@ -64,7 +75,13 @@ class ErrorLocator : public nlohmann::json_sax<Json> {
     bool has_key = false;
     bool done = false;  // the value of `key` is complete: an error now is between members
     std::string key;
+    std::set<std::string> keys;  // of the object so far
   };
+  bool too_deep() {
+    if (frames_.size() < kMaxJsonDepth) return false;
+    refusal_ = Refusal::kTooDeep;
+    return true;
+  }
   // A finished value moves its array to the next index; an object keeps the key until the
   // next one, so an error right after a value still points at it.
   bool value() {
@@ -80,13 +97,17 @@ class ErrorLocator : public nlohmann::json_sax<Json> {
     return value();
   }
   std::vector<Frame> frames_;
+  Refusal refusal_ = Refusal::kNone;
 };
 
 // `byte`: nlohmann's 1-based position of the offending byte, 0 when it gives none.
 std::string where(const std::string& content, std::size_t byte) {
   ErrorLocator locator;
   (void)Json::sax_parse(content, &locator, Json::input_format_t::json, /*strict=*/true);
-  const std::string pointer = locator.pointer();
+  // A byte right after a digit continues the number the parser had just read.
+  const bool in_number = byte >= 2 && byte - 2 < content.size() &&
+                         (std::isdigit(static_cast<unsigned char>(content[byte - 2])) || content[byte - 2] == '.');
+  const std::string pointer = locator.pointer(in_number);
   const std::string at = "at " + (pointer.empty() ? std::string("/") : pointer);
   if (byte == 0) return at;
   const std::size_t end = std::min(byte - 1, content.size());
@@ -111,6 +132,21 @@ std::string child_pointer(const std::string& pointer, std::size_t index) {
 Json parse_json_text(const std::string& content, const std::string& source) {
   if (content.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError(source + ": file is empty, expected a JSON object");
+  if (content.size() > kMaxInputBytes)
+    throw InputError(source + ": is " + std::to_string(content.size()) + " bytes; an input may have at most " +
+                     std::to_string(kMaxInputBytes) + " (16 MiB)");
+  // The parser takes a NUL as the end of the text and would accept what follows it unread.
+  if (const std::size_t nul = content.find('\0'); nul != std::string::npos)
+    throw InputError(source + ": not valid JSON at byte " + std::to_string(nul + 1) + ", " + where(content, nul + 1) +
+                     ": a NUL byte (JSON text holds none; trailing bytes after the document?)");
+  ErrorLocator structure;
+  (void)Json::sax_parse(content, &structure, Json::input_format_t::json, /*strict=*/true);
+  const std::string at = structure.pointer().empty() ? std::string("/") : structure.pointer();
+  if (structure.refusal() == ErrorLocator::Refusal::kTooDeep)
+    throw InputError(source + ":" + at + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
+                     " arrays and objects; no input of this tool needs more than a few");
+  if (structure.refusal() == ErrorLocator::Refusal::kDuplicateKey)
+    throw InputError(source + ":" + at + ": duplicate key: this object already has one; remove one of them");
   try {
     return Json::parse(content);
   } catch (const Json::parse_error& e) {
@@ -124,18 +160,7 @@ Json parse_json_text(const std::string& content, const std::string& source) {
   }
 }
 
-std::string read_text_file(const std::string& path) {
-  std::error_code ignored;
-  // An ifstream opens a directory and then reads nothing, which would be reported as an
-  // empty file.
-  if (std::filesystem::is_directory(path, ignored)) throw InputError(path + ": is a directory, expected a JSON file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": read error");
-  return text.str();
-}
+std::string read_text_file(const std::string& path) { return read_input_file(path); }
 
 Json read_json_file(const std::string& path) { return parse_json_text(read_text_file(path), path); }
 

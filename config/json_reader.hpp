@@ -18,12 +18,17 @@ namespace ladrc::config {
 
 using Json = nlohmann::json;
 
-// A file's bytes; throws InputError naming the file when it is missing, unreadable or a
-// directory.
+// Deepest nesting of arrays and objects accepted in any input; the shipped files nest 6 deep.
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
+// A file's bytes; throws InputError naming the file when it is missing, unreadable, not a
+// regular file or too large (config/input_file.hpp).
 std::string read_text_file(const std::string& path);
 // Parses a file; throws InputError naming the file (and the byte for a syntax error).
 Json read_json_file(const std::string& path);
-// Parses text read from `source` (a file name for messages), with the same errors.
+// Parses text read from `source` (a file name for messages), with the same errors, and
+// refuses what the JSON grammar allows but no input here means: nesting deeper than
+// kMaxJsonDepth and a key repeated in one object, each named by its pointer.
 Json parse_json_text(const std::string& text, const std::string& source);
 
 class JsonIssues {

@@ -1,5 +1,7 @@
 #include "config/scenario_loader.hpp"
 
+#include "config/job_files.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -7,6 +9,7 @@
 #include <sstream>
 
 #include "config/input_error.hpp"
+#include "config/job_files.hpp"
 
 namespace ladrc::config {
 namespace {
@@ -295,6 +298,28 @@ void check_control_periods(const simulation::Scenario& s, const plant::Quadrotor
       << " control periods; must be in [1, " << kMaxControlPeriods << "]";
     issues.add(child_pointer(pointer, "duration"), m.str());
   }
+  // The step events of every channel are listed (and tracked by the metrics) per flight.
+  double events = 0.0;
+  for (int c = 0; c < simulation::kChannelCount; ++c) {
+    const simulation::ReferenceSignal& ref = s.references[c];
+    const double channel = ref.event_count_bound(s.duration);
+    events += channel;
+    if (channel > static_cast<double>(kMaxReferenceEvents)) {
+      const std::string at = child_pointer(child_pointer(pointer, "references"), simulation::kChannelNames[c]);
+      std::ostringstream m;
+      m << "has " << channel << " level changes in " << s.duration << " s; at most " << kMaxReferenceEvents
+        << " per flight";
+      if (ref.has_wave) m << " (a longer rectangular period, or fewer cycles)";
+      issues.add(ref.has_wave ? child_pointer(child_pointer(at, "rectangular"), "period") : child_pointer(at, "steps"),
+                 m.str());
+      return;
+    }
+  }
+  if (events > static_cast<double>(kMaxReferenceEvents)) {
+    std::ostringstream m;
+    m << "have " << events << " level changes in all; at most " << kMaxReferenceEvents << " per flight";
+    issues.add(child_pointer(pointer, "references"), m.str());
+  }
 }
 
 LoadedScenario load_scenario_text(const std::string& text, const std::string& source) {
@@ -317,6 +342,9 @@ LoadedScenario load_scenario_json(const Json& json, const std::string& source, c
   return loaded;
 }
 
-LoadedScenario load_scenario(const std::string& path) { return load_scenario_text(read_text_file(path), path); }
+LoadedScenario load_scenario(const std::string& path) {
+  require_utf8_path(path, "scenario file");  // its stem names the scenario in outputs
+  return load_scenario_text(read_text_file(path), path);
+}
 
 }  // namespace ladrc::config

@@ -25,10 +25,14 @@ LoadedScenario load_scenario_text(const std::string& text, const std::string& so
 // scenario's default name.
 LoadedScenario load_scenario_json(const Json& json, const std::string& source, const std::string& stem);
 
-// Most control periods one flight may have (1e6: 10^4 s at Ts = 0.01 s, ~100 MB of noise).
+// Most control periods one flight may have (1e6: 10^4 s at Ts = 0.01 s, ~150 MB prepared).
 inline constexpr long long kMaxControlPeriods = 1000000;
+// Most reference level changes (steps plus rectangular-wave edges, all channels) one flight
+// may have: one per period is already more than a step response can be measured on.
+inline constexpr long long kMaxReferenceEvents = 1000000;
 // Records a problem at `pointer`/duration unless the scenario flies 1..kMaxControlPeriods
-// periods of the plant's sample time.
+// periods of the plant's sample time, and at the reference (`/references/<channel>/...`)
+// whose level changes exceed kMaxReferenceEvents.
 void check_control_periods(const simulation::Scenario& s, const plant::QuadrotorParams& p, const std::string& pointer,
                            JsonIssues& issues);
 

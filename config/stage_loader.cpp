@@ -166,7 +166,8 @@ StageSpec parse_stage(ObjectReader& s, std::size_t index, const StageContext& co
   stage.optimizer = settings.optimizer;
   stage.fault_processor = settings.fault_processor;
   if (const Json* list = s.any("scenarios")) {
-    parse_stage_scenarios(*list, s.pointer("scenarios"), s.issues(), context.base_dir, context.plant, stage.scenarios);
+    parse_stage_scenarios(*list, s.pointer("scenarios"), s.issues(), context.base_dir, context.plant, stage.scenarios,
+                          context.inputs);
   } else {
     s.issues().add(s.pointer("scenarios"), "is required: the scenarios this stage is scored on");
   }

@@ -17,6 +17,7 @@ struct StageContext {
   const plant::QuadrotorParams& plant;    // the job's nominal plant: default boxes, scenarios
   const std::string& base_dir;            // resolves scenario files ("" = embedded configs)
   const std::vector<StageSpec>& earlier;  // the stages before it, for unique names
+  std::vector<InputFile>& inputs;         // receives every file the stage reads
 };
 
 // The stage at `s` (the object at /stages/<index>); every problem goes to s.issues(). Finishes

@@ -1,11 +1,13 @@
 #include "config/stage_scenarios_loader.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <sstream>
 
 #include "config/input_error.hpp"
+#include "config/input_file.hpp"
 #include "config/job_files.hpp"
 #include "config/scenario_loader.hpp"
 
@@ -47,6 +49,8 @@ void add_variants(const simulation::Scenario& base, const plant::QuadrotorParams
   std::vector<std::vector<plant::RotorFault>> fault_sets{{}};
   if (const Json* list = v.array("rotor_faults")) {
     fault_sets.clear();
+    if (list->empty())
+      v.issues().add(v.pointer("rotor_faults"), "must not be empty (it lists alternatives; omit it for no fault)");
     for (std::size_t i = 0; i < list->size(); ++i) {
       ObjectReader f((*list)[i], child_pointer(v.pointer("rotor_faults"), i), v.issues());
       if (!f.valid()) continue;
@@ -60,7 +64,16 @@ void add_variants(const simulation::Scenario& base, const plant::QuadrotorParams
     }
   }
   v.finish();
-  const bool many = seeds.size() * masses.size() * inertias.size() * fault_sets.size() > 1;
+  // Counted before any flight is made: 10^6 combinations would exhaust memory listing them.
+  const double combinations = static_cast<double>(seeds.size()) * static_cast<double>(masses.size()) *
+                              static_cast<double>(inertias.size()) * static_cast<double>(fault_sets.size());
+  if (combinations > static_cast<double>(kMaxFlightsPerStage)) {
+    v.issues().add(v.pointer(), "gives " + std::to_string(static_cast<long long>(combinations)) +
+                                    " flights (the product of its lists' lengths); a stage may fly at most " +
+                                    std::to_string(kMaxFlightsPerStage));
+    return;
+  }
+  const bool many = combinations > 1;
   for (std::uint64_t seed : seeds) {
     for (double mass : masses) {
       for (double inertia : inertias) {
@@ -90,7 +103,7 @@ void add_variants(const simulation::Scenario& base, const plant::QuadrotorParams
 
 void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIssues& issues,
                            const std::string& base_dir, const plant::QuadrotorParams& job_plant,
-                           std::vector<StageScenarioSpec>& out) {
+                           std::vector<StageScenarioSpec>& out, std::vector<InputFile>& inputs) {
   if (!list.is_array()) {
     issues.add(pointer, "must be an array of scenario files, got " + describe(list));
     return;
@@ -110,8 +123,21 @@ void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIss
       if (!entry->has("file")) issues.add(entry->pointer("file"), "is required (a scenario file relative to the job)");
       weight = entry->positive("weight", 1.0);
     }
-    if (file.empty()) continue;
-    const std::optional<std::string> text = read_job_file(file, base_dir);
+    if (file.empty()) {
+      // Skipped silently, the entry left the stage without this flight (or any).
+      if (!entry || entry->has("file"))
+        issues.add(entry ? entry->pointer("file") : at, "must name a scenario file (relative to the job), got \"\"");
+      if (entry) entry->finish();
+      continue;
+    }
+    std::optional<JobFile> text;
+    try {
+      text = read_job_file(file, base_dir);
+    } catch (const InputError& e) {
+      issues.add(entry ? entry->pointer("file") : at, e.what());
+      if (entry) entry->finish();
+      continue;
+    }
     if (!text) {
       const std::vector<std::string> known = embedded_config_paths();
       std::string message = "scenario file \"" + file + "\" not found" +
@@ -132,7 +158,7 @@ void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIss
     }
     Json json;
     try {
-      json = parse_json_text(*text, file);  // names the line and field of a syntax error
+      json = parse_json_text(text->text, file);  // names the line and field of a syntax error
     } catch (const InputError& e) {
       issues.add(at, std::string("scenario file is not valid JSON: ") + e.what());
       if (entry) entry->finish();
@@ -163,7 +189,14 @@ void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIss
       out.push_back({scenario.name, scenario, plant, weight, i});
     }
     if (entry) entry->finish();
+    const InputFile read{text->path, fnv1a64(text->text)};
+    if (std::none_of(inputs.begin(), inputs.end(),
+                     [&](const InputFile& f) { return f.path == read.path && f.hash == read.hash; }))
+      inputs.push_back(read);
   }
+  if (out.size() > kMaxFlightsPerStage)
+    issues.add(pointer, "gives " + std::to_string(out.size()) + " flights; a stage may fly at most " +
+                            std::to_string(kMaxFlightsPerStage));
 }
 
 }  // namespace ladrc::config

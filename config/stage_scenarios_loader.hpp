@@ -8,16 +8,21 @@
 #include <vector>
 
 #include "config/job.hpp"
+#include "config/job_files.hpp"
 #include "config/json_reader.hpp"
 #include "plant/quadrotor_params.hpp"
 
 namespace ladrc::config {
 
-// Appends the flights of `list` (the value at `pointer`) to `out`. Files are read relative
-// to `base_dir`, or from the embedded configs when it is empty; each flies `job_plant`
-// unless its scenario file overrides the plant.
+// Most training flights of one stage (entries times their variants): each is prepared and
+// kept in memory for the run, and a million variant combinations once exhausted it.
+inline constexpr std::size_t kMaxFlightsPerStage = 10000;
+
+// Appends the flights of `list` (the value at `pointer`) to `out`, and every file read to
+// `inputs`. Files are read relative to `base_dir`, or from the embedded configs when it is
+// empty; each flies `job_plant` unless its scenario file overrides the plant.
 void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIssues& issues,
                            const std::string& base_dir, const plant::QuadrotorParams& job_plant,
-                           std::vector<StageScenarioSpec>& out);
+                           std::vector<StageScenarioSpec>& out, std::vector<InputFile>& inputs);
 
 }  // namespace ladrc::config

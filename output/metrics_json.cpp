@@ -7,6 +7,13 @@ namespace {
 
 config::Json number_or_null(double v) { return std::isfinite(v) ? config::Json(v) : config::Json(nullptr); }
 
+// nlohmann writes a non-finite number as null, which here means "not applicable".
+config::Json number(double v) {
+  if (std::isfinite(v)) return v;
+  if (std::isnan(v)) return "nan";
+  return v > 0.0 ? "inf" : "-inf";
+}
+
 }  // namespace
 
 config::Json metrics_to_json(const simulation::RolloutMetrics& m, const simulation::Scenario& s, double cost) {
@@ -15,14 +22,14 @@ config::Json metrics_to_json(const simulation::RolloutMetrics& m, const simulati
     const simulation::ChannelMetrics& ch = m.channels[c];
     if (!ch.tracked) continue;
     channels[simulation::kChannelNames[c]] = {
-        {"iae", ch.iae},
-        {"ise", ch.ise},
-        {"itae", ch.itae},
-        {"itse", ch.itse},
-        {"max_abs_error", ch.max_abs_error},
-        {"rms_error", ch.rms_error},
+        {"iae", number(ch.iae)},
+        {"ise", number(ch.ise)},
+        {"itae", number(ch.itae)},
+        {"itse", number(ch.itse)},
+        {"max_abs_error", number(ch.max_abs_error)},
+        {"rms_error", number(ch.rms_error)},
         {"steps", ch.step_count},
-        {"overshoot_percent", ch.step_count ? config::Json(ch.overshoot_percent) : config::Json(nullptr)},
+        {"overshoot_percent", ch.step_count ? number(ch.overshoot_percent) : config::Json(nullptr)},
         {"rise_time", ch.step_count ? number_or_null(ch.rise_time) : config::Json(nullptr)},
         {"settling_time", ch.step_count ? number_or_null(ch.settling_time) : config::Json(nullptr)},
         {"settled", ch.settled},
@@ -30,22 +37,22 @@ config::Json metrics_to_json(const simulation::RolloutMetrics& m, const simulati
   }
   return {
       {"scenario", s.name},
-      {"cost", cost},
+      {"cost", number(cost)},
       {"diverged", m.diverged},
       {"divergence_reason", simulation::divergence_reason_name(m.reason)},
       {"divergence_time", number_or_null(m.divergence_time)},
-      {"flown_time", m.flown_time},
-      {"duration", m.duration},
+      {"flown_time", number(m.flown_time)},
+      {"duration", number(m.duration)},
       {"steps", m.steps},
-      {"effort", m.effort},
-      {"saturation_fraction", m.saturation_fraction},
-      {"rotor_rate_rms", m.rotor_rate_rms},
-      {"max_rotor_step", m.max_rotor_step},
-      {"max_abs_phi", m.max_abs_phi},
-      {"max_abs_theta", m.max_abs_theta},
-      {"tilt_excess", m.tilt_excess},
-      {"tilt_limit", m.tilt_limit},
-      {"hover_rotor_speed", m.hover_rotor_speed},
+      {"effort", number(m.effort)},
+      {"saturation_fraction", number(m.saturation_fraction)},
+      {"rotor_rate_rms", number(m.rotor_rate_rms)},
+      {"max_rotor_step", number(m.max_rotor_step)},
+      {"max_abs_phi", number(m.max_abs_phi)},
+      {"max_abs_theta", number(m.max_abs_theta)},
+      {"tilt_excess", number(m.tilt_excess)},
+      {"tilt_limit", number(m.tilt_limit)},
+      {"hover_rotor_speed", number(m.hover_rotor_speed)},
       {"channels", channels},
   };
 }

@@ -95,6 +95,8 @@ class LaneFlight {
       const control::CascadeCommand<Lanes> command = w.cascade.step(y, setpoint_from<Lanes>(s_, r));
       const std::array<Lanes, 4> mixer_command =
           processed ? control::fault_processor_update(processor, w.processor, y, command.U) : command.U;
+      if (const Mask bad = non_finite_command(command, mixer_command); bad.any())
+        live -= end_non_finite_lanes(t, bad, out);
       w.rotors = allocate_rotors(p_.mixer, mixer_command);
       const std::array<double, 4> a = s_.faults.effectiveness(t);
       const plant::HeldInputsOf<Lanes> held =
@@ -149,6 +151,26 @@ class LaneFlight {
       ++died;
     }
     if (dead.any()) shadow_dead_lanes();
+    return died;
+  }
+
+  // The scalar loop's end of a flight whose commands are not finite: before period k is
+  // recorded, at t_k. The lanes then shadow live ones like lanes the guard stopped.
+  int end_non_finite_lanes(double t, const Mask& bad, std::span<RolloutMetrics> out) {
+    Workspace& w = ws_;
+    int died = 0;
+    for (int l = 0; l < N; ++l) {
+      w.dead_now[l] = bad[l];
+      if (!(w.dead_now[l] && w.live[l])) continue;
+      RolloutMetrics& m = w.lane_metrics[l];
+      m.diverged = true;
+      m.reason = DivergenceReason::kNonFinite;
+      m.divergence_time = t;
+      finish_lane(l, out);
+      w.live[l] = false;
+      ++died;
+    }
+    shadow_dead_lanes();
     return died;
   }
 

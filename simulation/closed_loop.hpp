@@ -11,7 +11,8 @@
 //   s_k = clamp(P_A^-1 UA_k, 0, w_max^2)    inverse mixer with the nominal geometry
 //   w_k = sqrt(s_k), alpha_k = alpha(t_k)   rotor speeds and effectiveness held on [t_k, t_k+Ts)
 //   x_{k+1} = RK4(x_k, w_k, alpha_k)        the true plant
-// then the divergence guard on x_{k+1}.
+// then the divergence guard on x_{k+1}. A period whose commands are not finite is not flown:
+// the flight ends at t_k as diverged (divergence_check.hpp).
 
 #include <array>
 #include <cmath>
@@ -101,6 +102,10 @@ RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Reco
 
     const std::array<double, 4> mixer_command =
         processed ? p.fault_processor.step(processor_state, y, command.U) : command.U;
+    if (non_finite_command(command, mixer_command)) {
+      metrics.diverge(t, DivergenceReason::kNonFinite);
+      break;
+    }
     const RotorAllocation<double> rotors = allocate_rotors(p.mixer, mixer_command);
     const bool saturated = rotors.saturated;
     for (int i = 0; i < 4; ++i) w[i] = rotors.speeds[i];

@@ -3,8 +3,10 @@
 // for one state (plant::StateVector, the scalar loop) and for lanes of states (the lane
 // flight), where each rule gives a mask instead of a branch.
 
+#include <array>
 #include <type_traits>
 
+#include "control/measurement.hpp"
 #include "control/scalar_ops.hpp"
 #include "plant/state.hpp"
 #include "simulation/rollout_metrics.hpp"
@@ -52,6 +54,20 @@ auto divergence_flags(const DivergenceGuard& g, const X& x, const double* positi
   f.spin = control::any_true(abs(x[plant::kDphi]) > g.max_rate, abs(x[plant::kDtheta]) > g.max_rate,
                              abs(x[plant::kDpsi]) > g.max_rate);
   return f;
+}
+
+// The commands of a period (cascade outputs and setpoints, and what goes to the mixer) that
+// are not finite, per lane. A non-finite command would be clamped into finite rotor speeds
+// and flown on, so the flight ends before that period instead (a finite flight never has one,
+// so none of its bits changes).
+template <class V>
+control::MaskOf<V> non_finite_command(const control::CascadeCommand<V>& c, const std::array<V, 4>& mixer) {
+  using control::is_finite;
+  control::MaskOf<V> bad =
+      control::any_true(!is_finite(c.vx_ref), !is_finite(c.vy_ref), !is_finite(c.vz_ref), !is_finite(c.ux),
+                        !is_finite(c.uy), !is_finite(c.theta_ref), !is_finite(c.phi_ref));
+  for (int i = 0; i < 4; ++i) bad = control::any_true(bad, !is_finite(c.U[i]), !is_finite(mixer[i]));
+  return bad;
 }
 
 inline DivergenceReason check_divergence(const DivergenceGuard& g, const plant::StateVector& x,

@@ -1,6 +1,7 @@
 #include "simulation/fault_sweep.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "parallel/parallel_for.hpp"
@@ -16,6 +17,14 @@ std::vector<std::string> validate_fault_sweep(const FaultSweepOptions& o, const 
   if (!(std::isfinite(o.fault_time) && o.fault_time >= 0.0 && o.fault_time < base.duration))
     errors.push_back("--fault-time: must be in [0, " + std::to_string(base.duration) +
                      ") s (the scenario's duration), got " + std::to_string(o.fault_time));
+  // In double: the count of a tiny step does not fit an int.
+  if (const double levels = std::floor(o.loss_max / o.loss_step + 1e-9) + 1.0;
+      errors.empty() && levels > kMaxSweepLosses) {
+    std::ostringstream m;
+    m << "--sweep-step: gives " << levels << " loss levels up to --sweep-max " << 100.0 * o.loss_max << " %; at most "
+      << kMaxSweepLosses << " (a step of at least " << 100.0 * o.loss_max / (kMaxSweepLosses - 1) << " %)";
+    errors.push_back(m.str());
+  }
   if (o.threads < 0)
     errors.push_back("--threads: must be >= 0 (0: the OpenMP default), got " + std::to_string(o.threads));
   return errors;

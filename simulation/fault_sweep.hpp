@@ -20,6 +20,10 @@
 
 namespace ladrc::simulation {
 
+// Most loss levels of a sweep (each flown 8 times: 4 rotors, with and without the processor):
+// a 0.0001 % step once queued 4.8 million flights, and a 1e-9 % step overflowed the count.
+inline constexpr int kMaxSweepLosses = 1000;
+
 struct FaultSweepOptions {
   double loss_step = 0.05;   // grid step of the loss, fraction in (0, 1]
   double loss_max = 0.60;    // last loss of the grid, fraction in [0, 1]

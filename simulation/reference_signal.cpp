@@ -2,17 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 
 namespace ladrc::simulation {
 
+// The value of the last step at or before t: a binary search, since value() runs once per
+// period and step_events() once per edge (a scan made 200 000 steps quadratic). On sorted
+// steps it picks the step the scan did, so every result is the same to the bit.
 double ReferenceSignal::level(double t) const {
-  double current = initial;
-  for (const LevelStep& s : steps) {
-    if (t < s.time) break;
-    current = s.value;
-  }
-  return current;
+  const auto after =
+      std::upper_bound(steps.begin(), steps.end(), t, [](double time, const LevelStep& s) { return time < s.time; });
+  return after == steps.begin() ? initial : std::prev(after)->value;
 }
 
 double ReferenceSignal::wave_value(double t) const {
@@ -64,6 +65,16 @@ double ReferenceSignal::largest_step(double duration) const {
   double largest = 0.0;
   for (const StepEvent& e : step_events(duration)) largest = std::max(largest, std::abs(e.to - e.from));
   return largest;
+}
+
+double ReferenceSignal::event_count_bound(double duration) const {
+  double count = static_cast<double>(steps.size());
+  if (has_wave && wave.period > 0.0 && duration > wave.start) {
+    double cycles = std::ceil((duration - wave.start) / wave.period);
+    if (wave.cycles > 0) cycles = std::min(cycles, static_cast<double>(wave.cycles));
+    count += 2.0 * cycles;
+  }
+  return count;
 }
 
 std::vector<std::string> ReferenceSignal::validate(const std::string& where) const {

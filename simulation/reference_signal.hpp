@@ -38,7 +38,7 @@ struct StepEvent {
 class ReferenceSignal {
  public:
   double initial = 0.0;
-  std::vector<LevelStep> steps;  // sorted by time (validate() checks)
+  std::vector<LevelStep> steps;  // sorted by time (validate() checks; value() relies on it)
   bool has_wave = false;
   RectangularWave wave;
   bool has_sine = false;
@@ -49,6 +49,10 @@ class ReferenceSignal {
   std::vector<StepEvent> step_events(double duration) const;
   // Largest |to - from| over the step events, 0 if none: the noise scale of DESIGN.md.
   double largest_step(double duration) const;
+  // At least the number of step events up to `duration` (level steps plus two edges per
+  // wave cycle), computed without listing them, so that a loader can refuse a wave of a
+  // microsecond period over an hour before step_events() asks for gigabytes.
+  double event_count_bound(double duration) const;
   bool is_constant() const { return steps.empty() && !has_wave && !has_sine; }
 
   // Errors prefixed by `where` (a JSON-pointer-like path).

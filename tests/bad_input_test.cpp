@@ -10,8 +10,12 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -569,6 +573,207 @@ TEST_F(BadInputCli, BadJobLeavesAnExistingOutputFolderUnchanged) {
     EXPECT_EQ(read_text(e.path().string()), "previous " + e.path().filename().string() + "\n");
   }
   EXPECT_EQ(count, names.size());
+}
+
+// ---------------------------------------------------------------------------------------
+// Issue 17: special files, nesting, sizes, work limits, words.
+
+// A JSON document nested `depth` arrays deep, inside `key` of an object.
+std::string nested(const std::string& key, std::size_t depth) {
+  return "{\"" + key + "\": " + std::string(depth, '[') + std::string(depth, ']') + "}";
+}
+
+TEST_F(BadInputCli, DeeplyNestedJsonInAJobScenarioGainsOrCheckpointExitsTwoNamingThePointer) {
+  const std::string deep = nested("stages", 60000);  // 120 kB: it crashed every reader
+  expect_job_refused(write("configs/deep.json", deep), {"deep.json", "/stages/0/0/0", "nested deeper than 64"});
+  expect_scenario_refused(write("deep_scenario.json", nested("references", 60000)),
+                          {"deep_scenario.json", "/references/0", "nested deeper"});
+  expect_gains_refused(write("deep_gains.json", nested("controllers", 60000)),
+                       {"deep_gains.json", "/controllers/0", "nested deeper"});
+  fs::create_directories(out("run"));
+  write("run/checkpoint.json", nested("stage_batches", 60000));
+  expect_refused("tune --resume " + out("run") + " --quiet", {"checkpoint.json", "nested deeper"}, {});
+  // Nesting a reader needs passes: the shipped jobs nest 6 deep.
+  EXPECT_NO_THROW(config::parse_json_text(std::string(64, '[') + std::string(64, ']'), "ok"));
+  EXPECT_THROW(config::parse_json_text(std::string(65, '[') + std::string(65, ']'), "deep"), config::InputError);
+}
+
+// Runs the CLI under `timeout` so that a read that blocks fails the test instead of hanging it.
+CommandResult run_cli_within(int seconds, const std::string& arguments) {
+  const std::string command =
+      "timeout " + std::to_string(seconds) + " " + std::string(LADRC_CLI_PATH) + " " + arguments + " 2>&1";
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) result.output += buffer;
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+TEST_F(BadInputCli, FifosDevicesAndDirectoriesAsInputsAreRefusedWithinASecondNamingThePath) {
+  // Made inside this test's own directory, never under /dev: a FIFO nobody writes (a read
+  // blocks forever), a copy of /dev/zero's node (a read never ends) and a directory.
+  std::vector<std::pair<std::string, std::string>> specials;
+  const std::string fifo = out("fifo.json");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  specials.emplace_back(fifo, "FIFO");
+  const std::string zero = out("zero.json");
+  if (::mknod(zero.c_str(), S_IFCHR | 0600, makedev(1, 5)) == 0) specials.emplace_back(zero, "character device");
+  fs::create_directory(out("dir.json"));
+  specials.emplace_back(out("dir.json"), "is a directory");
+  const std::string scenario = dir.file("configs/scenarios/paper_mass_plus30.json");
+  for (const auto& [path, kind] : specials) {
+    std::vector<std::string> commands = {"validate " + path, "simulate " + path + " --quiet",
+                                         "simulate " + scenario + " --quiet --gains " + path};
+    Json as_scenario = quick;
+    as_scenario["stages"][0]["scenarios"][0] = path;
+    commands.push_back("validate " + write("configs/special_scenario.json", as_scenario.dump(2)));
+    Json as_gains = quick;
+    as_gains["initial_gains"] = path;
+    commands.push_back("validate " + write("configs/special_gains.json", as_gains.dump(2)));
+    for (const std::string& command : commands) {
+      const auto start = std::chrono::steady_clock::now();
+      const CommandResult r = run_cli_within(10, command);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+      EXPECT_LT(seconds, 1.0) << command;
+      EXPECT_NE(r.output.find(path + ": " + (kind == "is a directory" ? "" : "is a ") + kind), std::string::npos)
+          << command << "\n"
+          << r.output;
+      EXPECT_EQ(r.output.find("empty"), std::string::npos) << r.output;
+    }
+  }
+}
+
+TEST_F(BadInputCli, InputsOverSixteenMebibytesAreRefusedNamingTheFile) {
+  const std::string big = write("configs/big.json", "{\"name\": \"" + std::string(17u << 20, 'a') + "\"}");
+  expect_refused("validate " + big, {"big.json", "16 MiB"}, {});
+}
+
+TEST_F(BadInputCli, ThreadsOutOfRangeExitTwoInEverySubcommandNamingTheOption) {
+  const std::string scenario = dir.file("configs/scenarios/paper_mass_plus30.json");
+  for (const std::string& command :
+       {"tune " + job + " --quiet --out " + out("t"), "compare " + job + " --quiet --out " + out("c"),
+        "report --quiet --out " + out("r"), "simulate " + scenario + " --quiet --fault-sweep",
+        std::string("optimize --problem sphere --dim 2")}) {
+    for (const char* threads : {"100000", "-1"})
+      expect_refused(command + " --threads " + threads, {"--threads"}, {out("t"), out("c"), out("r")});
+  }
+}
+
+TEST_F(BadInputCli, FaultSweepStepsThatOverflowOrQueueMillionsOfFlightsExitTwoAtOnce) {
+  const std::string scenario = dir.file("configs/scenarios/paper_rotor_fault.json");
+  for (const char* step : {"1e-9", "1e-4", "1e-300"}) {
+    const CommandResult r =
+        run_cli_within(10, "simulate " + scenario + " --quiet --fault-sweep --fault-time 5 --sweep-step " + step);
+    EXPECT_EQ(r.exit_code, 2) << step << "\n" << r.output;
+    EXPECT_NE(r.output.find("--sweep-step"), std::string::npos) << r.output;
+  }
+}
+
+TEST_F(BadInputCli, NonUtf8JobAndScenarioFileNamesExitTwo) {
+  const std::string bad = std::string("caf\xff");
+  const std::string job_path = write("configs/" + bad + ".json", read_text(job));
+  expect_refused("validate '" + job_path + "'", {"UTF-8"}, {});
+  expect_refused("tune '" + job_path + "' --quiet --out " + out("t"), {"UTF-8"}, {out("t")});
+  const std::string scenario = dir.file("configs/scenarios/" + bad + ".json");
+  fs::copy(dir.file("configs/scenarios/paper_mass_plus30.json"), scenario);
+  expect_refused("simulate '" + scenario + "' --quiet --metrics " + out("m.json"), {"UTF-8"}, {out("m.json")});
+  // A path inside a job is a JSON string, which the parser holds to UTF-8; the byte reaches
+  // a scenario's path only through the job's directory.
+  fs::create_directories(dir.file("configs/" + bad));
+  fs::copy(dir.file("configs/scenarios"), dir.file("configs/" + bad + "/scenarios"), fs::copy_options::recursive);
+  const std::string nested_job = write("configs/" + bad + "/job.json", read_text(job));
+  expect_refused("validate '" + nested_job + "'", {"UTF-8"}, {});
+  expect_refused("tune '" + nested_job + "' --quiet --out " + out("t"), {"UTF-8"}, {out("t")});
+}
+
+TEST_F(BadInputCli, DuplicateKeysNulBytesAndMalformedNumbersNameTheirPointer) {
+  std::string text = quick.dump(2);
+  const std::string name_line = "\"name\": \"quick\"";
+  std::string dup = text;
+  dup.insert(dup.find(name_line), name_line + ",\n  ");
+  expect_job_refused(write("configs/dup.json", dup), {"dup.json:/name:", "duplicate key"});
+  expect_job_refused(write("configs/nul.json", text + std::string(1, '\0') + "garbage"), {"nul.json", "NUL"});
+  std::string seed = text;
+  seed.replace(seed.find("\"seed\": 1"), 9, "\"seed\": 0x2");
+  expect_job_refused(write("configs/hex.json", seed), {"hex.json", "at /seed"});
+  seed = text;
+  seed.replace(seed.find("\"seed\": 1"), 9, "\"seed\": 02");
+  expect_job_refused(write("configs/octal.json", seed), {"octal.json", "at /seed"});
+}
+
+TEST_F(BadInputCli, ParseErrorsOfTheCommandLineCarryThePrefixAndASuggestion) {
+  const CommandResult typo = run_cli("tune --thread 2");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_EQ(typo.output.rfind("ladrc-tune: error: ", 0), 0u) << typo.output;
+  EXPECT_NE(typo.output.find("did you mean --threads"), std::string::npos) << typo.output;
+  EXPECT_NE(typo.output.find("ladrc-tune tune --help"), std::string::npos) << typo.output;
+  const CommandResult command = run_cli("tnue");
+  EXPECT_EQ(command.exit_code, 2);
+  EXPECT_EQ(command.output.rfind("ladrc-tune: error: ", 0), 0u) << command.output;
+  EXPECT_NE(command.output.find("did you mean tune"), std::string::npos) << command.output;
+  const CommandResult value = run_cli("simulate x.json --threads many");
+  EXPECT_EQ(value.output.rfind("ladrc-tune: error: ", 0), 0u) << value.output;
+}
+
+// In-process: what validate (parse_job) refuses before any flight is prepared.
+class BadInputWork : public BadInputCli {
+ protected:
+  // quick.json with its first stage flying `entry` alone; parse_job as validate runs it.
+  std::string refusal(const Json& entry, const Json& validation = Json()) const {
+    Json doc = quick;
+    doc["stages"] = Json::array({doc["stages"][0]});
+    doc["stages"][0]["scenarios"] = Json::array({entry});
+    if (!validation.is_null()) doc["validation"] = validation;
+    try {
+      config::parse_job(doc.dump(), "work.json", dir.file("configs"));
+    } catch (const config::InputError& e) {
+      return e.what();
+    }
+    return "accepted";
+  }
+  std::string scenario(const Json& edits) const {
+    Json s = Json::parse(read_text(dir.file("configs/scenarios/paper_hover_noise.json")));
+    s.merge_patch(edits);
+    write("configs/scenarios/edited.json", s.dump(2));
+    return "scenarios/edited.json";
+  }
+};
+
+TEST_F(BadInputWork, WorkLimitsAreRefusedByValidateAtTheirPointerBeforeMemoryRunsOut) {
+  // A 3600 s flight whose reference is a rectangular wave of a 10 us period: 7.2e8 edges.
+  const std::string wave =
+      scenario({{"duration", 3600}, {"references", {{"z", {{"rectangular", {{"amplitude", 1}, {"period", 1e-5}}}}}}}});
+  EXPECT_NE(refusal(wave).find("/references/z/rectangular/period"), std::string::npos) << refusal(wave);
+  // 200 noise seeds on a 2000 s flight: 4e7 control periods kept for the run.
+  Json seeds = Json::array();
+  for (int i = 1; i <= 200; ++i) seeds.push_back(i);
+  const std::string longer = scenario({{"duration", 2000}});
+  const Json many = {{"file", longer}, {"variants", {{"noise_seeds", seeds}}}};
+  EXPECT_NE(refusal(many).find("/stages/0/scenarios: the job's flights"), std::string::npos) << refusal(many);
+  // 10^6 variant combinations, refused before they are listed.
+  Json hundred = Json::array();
+  for (int i = 1; i <= 100; ++i) hundred.push_back(1.0 + i * 1e-3);
+  const Json combos = {{"file", "scenarios/paper_hover_noise.json"},
+                       {"variants", {{"noise_seeds", seeds}, {"mass_scale", hundred}, {"inertia_scale", hundred}}}};
+  EXPECT_NE(refusal(combos).find("/stages/0/scenarios/0/variants: gives 2000000 flights"), std::string::npos)
+      << refusal(combos);
+  // Training fits, the validation flights of 1000 seeds on a 200 s noisy flight do not.
+  const std::string medium = scenario({{"duration", 200}});
+  EXPECT_EQ(refusal(medium), "accepted");
+  EXPECT_NE(refusal(medium, {{"noise_seeds", 1000}}).find("/validation/noise_seeds"), std::string::npos);
+}
+
+TEST_F(BadInputWork, AStageWithNoFlightIsRefusedByValidate) {
+  EXPECT_NE(refusal("").find("/stages/0/scenarios/0: must name a scenario file"), std::string::npos) << refusal("");
+  const Json no_file = {{"file", ""}};
+  EXPECT_NE(refusal(no_file).find("/stages/0/scenarios/0/file"), std::string::npos) << refusal(no_file);
+  const Json no_fault = {{"file", "scenarios/paper_hover_noise.json"}, {"variants", {{"rotor_faults", Json::array()}}}};
+  EXPECT_NE(refusal(no_fault).find("/stages/0/scenarios/0/variants/rotor_faults: must not be empty"), std::string::npos)
+      << refusal(no_fault);
 }
 
 }  // namespace

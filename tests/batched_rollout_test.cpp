@@ -191,6 +191,19 @@ TEST(BatchedRollout, FlightStopsWhenEveryLaneHasDiverged) {
   for (const simulation::RolloutMetrics& m : out) EXPECT_LT(m.steps, p.steps / 4);
 }
 
+TEST(BatchedRollout, OverflowingGainsFlyTheSameInLanesAsInTheScalarLoop) {
+  // wc = 1e200 on an angle loop (wc^2 overflows) and b0 = 1e-300 on a position loop: the
+  // commands these produce meet the non-finite-command rule of divergence_check.hpp, which
+  // lanes and scalar loop must apply alike.
+  std::vector<LadrcGainSet> sets = gain_sets();
+  sets[2][loop_index(Loop::kTheta)].wc = 1e200;
+  sets[5][loop_index(Loop::kPsi)].wc = 1e200;
+  sets[6][loop_index(Loop::kX)].b0 = 1e-300;
+  Coverage coverage;
+  expect_lanes_equal_scalar(prepared("paper_hover_noise", false), sets, coverage, "overflowing gains");
+  EXPECT_GE(coverage.diverged, 2);
+}
+
 TEST(BatchedRollout, EulerObserverIsLeftToTheScalarPath) {
   const simulation::PreparedScenario p = prepared("paper_hover_noise", false);
   const LadrcGainSet g = config::hand_picked_gains().ladrc;

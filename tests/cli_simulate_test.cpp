@@ -129,6 +129,19 @@ TEST(CliSimulate, BadGainsFileExitsTwoNamingTheLoop) {
   EXPECT_NE(r.output.find("did you mean \"theta\""), std::string::npos) << r.output;
 }
 
+TEST(CliSimulate, OverflowingMetricIsWrittenAsInfNotAsNull) {
+  TempDir dir;
+  auto scenario =
+      nlohmann::json::parse(ladrc::testing::read_text(source_path("configs/scenarios/paper_mass_plus30.json")));
+  scenario["references"]["z"] = 1e200;  // finite; its squared error is not
+  const std::string path = dir.write("far.json", scenario.dump());
+  const auto r = run_cli("simulate " + path + " --quiet --metrics " + dir.file("m.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto metrics = nlohmann::json::parse(ladrc::testing::read_text(dir.file("m.json")));
+  EXPECT_EQ(metrics["channels"]["z"]["ise"], "inf") << metrics.dump(2);
+  EXPECT_TRUE(metrics["channels"]["z"]["iae"].is_number()) << metrics.dump(2);
+}
+
 TEST(CliSimulate, GainsFileOverridesOnlyTheLoopsItLists) {
   TempDir dir;
   const std::string scenario = source_path("configs/scenarios/paper_mass_plus30.json");

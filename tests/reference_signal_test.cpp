@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstring>
 
 namespace ladrc::objectives {
 namespace {
@@ -19,6 +21,45 @@ TEST(ReferenceSignal, LevelStepsHoldTheirValueFromTheirTime) {
   EXPECT_EQ(events[0].from, 1.0);
   EXPECT_EQ(events[0].to, 3.0);
   EXPECT_EQ(events[1].time, 5.0);
+}
+
+// The level of the scan the lookup replaced: the last step at or before t.
+double scanned_level(const simulation::ReferenceSignal& r, double t) {
+  double current = r.initial;
+  for (const simulation::LevelStep& s : r.steps) {
+    if (t < s.time) break;
+    current = s.value;
+  }
+  return current;
+}
+
+TEST(ReferenceSignal, LookupGivesTheScansValueToTheBitIncludingRepeatedTimes) {
+  simulation::ReferenceSignal r;
+  r.initial = 0.25;
+  for (int i = 0; i < 300; ++i) r.steps.push_back({0.1 * (i / 3), std::sin(i)});  // three steps per time
+  for (int k = -10; k < 1200; ++k) {
+    const double t = k * 0.0333;
+    const double expected = scanned_level(r, t), got = r.value(t);
+    EXPECT_EQ(std::memcmp(&expected, &got, sizeof(double)), 0) << t;
+  }
+  EXPECT_EQ(r.value(std::nan("")), scanned_level(r, std::nan("")));
+}
+
+TEST(ReferenceSignal, StepsAreLookedUpInTimeLinearInTheirNumber) {
+  // 200 000 steps once took 26 s to prepare against 1.2 s for 20 000: a scan per period.
+  const auto seconds_for = [](int steps) {
+    simulation::ReferenceSignal r;
+    for (int i = 0; i < steps; ++i) r.steps.push_back({i * 1e-3, static_cast<double>(i % 7)});
+    const auto start = std::chrono::steady_clock::now();
+    double sum = 0.0;
+    for (int k = 0; k < 100000; ++k) sum += r.value(k * 2e-3);
+    sum += static_cast<double>(r.step_events(200.0).size());
+    EXPECT_GT(sum, 0.0);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const double small = seconds_for(20000), large = seconds_for(200000);
+  EXPECT_LT(large, 1.0);
+  EXPECT_LT(large, 30.0 * small + 0.05) << small << " s for 20 000 steps, " << large << " s for 200 000";
 }
 
 TEST(ReferenceSignal, RectangularWaveHasItsEdgesAndCycles) {

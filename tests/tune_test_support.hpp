@@ -40,6 +40,7 @@ inline tuning::Checkpoint fresh_checkpoint(const config::Job& job) {
   c.job_text = job.text;
   c.job_source = job.source;
   c.job_base_dir = source_path("configs");
+  c.inputs = job.inputs;
   return c;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 
 namespace ladrc::tuning {
@@ -31,11 +32,24 @@ config::Json batches_to_json(const std::vector<BatchRecord>& batches) {
 }
 
 std::vector<BatchRecord> batches_from_json(const config::Json& json) {
+  // get<std::uint64_t>() would convert a float (1e-300) or a negative number silently; a
+  // logged cost is never anything but a finite double's bits.
+  const auto bits = [](const config::Json& v, const char* what) {
+    if (!v.is_number_unsigned()) throw std::invalid_argument(std::string(what) + " must be an unsigned integer");
+    return v.get<std::uint64_t>();
+  };
+  if (!json.is_array()) throw std::invalid_argument("a stage's log must be an array");
   std::vector<BatchRecord> batches;
   for (const config::Json& b : json) {
+    if (!b.is_object() || !b.contains("points_hash") || !b.contains("cost_bits") || !b["cost_bits"].is_array())
+      throw std::invalid_argument("a batch must have points_hash and cost_bits");
     BatchRecord r;
-    r.points_hash = b.at("points_hash").get<std::uint64_t>();
-    for (const config::Json& c : b.at("cost_bits")) r.costs.push_back(std::bit_cast<double>(c.get<std::uint64_t>()));
+    r.points_hash = bits(b["points_hash"], "points_hash");
+    for (const config::Json& c : b["cost_bits"]) {
+      const double cost = std::bit_cast<double>(bits(c, "cost_bits"));
+      if (!std::isfinite(cost)) throw std::invalid_argument("a logged cost is not finite");
+      r.costs.push_back(cost);
+    }
     batches.push_back(std::move(r));
   }
   return batches;

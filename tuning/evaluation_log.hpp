@@ -34,7 +34,8 @@ class ReplayMismatch : public config::InputError {
 
 std::uint64_t hash_points(const Eigen::MatrixXd& points);
 
-// Costs as their IEEE bit patterns, so the round trip through JSON is exact.
+// Costs as their IEEE bit patterns, so the round trip through JSON is exact. Reading throws
+// std::invalid_argument for anything but unsigned integers decoding to finite costs.
 config::Json batches_to_json(const std::vector<BatchRecord>& batches);
 std::vector<BatchRecord> batches_from_json(const config::Json& json);
 

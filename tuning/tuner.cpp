@@ -46,6 +46,14 @@ std::vector<std::size_t> stages_to_run(const config::Job& job, const std::string
   return stages;
 }
 
+// Where the stage's optimiser is named: its own "optimizer" when it has one with a "name",
+// else the job's.
+std::string optimizer_pointer(const config::Job& job, std::size_t stage) {
+  const config::Json json = config::Json::parse(job.text, nullptr, /*allow_exceptions=*/false);
+  const config::Json::json_pointer own("/stages/" + std::to_string(stage) + "/optimizer/name");
+  return json.contains(own) ? own.to_string() : "/optimizer/name";
+}
+
 // What every stage of one run shares.
 struct Run {
   const config::Job& job;
@@ -96,7 +104,10 @@ StageOutcome run_stage(const Run& run, std::size_t position, const objectives::S
   try {
     stage.summary = optimizer::minimize(problem, options);
   } catch (const std::invalid_argument& e) {
-    throw config::InputError(run.job.source + ": stage " + spec.name + ": " + e.what());
+    // The optimiser refused its options, which come from the name ("nlopt:<NAME>[+<LOCAL>]")
+    // and the keys beside it: point at the name the stage took.
+    throw config::InputError(run.job.source + ":" + optimizer_pointer(run.job, index) + ": stage " + spec.name + ": " +
+                             e.what());
   }
 
   const objectives::LadrcGainSet candidate = objective.gains_at(stage.summary.best_x);
