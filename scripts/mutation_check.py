@@ -343,12 +343,20 @@ def main():
     print("| --- | --- | ---: | ---: | ---: |")
     for (kf, k), c in sorted(counts.items()):
         print("| %s | %s | %d | %d | %d |" % (kf, k, c["refused"], c["accepted"], c["FAIL"]))
-    print("%d mutations of %d files, %d subcommand runs, %d failures" % (len(tasks), len(shipped()), runs, len(failures)))
     if opt.list:
         for line in accepted:
             print("accepted: " + line)
+    # The input families of issue 17 (scripts/input_attack_check.py), sampled the same way.
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import input_attack_check
+    rows, attacks = input_attack_check.run_families(tool, opt.sample)
+    for family, refused, skipped, failed in rows:
+        print("input attacks, %s: %d refused, %d skipped, %d failures" % (family, refused, skipped, failed))
+    failures += attacks
     for f in failures:
         print("FAIL: " + f, file=sys.stderr)
+    print("%d mutations of %d files, %d subcommand runs, %d input attacks, %d failures" %
+          (len(tasks), len(shipped()), runs, sum(r[1] + r[2] + r[3] for r in rows), len(failures)))
     return 1 if failures else 0
 
 
