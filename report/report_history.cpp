@@ -1,10 +1,10 @@
 #include "report/report_history.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "config/input_error.hpp"
+#include "config/input_file.hpp"
 
 namespace ladrc::report {
 namespace {
@@ -64,11 +64,13 @@ std::vector<HistoryRow> parse_history_csv(const std::string& text, const std::st
 }
 
 std::vector<HistoryRow> load_history_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw config::InputError("--history " + path + ": cannot read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_history_csv(s.str(), "--history " + path);
+  std::string text;
+  try {
+    text = config::read_input_file(path);  // a regular file of at most 16 MiB, not a FIFO
+  } catch (const config::InputError& e) {
+    throw config::InputError(std::string("--history ") + e.what());
+  }
+  return parse_history_csv(text, "--history " + path);
 }
 
 }  // namespace ladrc::report

@@ -117,7 +117,8 @@ TEST_F(CliResume, ResumeOfAnEmptyPathOrWithAnotherOutExitsTwo) {
   // paper job into ./out.
   const std::string cwd = dir.file("cwd");
   std::filesystem::create_directories(cwd);
-  const std::string command = "cd " + cwd + " && timeout 20 " + std::string(LADRC_CLI_PATH) + " tune --resume \"\" --quiet 2>&1";
+  const std::string command =
+      "cd " + cwd + " && timeout 20 " + std::string(LADRC_CLI_PATH) + " tune --resume \"\" --quiet 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string output;
