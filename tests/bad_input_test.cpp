@@ -697,11 +697,14 @@ TEST_F(BadInputCli, DuplicateKeysNulBytesAndMalformedNumbersNameTheirPointer) {
   dup.insert(dup.find(name_line), name_line + ",\n  ");
   expect_job_refused(write("configs/dup.json", dup), {"dup.json:/name:", "duplicate key"});
   expect_job_refused(write("configs/nul.json", text + std::string(1, '\0') + "garbage"), {"nul.json", "NUL"});
+  // The job's seed, whatever it is, written as hexadecimal and with a leading zero.
+  const std::string seed_line = "\"seed\": " + quick["seed"].dump();
+  ASSERT_NE(text.find(seed_line), std::string::npos) << text;
   std::string seed = text;
-  seed.replace(seed.find("\"seed\": 1"), 9, "\"seed\": 0x2");
+  seed.replace(seed.find(seed_line), seed_line.size(), "\"seed\": 0x2");
   expect_job_refused(write("configs/hex.json", seed), {"hex.json", "at /seed"});
   seed = text;
-  seed.replace(seed.find("\"seed\": 1"), 9, "\"seed\": 02");
+  seed.replace(seed.find(seed_line), seed_line.size(), "\"seed\": 02");
   expect_job_refused(write("configs/octal.json", seed), {"octal.json", "at /seed"});
 }
 
