@@ -1,5 +1,6 @@
 // ladrc-tune: tunes cascaded LADRC flight controllers for a quadrotor (DESIGN.md).
 
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <optional>
@@ -10,6 +11,7 @@
 #include "app/commands.hpp"
 #include "cluster/launcher_env.hpp"
 #include "config/input_error.hpp"
+#include "output/output_error.hpp"
 #include "output/version.hpp"
 
 namespace {
@@ -37,6 +39,10 @@ int main(int argc, char** argv) {
   root.require_subcommand(1);
   root.fallthrough(false);
 
+  // A reader that goes away (`| head`, a FIFO output whose reader ends) makes a write fail
+  // with EPIPE, reported like any write failure, instead of killing the run mid-output.
+  std::signal(SIGPIPE, SIG_IGN);
+
   int exit_code = kExitSuccess;
   add_simulate_command(root, exit_code);
   add_optimize_command(root, exit_code);
@@ -59,6 +65,10 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "ladrc-tune: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const ladrc::output::OutputError& e) {
+    // The input was fine; the tool could not write what it computed (a full disk).
+    std::cerr << "ladrc-tune: error: " << e.what() << "\n";
+    return kExitInternalError;
   } catch (const std::exception& e) {
     std::cerr << "ladrc-tune: internal error: " << e.what() << "\n";
     return kExitInternalError;

@@ -15,8 +15,10 @@
 #include "config/input_error.hpp"
 #include "config/job_loader.hpp"
 #include "output/atomic_file.hpp"
+#include "output/directory_lock.hpp"
 #include "output/gnuplot.hpp"
 #include "output/output_directory.hpp"
+#include "output/output_path.hpp"
 #include "output/version.hpp"
 #include "report/report_experiments.hpp"
 #include "report/report_history.hpp"
@@ -101,7 +103,7 @@ std::string command_line(const ReportOptions& o, bool gains_given, bool history_
 // when interrupted (the checkpoint is written; the caller exits 130 as `tune` does).
 std::string retune(const ReportOptions& o) {
   const std::string dir = (fs::path(o.out) / "tune").string();
-  output::prepare_output_directory(dir, "--out");
+  const output::DirectoryLock lock = tuning::claim_tune_directory(dir, "--out");
   const config::Job job = config::builtin_job();
   tuning::Checkpoint checkpoint;
   checkpoint.job_text = job.text;
@@ -120,7 +122,7 @@ std::string retune(const ReportOptions& o) {
               << ", then ladrc-tune report --gains " << dir << "/gains.json\n";
     return "";
   }
-  tuning::write_tune_outputs(dir, job, outcome);
+  tuning::write_tune_outputs(dir, job, outcome, checkpoint);
   return (fs::path(dir) / "gains.json").string();
 }
 
@@ -141,11 +143,7 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
     throw config::InputError("--scenarios " + o.scenarios + ": not a directory");
   if (o.gnuplot.empty()) throw config::InputError("--gnuplot: must name a program");
   if (!markdown_given) o.markdown = (fs::path(o.out) / "report.md").string();
-  if (markdown_given) {
-    const fs::path parent = fs::path(o.markdown).parent_path();
-    if (!parent.empty() && !fs::is_directory(parent))
-      throw config::InputError("--markdown " + o.markdown + ": directory " + parent.string() + " does not exist");
-  }
+  if (markdown_given) output::check_output_path(o.markdown, "--markdown");
 
   // Every input is read and checked before anything is written.
   std::string gains_path = o.gains;
@@ -166,6 +164,7 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   }
   const report::ScenarioSource scenarios(scenarios_given ? o.scenarios : "");
   scenarios.check_all();
+  if (markdown_given) output::refuse_input_as_output(o.markdown, "--markdown", {gains_path, history_path});
   output::prepare_output_directory(o.out, "--out");
   if (o.retune) {
     gains_path = retune(o);

@@ -24,6 +24,7 @@
 #include "objectives/cost.hpp"
 #include "output/atomic_file.hpp"
 #include "output/metrics_json.hpp"
+#include "output/output_path.hpp"
 #include "output/trace_csv.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/fault_recovery.hpp"
@@ -55,6 +56,13 @@ struct SimulateOptions {
     return std::find(given_flags.begin(), given_flags.end(), flag) != given_flags.end();
   }
 };
+
+// An output written to stdout ("-") has stdout to itself: the summary is left out, as with
+// --quiet, so that what is piped on is the file alone.
+bool prints_summary(const SimulateOptions& o) {
+  return !o.quiet && o.trace != output::kStandardOutputPath && o.metrics != output::kStandardOutputPath &&
+         o.sweep_json != output::kStandardOutputPath;
+}
 
 // The fault processor the flight uses: the scenario's, overridden by the command line.
 simulation::FaultProcessorSpec processor_spec(const SimulateOptions& o, const simulation::Scenario& s) {
@@ -278,7 +286,7 @@ int run_sweep(const SimulateOptions& o, const config::LoadedScenario& loaded, co
     output::write_file_atomically(
         o.sweep_json, sweep_to_json(loaded.scenario, result, so, o.controller, gains.source).dump(2) + "\n");
   }
-  if (!o.quiet) print_sweep(std::cout, loaded.scenario, result, so, o.controller, gains.source);
+  if (prints_summary(o)) print_sweep(std::cout, loaded.scenario, result, so, o.controller, gains.source);
   return config::kExitSuccess;
 }
 
@@ -305,12 +313,14 @@ int run_simulate(const SimulateOptions& o) {
       if (o.given(flag)) throw config::InputError(std::string(flag) + ": only with --fault-sweep");
     }
   }
-  for (const std::string* path : {&o.trace, &o.metrics, &o.sweep_json}) {
-    if (path->empty()) continue;
-    const std::filesystem::path parent = std::filesystem::path(*path).parent_path();
-    if (!parent.empty() && !std::filesystem::is_directory(parent))
-      throw config::InputError(*path + ": directory " + parent.string() + " does not exist");
+  const std::vector<std::pair<std::string, std::string>> outputs = {
+      {"--trace", o.trace}, {"--metrics", o.metrics}, {"--sweep-json", o.sweep_json}};
+  for (const auto& [flag, path] : outputs) {
+    if (path.empty()) continue;
+    output::check_output_path(path, flag);
+    output::refuse_input_as_output(path, flag, {o.scenario, o.gains});
   }
+  output::refuse_shared_outputs(outputs);
 
   config::LoadedScenario loaded = config::load_scenario(o.scenario);
   loaded.scenario.fault_processor = processor_spec(o, loaded.scenario);
@@ -363,7 +373,7 @@ int run_simulate(const SimulateOptions& o) {
     if (has_fault) j["fault_recovery"] = recovery_to_json(recovery);
     output::write_file_atomically(o.metrics, j.dump(2) + "\n");
   }
-  if (!o.quiet) {
+  if (prints_summary(o)) {
     print_summary(std::cout, loaded.scenario, metrics, o.controller, gains.source, cost);
     std::cout << "fault processor " << processor_label(loaded.scenario.fault_processor) << "\n";
     if (has_fault) print_recovery(std::cout, recovery);

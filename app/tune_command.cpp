@@ -15,7 +15,9 @@
 #include "cluster/tune_cluster.hpp"
 #include "config/input_error.hpp"
 #include "config/job_loader.hpp"
-#include "output/output_directory.hpp"
+#include "output/directory_lock.hpp"
+#include "output/output_error.hpp"
+#include "output/output_path.hpp"
 #include "output/progress.hpp"
 #include "tuning/box_walls.hpp"
 #include "tuning/checkpoint.hpp"
@@ -61,6 +63,29 @@ void warn_validated_worse(const tuning::ValidationOutcome& v) {
   }
 }
 
+// The files on disk the job was read from, which --log-jsonl may not name: the job file,
+// its scenario files and its initial gains file. `base_dir` is where the job's relative paths
+// resolve; empty for the built-in job, whose files are compiled in.
+std::vector<std::string> job_input_files(const config::Job& job, const std::string& base_dir) {
+  if (base_dir.empty()) return {};
+  namespace fs = std::filesystem;
+  std::vector<std::string> files = {job.source};
+  const auto add = [&](const config::Json& v) {
+    if (v.is_string() && !v.get<std::string>().empty() && v.get<std::string>() != "hand_picked")
+      files.push_back((fs::path(base_dir) / v.get<std::string>()).string());  // an absolute path stays as is
+  };
+  const config::Json j = config::Json::parse(job.text, nullptr, false);
+  if (!j.is_object()) return files;
+  if (j.contains("initial_gains")) add(j["initial_gains"]);
+  if (!j.contains("stages") || !j["stages"].is_array()) return files;
+  for (const config::Json& stage : j["stages"]) {
+    if (!stage.is_object() || !stage.contains("scenarios") || !stage["scenarios"].is_array()) continue;
+    for (const config::Json& entry : stage["scenarios"])
+      add(entry.is_object() ? entry.value("file", config::Json()) : entry);
+  }
+  return files;
+}
+
 int run(const TuneOptions& o) {
   if (o.threads < 0)
     throw config::InputError("--threads: must be >= 0 (0: every core), got " + std::to_string(o.threads));
@@ -102,7 +127,14 @@ int run(const TuneOptions& o) {
       throw config::InputError("--stage " + only_stage + ": no such stage in " + job.source + "; stages are" + names);
     }
   }
-  output::prepare_output_directory(out_dir, "--out");
+  // Every output is checked before anything is created: a refused --log-jsonl leaves no --out.
+  if (!o.log_jsonl.empty()) {
+    output::check_output_path(o.log_jsonl, "--log-jsonl");
+    std::vector<std::string> inputs = job_input_files(job, checkpoint.job_base_dir);
+    if (!o.resume.empty()) inputs.push_back(tuning::Checkpoint::path_in(o.resume));
+    output::refuse_input_as_output(o.log_jsonl, "--log-jsonl", inputs);
+  }
+  const output::DirectoryLock lock = tuning::claim_tune_directory(out_dir, "--out");
   if (cluster) cluster->share_job(checkpoint, job, o.threads);
 
   const bool terminal = !o.quiet && ::isatty(STDERR_FILENO);
@@ -142,7 +174,14 @@ int run(const TuneOptions& o) {
     outcome.ranks = cluster->size();
     outcome.layout = cluster->layout();
   }
-  tuning::write_tune_outputs(out_dir, job, outcome);
+  try {
+    tuning::write_tune_outputs(out_dir, job, outcome, checkpoint);
+  } catch (const output::OutputError&) {
+    // The set could not be written (a full disk) and the previous one stands; the table on
+    // stdout is then the only copy of the result, and the checkpoint lets a resume rewrite it.
+    if (!o.quiet) std::cout << tuning::table_markdown(job, outcome);
+    throw;
+  }
   // Said even with --quiet: a wall is a fact about the gains, not progress.
   for (const tuning::GainAtWall& w : tuning::gains_at_walls(job, outcome))
     std::cerr << "ladrc-tune: warning: " << tuning::describe(w) << ": the box, not the flights, chose it\n";

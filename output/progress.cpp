@@ -5,26 +5,28 @@
 #include <cstring>
 
 #include "config/input_error.hpp"
+#include "output/output_path.hpp"
 
 namespace ladrc::output {
 
-Progress::Progress(bool terminal, const std::string& jsonl_path) : terminal_(terminal) {
-  if (!jsonl_path.empty()) {
-    jsonl_ = std::fopen(jsonl_path.c_str(), "w");
-    if (!jsonl_)
-      throw config::InputError("--log-jsonl " + jsonl_path + ": cannot write (" + std::strerror(errno) + ")");
-  }
+Progress::Progress(bool terminal, const std::string& jsonl_path) : terminal_(terminal), jsonl_path_(jsonl_path) {
+  if (!jsonl_path.empty()) jsonl_ = open_output_stream(jsonl_path, "--log-jsonl");
 }
 
 Progress::~Progress() {
-  if (jsonl_) std::fclose(jsonl_);
+  if (jsonl_ && jsonl_ != stdout) std::fclose(jsonl_);
 }
 
 void Progress::write_line(const config::Json& j) {
   if (!jsonl_) return;
   const std::string line = j.dump() + "\n";
-  std::fwrite(line.data(), 1, line.size(), jsonl_);
-  std::fflush(jsonl_);
+  if (std::fwrite(line.data(), 1, line.size(), jsonl_) == line.size() && std::fflush(jsonl_) == 0) return;
+  // The log is a view of the run, not its result: a full disk ends the log, never the run,
+  // whose outputs may still fit (or fail on their own, with exit 1).
+  std::fprintf(stderr, "ladrc-tune: warning: --log-jsonl %s: write failed (%s); the log stops here\n",
+               jsonl_path_.c_str(), std::strerror(errno));
+  if (jsonl_ != stdout) std::fclose(jsonl_);
+  jsonl_ = nullptr;
 }
 
 void Progress::begin_stage(const std::string& name, int index, int count, std::size_t expected_evaluations) {

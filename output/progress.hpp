@@ -2,7 +2,7 @@
 // Progress of a tuning run: a status line on stderr when it is a terminal (stage,
 // iteration, evaluations, best cost, evaluations per second, ETA; at each stage's end and at
 // the run's end the training and validated costs), and/or one JSON object per line in a
-// --log-jsonl file for machines.
+// --log-jsonl file for machines ("-": stdout), opened as output_path.hpp allows.
 
 #include <chrono>
 #include <cstdio>
@@ -36,7 +36,8 @@ class Progress {
  private:
   void write_line(const config::Json& j);
   bool terminal_;
-  std::FILE* jsonl_ = nullptr;
+  std::FILE* jsonl_ = nullptr;  // stdout for "-"
+  std::string jsonl_path_;
   std::string stage_;
   int index_ = 0, count_ = 0;
   std::size_t expected_ = 0;

@@ -27,11 +27,10 @@ struct Checkpoint {
   static Checkpoint load(const std::string& dir);
 };
 
-// When a run writes its checkpoint to DIR: save() at every stage's end, on a stop and when
-// the run is complete; after_live_batch() every `every` live batches of a stage, but at most
-// once a second, so that one-point NLopt batches do not turn into a write per evaluation.
-// An empty DIR writes nothing (a library run that needs no files): the Checkpoint still
-// holds every log.
+// When a run writes its checkpoint to DIR: save() at every stage's end and on a stop (the
+// one marked complete is saved with the outputs, tune_outputs.hpp); after_live_batch() every `every` live batches of a
+// stage, but at most once a second, so that one-point NLopt batches do not turn into a write per evaluation. An empty
+// DIR writes nothing (a library run that needs no files): the Checkpoint still holds every log.
 class CheckpointWriter {
  public:
   // every >= 1 (config::Job::checkpoint_every, validated by the job loader).

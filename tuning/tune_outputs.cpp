@@ -1,14 +1,19 @@
 #include "tuning/tune_outputs.hpp"
 
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <sstream>
 
+#include "config/input_error.hpp"
 #include "objectives/cost.hpp"
 #include "objectives/loop_margins.hpp"
 #include "optimizer/enums.hpp"
-#include "output/atomic_file.hpp"
+#include "output/file_set.hpp"
 #include "output/metrics_json.hpp"
 #include "output/number_format.hpp"
+#include "output/output_directory.hpp"
+#include "output/output_path.hpp"
 #include "output/version.hpp"
 #include "tuning/box_walls.hpp"
 
@@ -406,13 +411,39 @@ config::Json metrics_json(const config::Job& job, const TuneOutcome& outcome) {
           {"validation", validation_json(outcome.validation)}};
 }
 
-void write_tune_outputs(const std::string& dir, const config::Job& job, const TuneOutcome& outcome) {
-  output::write_file_atomically(dir + "/gains.json", gains_json(job, outcome).dump(2) + "\n");
-  output::write_file_atomically(dir + "/table.md", table_markdown(job, outcome));
-  output::write_file_atomically(dir + "/table.csv", table_csv(outcome));
-  output::write_file_atomically(dir + "/gains.hpp", gains_header(job, outcome));
-  output::write_file_atomically(dir + "/history.csv", history_csv(outcome));
-  output::write_file_atomically(dir + "/metrics.json", metrics_json(job, outcome).dump(2) + "\n");
+const std::vector<std::string>& tune_output_names() {
+  static const std::vector<std::string> names = {"gains.json", "table.md",    "table.csv",
+                                                 "gains.hpp",  "history.csv", "metrics.json"};
+  return names;
+}
+
+output::DirectoryLock claim_tune_directory(const std::string& dir, const std::string& flag) {
+  std::vector<std::string> names = tune_output_names();
+  output::check_file_set(dir, names, flag);
+  const std::string checkpoint = Checkpoint::path_in(dir);
+  struct stat st {};
+  if (::lstat(checkpoint.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw config::InputError(flag + " " + checkpoint + ": exists and is " + output::file_type_name(st.st_mode) +
+                             "; tune replaces only its own outputs: remove it or choose another --out");
+  output::prepare_output_directory(dir, flag);
+  output::DirectoryLock lock(dir, flag);
+  names.push_back("checkpoint.json");
+  output::remove_stale_generations(dir, names);
+  return lock;
+}
+
+void write_tune_outputs(const std::string& dir, const config::Job& job, const TuneOutcome& outcome,
+                        const Checkpoint& checkpoint) {
+  const std::vector<std::string>& names = tune_output_names();
+  output::commit_file_set(dir, {{names[0], gains_json(job, outcome).dump(2) + "\n"},
+                                {names[1], table_markdown(job, outcome)},
+                                {names[2], table_csv(outcome)},
+                                {names[3], gains_header(job, outcome)},
+                                {names[4], history_csv(outcome)},
+                                {names[5], metrics_json(job, outcome).dump(2) + "\n"}});
+  // Only now may the checkpoint say complete: a kill before this line leaves it incomplete
+  // with every batch logged, and a resume replays them without flying and commits again.
+  checkpoint.save(dir);
 }
 
 }  // namespace ladrc::tuning

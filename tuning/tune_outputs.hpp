@@ -1,5 +1,6 @@
 #pragma once
-// What `tune` leaves in --out DIR, each file written atomically:
+// What `tune` leaves in --out DIR, as one set that replaces the previous one in a single
+// atomic step (output/file_set.hpp: DIR/NAME links into the committed generation):
 //   gains.json   DESIGN.md section 4's gains file (tuned loops under "controllers", the
 //                fixed gains of the other loops under "fixed"), with provenance
 //   table.md     the Table-3-style table: one row per controller, grouped by stage
@@ -10,9 +11,12 @@
 //                the stage was handed, of the stage's tuned gains, and of the final gains
 
 #include <string>
+#include <vector>
 
 #include "config/job.hpp"
 #include "config/json_reader.hpp"
+#include "output/directory_lock.hpp"
+#include "tuning/checkpoint.hpp"
 #include "tuning/tuner.hpp"
 
 namespace ladrc::tuning {
@@ -26,7 +30,20 @@ std::string history_csv(const TuneOutcome& outcome);
 // (objectives/loop_margins.hpp), null where a margin is infinite or the loop unstable.
 config::Json metrics_json(const config::Job& job, const TuneOutcome& outcome);
 
-// Writes all six; throws InputError if DIR is not writable.
-void write_tune_outputs(const std::string& dir, const config::Job& job, const TuneOutcome& outcome);
+// The six names above, in that order.
+const std::vector<std::string>& tune_output_names();
+
+// Makes DIR ready for a run, before any work: refuses (InputError naming `flag`) an output
+// name or checkpoint.json occupied by something tune does not replace, creates DIR, locks it
+// for this process (a second run exits 2 naming the holder's pid) and removes what a killed
+// run left. The lock lasts as long as the returned object.
+output::DirectoryLock claim_tune_directory(const std::string& dir, const std::string& flag);
+
+// Commits all six as one set, then saves `checkpoint` (marked complete by run_tune) into DIR,
+// so that the file says complete only beside the outputs it produced. Throws OutputError
+// naming the file when writing fails (the previous set stays whole), InputError when an
+// output name is occupied by something tune does not replace.
+void write_tune_outputs(const std::string& dir, const config::Job& job, const TuneOutcome& outcome,
+                        const Checkpoint& checkpoint);
 
 }  // namespace ladrc::tuning

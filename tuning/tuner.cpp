@@ -303,8 +303,9 @@ TuneOutcome run_tune(const config::Job& job, const TuneSettings& settings, Check
     outcome.validation_seconds += seconds_since(validation_start);
   }
   if (settings.progress) settings.progress->end_run(final_summary(outcome));
+  // Every batch is logged and saved at its stage's end; the file is marked complete only
+  // with the outputs (tune_outputs.hpp), so on disk it never claims a set that is not there.
   checkpoint.complete = true;
-  checkpoints.save();
   outcome.wall_seconds = seconds_since(start);
   return outcome;
 }
