@@ -12,6 +12,8 @@ ladrc_library(config
   stage_loader.cpp
   validation_loader.cpp
   job_loader.cpp
+  flown_sample_time.cpp
+  header_namespace.cpp
   LINKS ladrc::objectives ladrc::simulation ladrc::optimizer ladrc::plant ladrc::control
         nlohmann_json::nlohmann_json)
 target_include_directories(ladrc_config PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -3,7 +3,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "config/flown_sample_time.hpp"
 #include "config/gains_file.hpp"
+#include "config/header_namespace.hpp"
 #include "config/input_error.hpp"
 #include "config/job_files.hpp"
 #include "config/overrides_loader.hpp"
@@ -78,10 +80,8 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
   job.threads = static_cast<int>(r.integer("threads", 0, 0, 1024));
   job.checkpoint_every = static_cast<int>(r.integer("checkpoint_every", job.checkpoint_every, 1, 1000000));
   job.header_namespace = r.string("header_namespace", job.header_namespace);
-  if (!valid_identifier(job.header_namespace))
-    issues.add(r.pointer("header_namespace"),
-               "must be a C++ identifier (letters, digits, _; not starting with a digit; at most 64), got \"" +
-                   job.header_namespace + "\"");
+  if (const std::optional<std::string> problem = header_namespace_problem(job.header_namespace))
+    issues.add(r.pointer("header_namespace"), *problem);
   parse_initial_gains(r, job, base_dir);
   r.read_object("no_regression", [&](ObjectReader& g) {
     job.no_regression_weight = g.non_negative("weight", job.no_regression_weight);
@@ -97,6 +97,7 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
   defaults.optimizer.seed = job.seed;
   parse_overrides(r, defaults);
   parse_stages(r, defaults, base_dir, job);
+  settle_flown_sample_time(job, issues);
   parse_validation(r, job);  // after the stages: its seeds avoid theirs
   r.finish();
   issues.throw_if_any();
