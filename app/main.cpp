@@ -42,6 +42,9 @@ int main(int argc, char** argv) {
   // A reader that goes away (`| head`, a FIFO output whose reader ends) makes a write fail
   // with EPIPE, reported like any write failure, instead of killing the run mid-output.
   std::signal(SIGPIPE, SIG_IGN);
+  // Likewise a file-size limit (ulimit -f): the write fails with EFBIG, exit 1 naming the
+  // file, instead of a core dump.
+  std::signal(SIGXFSZ, SIG_IGN);
 
   int exit_code = kExitSuccess;
   add_simulate_command(root, exit_code);

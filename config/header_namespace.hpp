@@ -3,7 +3,7 @@
 // which another build compiles in whatever mode it uses. So the name must be an identifier
 // that every C++17 compiler mode accepts there: not a keyword or alternative token (`and`,
 // `not`, `compl`, ...), not reserved for the implementation (a double underscore anywhere, or
-// an underscore and a capital first), and not a name the standard library or the platform
+// a leading underscore, reserved in the global namespace), and not a name the standard library or the platform
 // defines as a macro (`NULL`, `EOF`, `errno`, `assert`, `stdin`; `linux` and `unix` under
 // -std=gnu++17), nor `main` or `std`.
 

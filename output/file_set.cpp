@@ -53,7 +53,8 @@ enum class Slot { kAbsent, kLink, kRegular, kForeign };
 
 Slot slot_of(int dir_fd, const std::string& name, const std::string& expected_link, unsigned* mode) {
   struct stat st {};
-  if (::fstatat(dir_fd, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0) return errno == ENOENT ? Slot::kAbsent : Slot::kForeign;
+  if (::fstatat(dir_fd, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0)
+    return errno == ENOENT ? Slot::kAbsent : Slot::kForeign;
   *mode = st.st_mode;
   if (S_ISREG(st.st_mode)) return Slot::kRegular;
   if (S_ISLNK(st.st_mode)) {
@@ -65,9 +66,10 @@ Slot slot_of(int dir_fd, const std::string& name, const std::string& expected_li
 
 [[noreturn]] void refuse(const std::string& flag, const std::string& dir, const std::string& name, unsigned mode) {
   const std::string prefix = flag.empty() ? "" : flag + " ";
-  throw config::InputError(prefix + in_dir(dir, name) + ": exists and is " +
-                           (S_ISLNK(mode) ? std::string("a symbolic link not made by ladrc-tune") : file_type_name(mode)) +
-                           "; tune replaces only its own outputs: remove it or choose another --out");
+  throw config::InputError(
+      prefix + in_dir(dir, name) + ": exists and is " +
+      (S_ISLNK(mode) ? std::string("a symbolic link not made by ladrc-tune") : file_type_name(mode)) +
+      "; tune replaces only its own outputs: remove it or choose another --out");
 }
 
 void check_slots(int dir_fd, const std::string& dir, const std::vector<std::string>& names, const std::string& flag) {

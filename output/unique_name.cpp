@@ -64,9 +64,8 @@ std::string create_unique_directory(int dir_fd, std::string_view prefix, const s
 
 std::string create_unique_symlink(int dir_fd, std::string_view prefix, const std::string& target,
                                   const std::string& what) {
-  return create_unique(prefix, "", what, [&](const std::string& name) {
-    return ::symlinkat(target.c_str(), dir_fd, name.c_str()) == 0;
-  });
+  return create_unique(prefix, "", what,
+                       [&](const std::string& name) { return ::symlinkat(target.c_str(), dir_fd, name.c_str()) == 0; });
 }
 
 }  // namespace ladrc::output

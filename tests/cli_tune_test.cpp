@@ -14,6 +14,7 @@
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -251,6 +252,21 @@ TEST(CliTune, ResumeAfterKillNineEndsWithTheSameGains) {
   const auto resumed = run_cli("tune --resume " + dir.file("cut") + " --quiet");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_EQ(read_text(dir.file("full/gains.hpp")), read_text(dir.file("cut/gains.hpp")));
+}
+
+TEST(CliTune, ResumeAfterKillNineLeavesOneGenerationAndNoTemporaryFiles) {
+  TempDir dir;
+  const int status = interrupt_tune(dir.file("cut"), SIGKILL);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the signal arrived";
+  ASSERT_EQ(run_cli("tune --resume " + dir.file("cut") + " --quiet").exit_code, 0);
+  std::set<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir.file("cut"))) {
+    const std::string n = e.path().filename().string();
+    names.insert(n.rfind(".gen-", 0) == 0 ? ".gen-*" : n);
+  }
+  EXPECT_EQ(names, (std::set<std::string>{".current", ".gen-*", ".lock", "checkpoint.json", "gains.json", "table.md",
+                                          "table.csv", "gains.hpp", "history.csv", "metrics.json"}));
+  EXPECT_TRUE(Json::parse(read_text(dir.file("cut/checkpoint.json")))["complete"].get<bool>());
 }
 
 TEST(CliTune, InterruptedRunLeavesThePreviousOutputsIntact) {
