@@ -35,6 +35,9 @@ failure where the table above says "refused"; otherwise it is counted as accepte
 listed with --list), and only validate and simulate, which are quick, run it (tune would
 start tuning). Any exit code other than 0 and 2, and any run over --timeout seconds, fails.
 
+Then the output families of scripts/output_check.py (special files as outputs, SIGKILL
+between the renames, a full disk, two runs on one --out), sampled by the same --sample.
+
 --sample K runs every K-th mutation of each file and kind (deterministic); the default, 1,
 runs all of them. Exit status: 0 when nothing failed, 1 otherwise (each failure listed).
 """
@@ -343,13 +346,19 @@ def main():
     print("| --- | --- | ---: | ---: | ---: |")
     for (kf, k), c in sorted(counts.items()):
         print("| %s | %s | %d | %d | %d |" % (kf, k, c["refused"], c["accepted"], c["FAIL"]))
-    print("%d mutations of %d files, %d subcommand runs, %d failures" % (len(tasks), len(shipped()), runs, len(failures)))
+    # The output families (special files, kills between the renames, a full disk, two runs on
+    # one --out) live beside this script; sampled the same way.
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import output_check
+    output_runs, output_failures = output_check.run(tool, opt.sample)
+    print("%d mutations of %d files, %d subcommand runs, %d failures; %d output-safety cases, %d failures" %
+          (len(tasks), len(shipped()), runs, len(failures), output_runs, output_failures))
     if opt.list:
         for line in accepted:
             print("accepted: " + line)
     for f in failures:
         print("FAIL: " + f, file=sys.stderr)
-    return 1 if failures else 0
+    return 1 if failures or output_failures else 0
 
 
 if __name__ == "__main__":
