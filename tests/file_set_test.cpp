@@ -57,7 +57,7 @@ TEST(FileSet, CommitSwitchesEveryFileAndKeepsOnlyTheCommittedGeneration) {
   EXPECT_EQ(generations(out), 1u);
   for (const std::string& n : kNames) EXPECT_EQ(fs::read_symlink(out + "/" + n).string(), ".current/" + n);
   EXPECT_EQ(listing(out), (std::set<std::string>{".current", fs::read_symlink(out + "/.current").string(), "a.json",
-                                                  "b.hpp", "c.md"}));
+                                                 "b.hpp", "c.md"}));
 }
 
 TEST(FileSet, CommitWorksInTheCurrentDirectory) {
@@ -136,9 +136,9 @@ TEST(FileSet, WhatAKilledRunLeftIsRemovedAndTheCommittedSetKept) {
   expect_set(out, "kept");
   EXPECT_EQ(generations(out), 1u);
   const std::set<std::string> left = listing(out);
-  EXPECT_EQ(left.count(".current.tmp-abcdefghijkl") + left.count(".a.json.abcdefghijkl.tmp") +
-                left.count(".c.md.tmp.4242"),
-            0u);
+  EXPECT_EQ(
+      left.count(".current.tmp-abcdefghijkl") + left.count(".a.json.abcdefghijkl.tmp") + left.count(".c.md.tmp.4242"),
+      0u);
   EXPECT_EQ(left.count("notes.txt"), 1u);
 }
 

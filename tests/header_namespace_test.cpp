@@ -32,10 +32,11 @@ std::string refusal(const std::string& name) {
 }
 
 TEST(HeaderNamespace, KeywordsAlternativeTokensReservedAndMacroNamesAreRefusedAtThePointer) {
-  for (const char* name : {"int", "class", "namespace", "nullptr", "and", "or", "not", "bitand", "bitor", "xor",
-                           "compl", "and_eq", "not_eq", "char8_t", "co_await", "requires", "__x", "a__b", "_Gains", "_lower",
-                           "NULL", "EOF", "errno", "main", "linux", "unix", "assert", "stdin", "stdout", "stderr",
-                           "std", "1x", "a-b", ""}) {
+  for (const char* name :
+       {"int",    "class",  "namespace", "nullptr", "and",     "or",       "not",      "bitand", "bitor",
+        "xor",    "compl",  "and_eq",    "not_eq",  "char8_t", "co_await", "requires", "__x",    "a__b",
+        "_Gains", "_lower", "NULL",      "EOF",     "errno",   "main",     "linux",    "unix",   "assert",
+        "stdin",  "stdout", "stderr",    "std",     "1x",      "a-b",      ""}) {
     const std::string message = refusal(name);
     EXPECT_NE(message.find("/header_namespace"), std::string::npos) << "accepted: \"" << name << "\"";
   }
