@@ -6,8 +6,6 @@
 #include "output/atomic_file.hpp"
 
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <unistd.h>
@@ -16,6 +14,7 @@
 #include <string>
 
 #include "config/input_error.hpp"
+#include "file_size_limit.hpp"
 #include "output/output_error.hpp"
 #include "test_support.hpp"
 
@@ -49,21 +48,8 @@ TEST(AtomicFile, TemporaryFileNeverFollowsASymlinkPlacedAtAPredictableName) {
 TEST(AtomicFile, FailedWriteKeepsThePreviousFileAndLeavesNoTemporary) {
   TempDir dir;
   const std::string out = dir.write("metrics.json", "previous\n");
-  // A file-size limit makes the write fail as a full disk does (EFBIG instead of ENOSPC).
-  struct rlimit saved {};
-  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
-  const auto old_handler = ::signal(SIGXFSZ, SIG_IGN);
-  struct rlimit small = saved;
-  small.rlim_cur = 4096;
-  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-  std::string message;
-  try {
-    write_file_atomically(out, std::string(100000, 'x'));
-  } catch (const OutputError& e) {
-    message = e.what();
-  }
-  ::setrlimit(RLIMIT_FSIZE, &saved);
-  ::signal(SIGXFSZ, old_handler);
+  const std::string message =
+      testing::output_error_under_file_size_limit(4096, [&] { write_file_atomically(out, std::string(100000, 'x')); });
   EXPECT_NE(message.find(out + ": write failed"), std::string::npos) << message;
   EXPECT_EQ(read_text(out), "previous\n");
   EXPECT_EQ(entries(dir), 1u);

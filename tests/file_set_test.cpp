@@ -5,14 +5,13 @@
 #include "output/file_set.hpp"
 
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/resource.h>
 
 #include <filesystem>
 #include <set>
 #include <string>
 
 #include "config/input_error.hpp"
+#include "file_size_limit.hpp"
 #include "output/output_error.hpp"
 #include "test_support.hpp"
 
@@ -87,20 +86,7 @@ TEST(FileSet, FailedWriteLeavesThePreviousSetWholeAndNoGeneration) {
   const std::set<std::string> before = listing(out);
   std::vector<SetFile> big = set_of("next");
   big[1].content = std::string(100000, 'x');  // the second file does not fit
-  struct rlimit saved {};
-  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
-  const auto old_handler = ::signal(SIGXFSZ, SIG_IGN);
-  struct rlimit small = saved;
-  small.rlim_cur = 4096;
-  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-  std::string message;
-  try {
-    commit_file_set(out, big);
-  } catch (const OutputError& e) {
-    message = e.what();
-  }
-  ::setrlimit(RLIMIT_FSIZE, &saved);
-  ::signal(SIGXFSZ, old_handler);
+  const std::string message = testing::output_error_under_file_size_limit(4096, [&] { commit_file_set(out, big); });
   EXPECT_NE(message.find(out + "/b.hpp: write failed"), std::string::npos) << message;
   expect_set(out, "previous");
   EXPECT_EQ(listing(out), before);
