@@ -182,10 +182,15 @@ def check_special(tool, kind, where):
             code, output = tool.run(["tune", job, "--quiet", "--out", out, "--log-jsonl", node])
         else:
             code, output = tool.tune(job, out)
-        if reader:
-            reader.wait(timeout=10)
-        after = node_state(node)
         what = "%s as %s" % (kind, where)
+        if reader:
+            try:
+                reader.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                reader.kill()  # the tool never wrote through the FIFO
+                reader.wait()
+                return "FAIL", what + ": the FIFO's reader got nothing (was the FIFO replaced?)"
+        after = node_state(node)
         if code is None:
             return "FAIL", what + ": " + output
         if after != before:
@@ -341,9 +346,9 @@ def check_two_runs(tool, ws, gap):
     return "ok", ""
 
 
-def run(tool_path, sample=1, kills=8, report=print):
+def run(tool_path, sample=1, kills=8, report=print, timeout=60.0):
     """Runs every family; returns (runs, failures)."""
-    tool = Tool(tool_path)
+    tool = Tool(tool_path, timeout)
     step = max(1, sample)
     failures, counts = [], {}
 
@@ -399,11 +404,12 @@ def main():
     a.add_argument("--tool", default=os.path.join(ROOT, "build/bin/ladrc-tune"))
     a.add_argument("--sample", type=int, default=1, help="every K-th case of each family")
     a.add_argument("--kills", type=int, default=8, help="kill -9 at random moments, this many runs")
+    a.add_argument("--timeout", type=float, default=60.0, help="seconds a run may take (a hang fails)")
     opt = a.parse_args()
     tool = os.path.abspath(opt.tool)
     if not os.access(tool, os.X_OK):
         sys.exit("output_check: no tool at %s (build first, or give --tool)" % tool)
-    runs, failures = run(tool, opt.sample, opt.kills)
+    runs, failures = run(tool, opt.sample, opt.kills, timeout=opt.timeout)
     print("%d output-safety cases, %d failures" % (runs, failures))
     return 1 if failures else 0
 
