@@ -1,6 +1,7 @@
 // ladrc-tune: tunes cascaded LADRC flight controllers for a quadrotor (DESIGN.md).
 
 #include <algorithm>
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "cluster/launcher_env.hpp"
 #include "config/input_error.hpp"
 #include "config/json_reader.hpp"
+#include "output/output_error.hpp"
 #include "output/version.hpp"
 
 namespace {
@@ -72,6 +74,13 @@ int main(int argc, char** argv) {
   root.require_subcommand(1);
   root.fallthrough(false);
 
+  // A reader that goes away (`| head`, a FIFO output whose reader ends) makes a write fail
+  // with EPIPE, reported like any write failure, instead of killing the run mid-output.
+  std::signal(SIGPIPE, SIG_IGN);
+  // Likewise a file-size limit (ulimit -f): the write fails with EFBIG, exit 1 naming the
+  // file, instead of a core dump.
+  std::signal(SIGXFSZ, SIG_IGN);
+
   int exit_code = kExitSuccess;
   add_simulate_command(root, exit_code);
   add_optimize_command(root, exit_code);
@@ -94,6 +103,10 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "ladrc-tune: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const ladrc::output::OutputError& e) {
+    // The input was fine; the tool could not write what it computed (a full disk).
+    std::cerr << "ladrc-tune: error: " << e.what() << "\n";
+    return kExitInternalError;
   } catch (const std::exception& e) {
     std::cerr << "ladrc-tune: internal error: " << e.what() << "\n";
     return kExitInternalError;

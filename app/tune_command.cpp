@@ -16,7 +16,9 @@
 #include "cluster/tune_cluster.hpp"
 #include "config/input_error.hpp"
 #include "config/job_loader.hpp"
-#include "output/output_directory.hpp"
+#include "output/directory_lock.hpp"
+#include "output/output_error.hpp"
+#include "output/output_path.hpp"
 #include "output/progress.hpp"
 #include "tuning/box_walls.hpp"
 #include "tuning/checkpoint.hpp"
@@ -62,6 +64,16 @@ void warn_validated_worse(const tuning::ValidationOutcome& v) {
                 << "; metrics.json \"validation\")\n";
     }
   }
+}
+
+// The files on disk the job was read from, which --log-jsonl may not name: the job file,
+// its scenario files and its initial gains file (Job::inputs); the built-in job's files are
+// compiled in.
+std::vector<std::string> job_input_files(const config::Job& job) {
+  std::vector<std::string> files;
+  for (const config::InputFile& f : job.inputs)
+    if (f.path.rfind(config::kBuiltinPrefix, 0) != 0) files.push_back(f.path);
+  return files;
 }
 
 int run(const TuneOptions& o) {
@@ -112,7 +124,14 @@ int run(const TuneOptions& o) {
       throw config::InputError("--stage " + only_stage + ": no such stage in " + job.source + "; stages are" + names);
     }
   }
-  output::prepare_output_directory(out_dir, "--out");
+  // Every output is checked before anything is created: a refused --log-jsonl leaves no --out.
+  if (!o.log_jsonl.empty()) {
+    output::check_output_path(o.log_jsonl, "--log-jsonl");
+    std::vector<std::string> inputs = job_input_files(job);
+    if (!o.resume.empty()) inputs.push_back(tuning::Checkpoint::path_in(o.resume));
+    output::refuse_input_as_output(o.log_jsonl, "--log-jsonl", inputs);
+  }
+  const output::DirectoryLock lock = tuning::claim_tune_directory(out_dir, "--out");
   if (cluster) cluster->share_job(checkpoint, job, o.threads);
 
   const bool terminal = !o.quiet && ::isatty(STDERR_FILENO);
@@ -152,7 +171,14 @@ int run(const TuneOptions& o) {
     outcome.ranks = cluster->size();
     outcome.layout = cluster->layout();
   }
-  tuning::write_tune_outputs(out_dir, job, outcome);
+  try {
+    tuning::write_tune_outputs(out_dir, job, outcome, checkpoint);
+  } catch (const output::OutputError&) {
+    // The set could not be written (a full disk) and the previous one stands; the table on
+    // stdout is then the only copy of the result, and the checkpoint lets a resume rewrite it.
+    if (!o.quiet) std::cout << tuning::table_markdown(job, outcome);
+    throw;
+  }
   // Said even with --quiet: a wall is a fact about the gains, not progress.
   for (const tuning::GainAtWall& w : tuning::gains_at_walls(job, outcome))
     std::cerr << "ladrc-tune: warning: " << tuning::describe(w) << ": the box, not the flights, chose it\n";

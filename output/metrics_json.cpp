@@ -36,7 +36,8 @@ config::Json metrics_to_json(const simulation::RolloutMetrics& m, const simulati
     };
   }
   config::Json rates_by_axis = config::Json::object();
-  for (int k = 0; k < 4; ++k) rates_by_axis[simulation::kCommandAxisNames[k].name] = number(m.rotor_rate_rms_by_axis[k]);
+  for (int k = 0; k < 4; ++k)
+    rates_by_axis[simulation::kCommandAxisNames[k].name] = number(m.rotor_rate_rms_by_axis[k]);
   return {
       {"scenario", s.name},
       {"cost", number(cost)},
