@@ -174,8 +174,8 @@ int run(const TuneOptions& o) {
   try {
     tuning::write_tune_outputs(out_dir, job, outcome, checkpoint);
   } catch (const output::OutputError&) {
-    // The set could not be written (a full disk) and the previous one stands; the table on
-    // stdout is then the only copy of the result, and the checkpoint lets a resume rewrite it.
+    // The set (or, after it, the checkpoint marking it complete) could not be written; the
+    // table on stdout is then a copy of the result that survives, and a resume rewrites both.
     if (!o.quiet) std::cout << tuning::table_markdown(job, outcome);
     throw;
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <string_view>
 
 #include "config/json_reader.hpp"
@@ -50,6 +51,13 @@ std::optional<std::string> header_namespace_problem(const std::string& name) {
   if (name.find("__") != std::string::npos || name[0] == '_')
     return "\"" + name +
            "\" is reserved for the compiler (a leading underscore or a double underscore); choose another name";
+  // The libraries' macros are too many to list (ERANGE, LC_CTYPE, SIGHUP, ...), and all of
+  // them are written in capitals: so is no namespace worth the risk.
+  if (std::none_of(name.begin(), name.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)); }))
+    return "\"" + name +
+           "\" is written like a macro (no lower-case letter), and the C and C++ libraries define many such "
+           "macros (ERANGE, LC_CTYPE, SIGHUP, ...) that would replace the namespace; choose a name with a "
+           "lower-case letter";
   if (in(name, kTakenNames))
     return "\"" + name +
            "\" is a macro or a reserved name of the standard library or the compiler, which would replace the "

@@ -65,11 +65,14 @@ void add_variants(const simulation::Scenario& base, const plant::QuadrotorParams
   }
   v.finish();
   // Counted before any flight is made: 10^6 combinations would exhaust memory listing them.
+  // The stage's earlier entries count too: many entries each under the limit must not add up
+  // past it before the stage's total is checked.
   const double combinations = static_cast<double>(seeds.size()) * static_cast<double>(masses.size()) *
                               static_cast<double>(inertias.size()) * static_cast<double>(fault_sets.size());
-  if (combinations > static_cast<double>(kMaxFlightsPerStage)) {
+  if (static_cast<double>(out.size()) + combinations > static_cast<double>(kMaxFlightsPerStage)) {
     v.issues().add(v.pointer(), "gives " + std::to_string(static_cast<long long>(combinations)) +
-                                    " flights (the product of its lists' lengths); a stage may fly at most " +
+                                    " flights (the product of its lists' lengths) after the stage's " +
+                                    std::to_string(out.size()) + " earlier ones; a stage may fly at most " +
                                     std::to_string(kMaxFlightsPerStage));
     return;
   }
@@ -111,6 +114,10 @@ void parse_stage_scenarios(const Json& list, const std::string& pointer, JsonIss
   if (list.empty()) issues.add(pointer, "must name at least one scenario");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string at = child_pointer(pointer, i);
+    if (out.size() >= kMaxFlightsPerStage) {
+      issues.add(at, "the stage already flies " + std::to_string(out.size()) + " flights, the most a stage may fly");
+      return;
+    }
     std::string file;
     double weight = 1.0;
     std::optional<ObjectReader> entry;

@@ -727,9 +727,12 @@ class BadInputWork : public BadInputCli {
  protected:
   // quick.json with its first stage flying `entry` alone; parse_job as validate runs it.
   std::string refusal(const Json& entry, const Json& validation = Json()) const {
+    return refusal_of_entries(Json::array({entry}), validation);
+  }
+  std::string refusal_of_entries(const Json& entries, const Json& validation = Json()) const {
     Json doc = quick;
     doc["stages"] = Json::array({doc["stages"][0]});
-    doc["stages"][0]["scenarios"] = Json::array({entry});
+    doc["stages"][0]["scenarios"] = entries;
     if (!validation.is_null()) doc["validation"] = validation;
     try {
       config::parse_job(doc.dump(), "work.json", dir.file("configs"));
@@ -768,6 +771,21 @@ TEST_F(BadInputWork, WorkLimitsAreRefusedByValidateAtTheirPointerBeforeMemoryRun
   const std::string medium = scenario({{"duration", 200}});
   EXPECT_EQ(refusal(medium), "accepted");
   EXPECT_NE(refusal(medium, {{"noise_seeds", 1000}}).find("/validation/noise_seeds"), std::string::npos);
+}
+
+TEST_F(BadInputWork, EntriesEachUnderTheFlightLimitAreRefusedBeforeTheirSumIsListed) {
+  // 9 000 flights per entry (100 seeds x 90 masses): the second entry would take the stage
+  // past 10 000 and is refused before its flights are made.
+  Json seeds = Json::array(), masses = Json::array();
+  for (int i = 1; i <= 100; ++i) seeds.push_back(i);
+  for (int i = 1; i <= 90; ++i) masses.push_back(1.0 + i * 1e-3);
+  const Json entry = {{"file", "scenarios/paper_hover_noise.json"},
+                      {"variants", {{"noise_seeds", seeds}, {"mass_scale", masses}}}};
+  const std::string message = refusal_of_entries(Json::array({entry, entry, entry}));
+  EXPECT_NE(message.find("/stages/0/scenarios/1/variants: gives 9000 flights (the product of its lists' lengths) "
+                         "after the stage's 9000 earlier ones"),
+            std::string::npos)
+      << message;
 }
 
 TEST_F(BadInputWork, AStageWithNoFlightIsRefusedByValidate) {

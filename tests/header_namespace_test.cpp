@@ -33,10 +33,11 @@ std::string refusal(const std::string& name) {
 
 TEST(HeaderNamespace, KeywordsAlternativeTokensReservedAndMacroNamesAreRefusedAtThePointer) {
   for (const char* name :
-       {"int",    "class",  "namespace", "nullptr", "and",     "or",       "not",      "bitand", "bitor",
-        "xor",    "compl",  "and_eq",    "not_eq",  "char8_t", "co_await", "requires", "__x",    "a__b",
-        "_Gains", "_lower", "NULL",      "EOF",     "errno",   "main",     "linux",    "unix",   "assert",
-        "stdin",  "stdout", "stderr",    "std",     "1x",      "a-b",      ""}) {
+       {"int",    "class",    "namespace", "nullptr", "and",     "or",       "not",      "bitand", "bitor",
+        "xor",    "compl",    "and_eq",    "not_eq",  "char8_t", "co_await", "requires", "__x",    "a__b",
+        "_Gains", "_lower",   "NULL",      "EOF",     "errno",   "main",     "linux",    "unix",   "assert",
+        "stdin",  "stdout",   "stderr",    "std",     "1x",      "a-b",      "",         "ERANGE", "EDOM",
+        "EILSEQ", "LC_CTYPE", "SIGHUP",    "SIGKILL", "GAINS2"}) {
     const std::string message = refusal(name);
     EXPECT_NE(message.find("/header_namespace"), std::string::npos) << "accepted: \"" << name << "\"";
   }
@@ -44,7 +45,7 @@ TEST(HeaderNamespace, KeywordsAlternativeTokensReservedAndMacroNamesAreRefusedAt
 
 TEST(HeaderNamespace, AcceptedNamesCompileInCxx17AndGnuxx17AfterTheCLibraryHeaders) {
   TempDir dir;
-  for (const char* name : {"tuned_gains", "linux_gains", "unix2", "Main", "and_gains", "x"}) {
+  for (const char* name : {"tuned_gains", "linux_gains", "unix2", "Main", "and_gains", "x", "Erange"}) {
     nlohmann::json json = tiny_job_json();
     json["header_namespace"] = name;
     const config::Job job = parse_tiny_job(json);
