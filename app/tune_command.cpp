@@ -131,6 +131,13 @@ int run(const TuneOptions& o) {
     if (!o.resume.empty()) inputs.push_back(tuning::Checkpoint::path_in(o.resume));
     output::refuse_input_as_output(o.log_jsonl, "--log-jsonl", inputs);
   }
+  // A set name that is also an input (initial_gains: out/gains.json) would change what the
+  // checkpoint hashed, and a resume after a failed commit would then be refused.
+  {
+    const std::vector<std::string> inputs = job_input_files(job);
+    for (const std::string& name : tuning::tune_output_names())
+      output::refuse_input_as_output((std::filesystem::path(out_dir) / name).string(), "--out", inputs);
+  }
   const output::DirectoryLock lock = tuning::claim_tune_directory(out_dir, "--out");
   if (cluster) cluster->share_job(checkpoint, job, o.threads);
 

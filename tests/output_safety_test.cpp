@@ -67,6 +67,20 @@ TEST(OutputSafety, HostileJobNameCannotBreakTheGeneratedHeaderOrTable) {
   EXPECT_EQ(json::parse(read_text(dir.file("out/gains.json")))["job"]["name"], job["name"]);
 }
 
+TEST(OutputSafety, AnInputInsideTheOutputSetIsRefusedBeforeAnyWork) {
+  TempDir dir;
+  json job = small_job(dir);
+  const std::string first = dir.write("job.json", job.dump(2));
+  ASSERT_EQ(run_cli("tune " + first + " --quiet --out " + dir.file("out")).exit_code, 0);
+  const std::string before = read_text(dir.file("out/gains.json"));
+  // The next job starts from the gains the first wrote, and would write its own over them.
+  job["initial_gains"] = "out/gains.json";
+  const auto r = run_cli("tune " + dir.write("next.json", job.dump(2)) + " --quiet --out " + dir.file("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("is an input of this run"), std::string::npos) << r.output;
+  EXPECT_EQ(read_text(dir.file("out/gains.json")), before);
+}
+
 TEST(OutputSafety, StageNamesThatCouldBePathsAreRefused) {
   TempDir dir;
   json job = small_job(dir);
