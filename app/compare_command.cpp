@@ -26,6 +26,7 @@
 #include "optimizer/optimizer_registry.hpp"
 #include "optimizer/test_functions.hpp"
 #include "output/atomic_file.hpp"
+#include "output/file_set.hpp"
 #include "output/gnuplot.hpp"
 #include "output/number_format.hpp"
 #include "tuning/stage_setup.hpp"
@@ -144,6 +145,12 @@ int run(const CompareOptions& o) {
     }
     options.push_back(opt);
   }
+  // Every file compare writes, checked before the work: one that is not ours (a symlink, a
+  // device, a directory) is refused now, not renamed over after the runs.
+  output::check_file_set(
+      o.out,
+      {"compare.json", "convergence.csv", "convergence.gp", "convergence.png", "convergence.png.tmp", "compare.md"},
+      "--out");
   std::error_code error;
   std::filesystem::create_directories(o.out, error);
   if (error) throw config::InputError("--out " + o.out + ": cannot create (" + error.message() + ")");

@@ -24,7 +24,8 @@ int run_child(const std::vector<std::string>& argv, const std::string& directory
     // Only async-signal-safe calls between fork and exec.
     if (!directory.empty() && chdir(directory.c_str()) != 0) _exit(126);
     const int null_fd = open("/dev/null", O_RDWR);
-    const int err_fd = err_path.empty() ? null_fd : open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err_fd =
+        err_path.empty() ? null_fd : open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
     dup2(out_fd >= 0 ? out_fd : null_fd, STDOUT_FILENO);
     dup2(err_fd >= 0 ? err_fd : null_fd, STDERR_FILENO);
     dup2(null_fd, STDIN_FILENO);
@@ -44,10 +45,19 @@ PlotRun run_gnuplot(const std::string& gnuplot, const std::string& directory, co
                     const std::string& temporary_png, const std::string& final_png, const std::string& log_file) {
   PlotRun run;
   namespace fs = std::filesystem;
-  const int status = run_child({gnuplot, script}, directory, -1,
-                               log_file.empty() ? std::string() : (fs::path(directory) / log_file).string());
   std::error_code error;
   const fs::path temporary = fs::path(directory) / temporary_png;
+  const fs::path target = fs::path(directory) / final_png;
+  // gnuplot opens the temporary by name, following a symlink: whatever sits there is removed
+  // first (remove never follows one). The picture is renamed only over a regular file.
+  fs::remove(temporary, error);
+  const fs::file_status existing = fs::symlink_status(target, error);
+  if (fs::exists(existing) && !fs::is_regular_file(existing)) {
+    run.message = target.string() + " exists and is not a regular file; the plot replaces only its own picture";
+    return run;
+  }
+  const int status = run_child({gnuplot, script}, directory, -1,
+                               log_file.empty() ? std::string() : (fs::path(directory) / log_file).string());
   if (status == 127) {
     run.message = "gnuplot could not be started as \"" + gnuplot + "\"";
   } else if (status != 0) {
@@ -56,7 +66,7 @@ PlotRun run_gnuplot(const std::string& gnuplot, const std::string& directory, co
   } else if (!fs::exists(temporary, error) || fs::file_size(temporary, error) == 0) {
     run.message = "gnuplot wrote no picture" + (log_file.empty() ? std::string() : ", see " + log_file);
   } else {
-    fs::rename(temporary, fs::path(directory) / final_png, error);
+    fs::rename(temporary, target, error);
     if (error)
       run.message = "cannot rename " + temporary.string() + ": " + error.message();
     else

@@ -81,6 +81,21 @@ TEST(OutputSafety, AnInputInsideTheOutputSetIsRefusedBeforeAnyWork) {
   EXPECT_EQ(read_text(dir.file("out/gains.json")), before);
 }
 
+TEST(OutputSafety, CompareRefusesAnOutputThatIsNotOursBeforeAnyRunAndLeavesItAsItWas) {
+  TempDir dir;
+  fs::create_directories(dir.path() / "out");
+  const std::string outside = dir.write("outside.md", "not compare's");
+  fs::create_symlink(outside, dir.path() / "out" / "compare.md");
+  const auto r = run_cli("compare " + source_path("configs/quick.json") +
+                         " --stage yaw --optimizers pso --seeds 1 --budget 16 --quiet --out " + dir.file("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("compare.md"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_symlink(dir.path() / "out" / "compare.md"));
+  EXPECT_EQ(read_text(outside), "not compare's");
+  // Refused before the runs: nothing else was written.
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "compare.json"));
+}
+
 TEST(OutputSafety, StageNamesThatCouldBePathsAreRefused) {
   TempDir dir;
   json job = small_job(dir);
