@@ -12,15 +12,6 @@
 namespace ladrc::config {
 namespace {
 
-std::string kind_of(mode_t mode) {
-  if (S_ISDIR(mode)) return "is a directory";
-  if (S_ISFIFO(mode)) return "is a FIFO (named pipe)";
-  if (S_ISCHR(mode)) return "is a character device";
-  if (S_ISBLK(mode)) return "is a block device";
-  if (S_ISSOCK(mode)) return "is a socket";
-  return "is not a regular file";
-}
-
 std::string too_large(const std::string& path, unsigned long long bytes) {
   return path + ": is " + std::to_string(bytes) + " bytes; an input file may have at most " +
          std::to_string(kMaxInputBytes) + " (16 MiB)";
@@ -43,7 +34,8 @@ std::optional<std::string> read_regular(const std::string& path, bool missing_is
     if (error == ENOENT) throw InputError(path + ": no such file");
     throw InputError(path + ": cannot read: " + std::strerror(error));
   }
-  if (!S_ISREG(before.st_mode)) throw InputError(path + ": " + kind_of(before.st_mode) + ", expected a JSON file");
+  if (!S_ISREG(before.st_mode))
+    throw InputError(path + ": " + "is " + file_type_name(before.st_mode) + ", expected a JSON file");
   if (static_cast<unsigned long long>(before.st_size) > kMaxInputBytes)
     throw InputError(too_large(path, static_cast<unsigned long long>(before.st_size)));
   // O_NONBLOCK: should the path have become a FIFO since the stat, open does not wait for
@@ -52,7 +44,8 @@ std::optional<std::string> read_regular(const std::string& path, bool missing_is
   if (file.fd < 0) throw InputError(path + ": cannot open file for reading: " + std::strerror(errno));
   struct stat opened {};
   if (::fstat(file.fd, &opened) != 0) throw InputError(path + ": cannot read: " + std::strerror(errno));
-  if (!S_ISREG(opened.st_mode)) throw InputError(path + ": " + kind_of(opened.st_mode) + ", expected a JSON file");
+  if (!S_ISREG(opened.st_mode))
+    throw InputError(path + ": " + "is " + file_type_name(opened.st_mode) + ", expected a JSON file");
   std::string text;
   char buffer[65536];
   for (;;) {
@@ -69,6 +62,17 @@ std::optional<std::string> read_regular(const std::string& path, bool missing_is
 }
 
 }  // namespace
+
+std::string file_type_name(unsigned mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISLNK(mode)) return "a symbolic link";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISREG(mode)) return "a regular file";
+  return "a special file";
+}
 
 std::string read_input_file(const std::string& path) { return *read_regular(path, true); }
 

@@ -29,6 +29,10 @@ std::uint64_t fnv1a64(std::string_view bytes);
 // survive every reader).
 std::string hash_hex(std::uint64_t hash);
 
+// What a stat mode names, for messages: "a directory", "a FIFO", "a regular file", ...
+// (inputs and outputs name what they refuse in the same words).
+std::string file_type_name(unsigned mode);
+
 // Is `text` valid UTF-8? A file name that is not cannot be written into a JSON output.
 bool valid_utf8(std::string_view text);
 

@@ -34,17 +34,6 @@ bool same_file(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-std::string file_type_name(unsigned mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISLNK(mode)) return "a symbolic link";
-  if (S_ISSOCK(mode)) return "a socket";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISREG(mode)) return "a regular file";
-  return "a special file";
-}
-
 OutputTarget check_output_path(const std::string& path, const std::string& flag) {
   if (path == kStandardOutputPath) return OutputTarget::kStandardOutput;
   const std::string named = flag + " " + path;

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "config/input_file.hpp"
+
 namespace ladrc::output {
 
 inline constexpr const char* kStandardOutputPath = "-";
@@ -31,7 +33,7 @@ void refuse_input_as_output(const std::string& path, const std::string& flag, co
 void refuse_shared_outputs(const std::vector<std::pair<std::string, std::string>>& flag_paths);
 
 // What lstat says a path is, for messages: "a directory", "a symbolic link", ...
-std::string file_type_name(unsigned mode);
+using config::file_type_name;
 
 // Opens a streaming output (the JSONL log) checked by check_output_path: stdout, a regular
 // file truncated in place (a log is read while it grows, so it is not written atomically),

@@ -140,22 +140,12 @@ class LaneFlight {
   // The divergence guard on every lane; a live lane that diverged is finished with the
   // scalar guard's reason and then shadows a live lane. Returns how many lanes died.
   int check_divergence_lanes(double t_end, const ChannelValues& r, std::span<RolloutMetrics> out) {
-    Workspace& w = ws_;
     const double position_ref[3] = {r[0], r[1], r[2]};
-    const DivergenceFlags<Mask> f = divergence_flags(s_.guard, w.x, position_ref, s_.attitude_mode);
+    const DivergenceFlags<Mask> f = divergence_flags(s_.guard, ws_.x, position_ref, s_.attitude_mode);
     const Mask dead = f.any();
-    int died = 0;
-    for (int l = 0; l < N; ++l) {
-      w.dead_now[l] = dead[l];
-      if (!(w.dead_now[l] && w.live[l])) continue;
-      RolloutMetrics& m = w.lane_metrics[l];
-      m.diverged = true;
-      m.reason = first_reason(f.non_finite[l], f.tilt[l], f.ground_impact[l], f.runaway[l], f.spin[l]);
-      m.divergence_time = t_end;
-      finish_lane(l, out);
-      w.live[l] = false;
-      ++died;
-    }
+    const int died = end_lanes(dead, t_end, out, [&](int l) {
+      return first_reason(f.non_finite[l], f.tilt[l], f.ground_impact[l], f.runaway[l], f.spin[l]);
+    });
     if (dead.any()) shadow_dead_lanes();
     return died;
   }
@@ -163,20 +153,28 @@ class LaneFlight {
   // The scalar loop's end of a flight whose commands are not finite: before period k is
   // recorded, at t_k. The lanes then shadow live ones like lanes the guard stopped.
   int end_non_finite_lanes(double t, const Mask& bad, std::span<RolloutMetrics> out) {
+    const int died = end_lanes(bad, t, out, [](int) { return DivergenceReason::kNonFinite; });
+    shadow_dead_lanes();
+    return died;
+  }
+
+  // Marks the lanes of `dead` dead now and finishes the live ones among them as diverged at
+  // t, for the reason reason_of(lane). Returns how many live lanes ended.
+  template <class ReasonOf>
+  int end_lanes(const Mask& dead, double t, std::span<RolloutMetrics> out, ReasonOf&& reason_of) {
     Workspace& w = ws_;
     int died = 0;
     for (int l = 0; l < N; ++l) {
-      w.dead_now[l] = bad[l];
+      w.dead_now[l] = dead[l];
       if (!(w.dead_now[l] && w.live[l])) continue;
       RolloutMetrics& m = w.lane_metrics[l];
       m.diverged = true;
-      m.reason = DivergenceReason::kNonFinite;
+      m.reason = reason_of(l);
       m.divergence_time = t;
       finish_lane(l, out);
       w.live[l] = false;
       ++died;
     }
-    shadow_dead_lanes();
     return died;
   }
 

@@ -600,16 +600,7 @@ TEST_F(BadInputCli, DeeplyNestedJsonInAJobScenarioGainsOrCheckpointExitsTwoNamin
 
 // Runs the CLI under `timeout` so that a read that blocks fails the test instead of hanging it.
 CommandResult run_cli_within(int seconds, const std::string& arguments) {
-  const std::string command =
-      "timeout " + std::to_string(seconds) + " " + std::string(LADRC_CLI_PATH) + " " + arguments + " 2>&1";
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) result.output += buffer;
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return run_shell("timeout " + std::to_string(seconds) + " " + std::string(LADRC_CLI_PATH) + " " + arguments);
 }
 
 TEST_F(BadInputCli, FifosDevicesAndDirectoriesAsInputsAreRefusedWithinASecondNamingThePath) {

@@ -32,17 +32,6 @@ std::string mpirun(int ranks) {
          std::to_string(ranks) + " " + LADRC_CLI_PATH;
 }
 
-ladrc::testing::CommandResult run_shell(const std::string& command) {
-  ladrc::testing::CommandResult result;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) result.output += buffer;
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
 // The single-process run every distributed one is compared with.
 std::string reference_run(const TempDir& dir) {
   const std::string out = dir.file("single");

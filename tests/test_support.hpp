@@ -22,9 +22,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs the built ladrc-tune with `arguments` (already shell-quoted where needed).
-inline CommandResult run_cli(const std::string& arguments) {
-  const std::string command = std::string(LADRC_CLI_PATH) + " " + arguments + " 2>&1";
+// Runs `command` in the shell, stderr with stdout (already shell-quoted where needed).
+inline CommandResult run_shell(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   CommandResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return result;
@@ -33,6 +33,11 @@ inline CommandResult run_cli(const std::string& arguments) {
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+// Runs the built ladrc-tune with `arguments` (already shell-quoted where needed).
+inline CommandResult run_cli(const std::string& arguments) {
+  return run_shell(std::string(LADRC_CLI_PATH) + " " + arguments);
 }
 
 // Runs ladrc-tune with `arguments` and checks what refused input gives: exit code 2 and

@@ -5,7 +5,6 @@
 #include <map>
 #include <stdexcept>
 
-#include "config/input_error.hpp"
 #include "objectives/ensemble.hpp"
 #include "objectives/lane_group_cost.hpp"
 #include "parallel/parallel_for.hpp"
@@ -43,30 +42,25 @@ StageValidation::StageValidation(const config::Job& job, const config::StageSpec
                                          [&](const ValidationEntry& o) { return o.scenario == e.scenario; });
     if (same_name > 1) e.scenario += "#entry=" + std::to_string(stage.scenarios[e.training.front()].entry);
   }
-  try {
-    for (ValidationEntry& e : entries_) {
-      e.first = flights_.size();
-      if (!e.unseen) {
-        for (std::size_t i : e.training) flights_.push_back({stage.scenarios[i].scenario, stage.scenarios[i].plant});
-      } else {
-        // The entry's variants other than noise: its flights with the first flight's seed
-        // (the variants are a cross product, seed outermost), each flown with every
-        // validation seed. The scenario name, which keys the noise stream, is kept.
-        const std::uint64_t first_seed = stage.scenarios[e.training.front()].scenario.noise.seed;
-        for (std::uint64_t seed : seeds) {
-          for (std::size_t i : e.training) {
-            const config::StageScenarioSpec& flight = stage.scenarios[i];
-            if (flight.scenario.noise.seed != first_seed) continue;
-            flights_.push_back({flight.scenario, flight.plant});
-            flights_.back().scenario.noise.seed = seed;
-          }
+  for (ValidationEntry& e : entries_) {
+    e.first = flights_.size();
+    if (!e.unseen) {
+      for (std::size_t i : e.training) flights_.push_back({stage.scenarios[i].scenario, stage.scenarios[i].plant});
+    } else {
+      // The entry's variants other than noise: its flights with the first flight's seed
+      // (the variants are a cross product, seed outermost), each flown with every
+      // validation seed. The scenario name, which keys the noise stream, is kept.
+      const std::uint64_t first_seed = stage.scenarios[e.training.front()].scenario.noise.seed;
+      for (std::uint64_t seed : seeds) {
+        for (std::size_t i : e.training) {
+          const config::StageScenarioSpec& flight = stage.scenarios[i];
+          if (flight.scenario.noise.seed != first_seed) continue;
+          flights_.push_back({flight.scenario, flight.plant});
+          flights_.back().scenario.noise.seed = seed;
         }
       }
-      e.count = flights_.size() - e.first;
     }
-    for (const Flight& f : flights_) simulation::prepare_scenario(f.scenario, f.plant);
-  } catch (const std::invalid_argument& e) {
-    throw config::InputError(job.source + ": stage " + stage.name + ": validation flight: " + e.what());
+    e.count = flights_.size() - e.first;
   }
 }
 

@@ -50,9 +50,9 @@ struct ValidationEntry {
 
 class StageValidation {
  public:
-  // Lists the validation flights of `stage` for the job's validation seeds (not empty), each
-  // prepared once to check it. Throws InputError naming the job and stage when a flight
-  // cannot be prepared.
+  // Lists the validation flights of `stage` for the job's validation seeds (not empty). Each
+  // is one of the stage's training flights with another noise seed, which prepares as the
+  // training flight did (the seed only keys the noise stream), so it is not checked again.
   StageValidation(const config::Job& job, const config::StageSpec& stage, int threads);
 
   const std::vector<ValidationEntry>& entries() const { return entries_; }
