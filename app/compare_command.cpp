@@ -26,9 +26,11 @@
 #include "optimizer/optimizer_registry.hpp"
 #include "optimizer/test_functions.hpp"
 #include "output/atomic_file.hpp"
+#include "output/directory_lock.hpp"
 #include "output/file_set.hpp"
 #include "output/gnuplot.hpp"
 #include "output/number_format.hpp"
+#include "output/output_directory.hpp"
 #include "tuning/stage_setup.hpp"
 
 namespace ladrc::app {
@@ -147,13 +149,12 @@ int run(const CompareOptions& o) {
   }
   // Every file compare writes, checked before the work: one that is not ours (a symlink, a
   // device, a directory) is refused now, not renamed over after the runs.
-  output::check_file_set(
-      o.out,
-      {"compare.json", "convergence.csv", "convergence.gp", "convergence.png", "convergence.png.tmp", "compare.md"},
-      "--out");
-  std::error_code error;
-  std::filesystem::create_directories(o.out, error);
-  if (error) throw config::InputError("--out " + o.out + ": cannot create (" + error.message() + ")");
+  const std::vector<std::string> set_names{"compare.json", "convergence.csv", "convergence.gp", "convergence.png",
+                                           "compare.md"};
+  output::check_file_set(o.out, set_names, "--out");
+  output::prepare_output_directory(o.out, "--out");
+  const output::DirectoryLock lock(o.out, "--out");
+  output::remove_stale_generations(o.out, set_names);
 
   if (test_problem) {
     problem.emplace(test_problem->make_problem(std::make_shared<optimizer::OpenMpEvaluator>(threads)));
@@ -176,7 +177,15 @@ int run(const CompareOptions& o) {
       // runs use seeds 1..K, as `optimize --seed`.
       opt.seed = job ? tuning::stage_seed(job->seed + static_cast<std::uint64_t>(k), index)
                      : static_cast<std::uint64_t>(k + 1);
-      const optimizer::Summary summary = compare::minimize_bench_optimizer(*problem, opt);
+      // The options passed validation: an invalid_argument now is the method refusing this
+      // problem (NLopt's INVALID_ARGS, e.g. LN_NEWUOA in one dimension), bad input as in optimize.
+      std::optional<optimizer::Summary> result;
+      try {
+        result = compare::minimize_bench_optimizer(*problem, opt);
+      } catch (const std::invalid_argument& e) {
+        throw config::InputError("--optimizers " + names[i] + ": " + e.what());
+      }
+      const optimizer::Summary& summary = *result;
       runs.push_back(compare::make_run(names[i], opt.seed, summary));
       if (!o.quiet) {
         std::fprintf(stderr, "%-28s seed %d: best %.6g after %zu evaluations (%.1f s)\n", names[i].c_str(), k,
@@ -259,13 +268,17 @@ int run(const CompareOptions& o) {
        << " | " << cell(s.median_wall_seconds, "%.2f") << " |\n";
   }
 
-  output::write_file_atomically(o.out + "/compare.json", report.dump(2) + "\n");
-  output::write_file_atomically(o.out + "/convergence.csv", csv);
+  // The files land as a set (output/file_set.hpp): gnuplot draws into the set's generation,
+  // a directory only this run writes into, before it is committed.
+  output::StagedFileSet set(o.out, set_names);
+  set.write({"compare.json", report.dump(2) + "\n"});
+  set.write({"convergence.csv", csv});
   bool plotted = false;
+  std::string not_plotted = "gnuplot was not found";
   if (output::gnuplot_available("gnuplot", nullptr)) {
     std::ostringstream gp;
     // gnuplot runs in --out, so the script names its files relative to it.
-    gp << "set terminal pngcairo size 1000,560 noenhanced\nset output 'convergence.png.tmp'\n"
+    gp << "set terminal pngcairo size 1000,560 noenhanced\nset output 'convergence.png'\n"
        << "set datafile separator ','\nset grid\nset key outside right top\n"
        << compare::convergence_y_axis(curves) << "set title 'Median best cost over " << o.seeds << " seeds, " << label
        << "'\n"
@@ -275,14 +288,17 @@ int run(const CompareOptions& o) {
          << i / 8 + 1 << " title '" << names[i] << "'";
     }
     gp << "\n";
-    output::write_file_atomically(o.out + "/convergence.gp", gp.str());
-    plotted =
-        output::run_gnuplot("gnuplot", o.out, "convergence.gp", "convergence.png.tmp", "convergence.png", "").drawn;
+    set.write({"convergence.gp", gp.str()});
+    const output::PlotRun run = output::run_gnuplot("gnuplot", set.path(), "convergence.gp", "convergence.png", "");
+    plotted = run.drawn;
+    not_plotted = run.message;
+    if (plotted) set.adopt("convergence.png");
   }
   md << "\n"
      << (plotted ? "![convergence](convergence.png)\n"
-                 : "gnuplot was not found: no convergence plot; the curves are in convergence.csv.\n");
-  output::write_file_atomically(o.out + "/compare.md", md.str());
+                 : not_plotted + ": no convergence plot; the curves are in convergence.csv.\n");
+  set.write({"compare.md", md.str()});
+  set.commit();
   if (!o.quiet) std::cout << md.str();
   return config::kExitSuccess;
 }

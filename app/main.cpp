@@ -70,7 +70,9 @@ int main(int argc, char** argv) {
   using namespace ladrc::app;
   using namespace ladrc::config;  // InputError and the exit codes
   CLI::App root{"ladrc-tune: tune, fly and compare cascaded LADRC quadrotor controllers"};
-  root.set_version_flag("--version", std::string("ladrc-tune ") + ladrc::output::kToolVersion);
+  const std::string version =
+      std::string("ladrc-tune ") + ladrc::output::kToolVersion + " (build " + ladrc::output::kBuildId + ")";
+  root.set_version_flag("--version", version);
   root.require_subcommand(1);
   root.fallthrough(false);
 
@@ -89,7 +91,7 @@ int main(int argc, char** argv) {
   add_compare_command(root, exit_code);
   add_report_command(root, exit_code);
   for (CLI::App* sub : root.get_subcommands({})) {
-    sub->set_version_flag("--version", std::string("ladrc-tune ") + ladrc::output::kToolVersion);
+    sub->set_version_flag("--version", version);
   }
 
   try {

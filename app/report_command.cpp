@@ -5,9 +5,12 @@
 // figure (gnuplot) and the claims table. Everything computed is written before gnuplot runs,
 // so a missing or failing gnuplot costs the pictures only, and the report says so.
 
+#include <sys/stat.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/commands.hpp"
@@ -20,6 +23,7 @@
 #include "output/gnuplot.hpp"
 #include "output/output_directory.hpp"
 #include "output/output_path.hpp"
+#include "output/staged_directory.hpp"
 #include "output/version.hpp"
 #include "report/report_experiments.hpp"
 #include "report/report_history.hpp"
@@ -128,6 +132,38 @@ std::string retune(const ReportOptions& o) {
   return (fs::path(dir) / "gains.json").string();
 }
 
+// `path` relative to the directory `dir` when it lies inside it (both resolved as far as
+// they exist), nullopt when it lies elsewhere.
+std::optional<fs::path> path_inside(const std::string& path, const std::string& dir) {
+  std::error_code error;
+  const fs::path relative = fs::weakly_canonical(fs::absolute(path), error).lexically_relative(dir);
+  if (error || relative.empty() || *relative.begin() == "..") return std::nullopt;
+  return relative;
+}
+
+// An output of the report occupied by something it does not replace (a symlink, a FIFO, a
+// directory where a file goes) is refused before any flight, as tune refuses its own.
+void check_report_outputs(const std::string& out, const std::optional<fs::path>& markdown_in_out, bool traces) {
+  std::vector<std::pair<fs::path, bool>> expected{
+      {"claims.csv", false}, {"claims.md", false}, {"data", true}, {"plots", true}};
+  if (traces) expected.emplace_back("traces", true);
+  if (markdown_in_out) expected.emplace_back(*markdown_in_out, false);
+  for (const std::string& stem : report::figure_stems()) {
+    expected.emplace_back(stem + ".png", false);
+    expected.emplace_back(fs::path("data") / (stem + ".dat"), false);
+    expected.emplace_back(fs::path("plots") / (stem + ".gp"), false);
+  }
+  for (const auto& [name, directory] : expected) {
+    const std::string path = (fs::path(out) / name).string();
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0) continue;
+    if (directory ? S_ISDIR(st.st_mode) : S_ISREG(st.st_mode)) continue;
+    throw config::InputError("--out " + path + ": exists and is " + output::file_type_name(st.st_mode) +
+                             "; the report replaces only its own " + (directory ? "folders" : "files") +
+                             ": remove it or choose another --out");
+  }
+}
+
 std::string image_link(const std::string& markdown_path, const std::string& png_path) {
   const fs::path md_dir = fs::absolute(markdown_path).parent_path();
   return fs::relative(fs::absolute(png_path), md_dir).generic_string();
@@ -166,7 +202,15 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   const report::ScenarioSource scenarios(scenarios_given ? o.scenarios : "");
   scenarios.check_all();
   if (markdown_given) output::refuse_input_as_output(o.markdown, "--markdown", {gains_path, history_path});
-  output::prepare_output_directory(o.out, "--out");
+  // Everything is written into a stage and replaces --out whole at the end (a kill or a full
+  // disk leaves the previous report); report.md goes into the stage when it lies in --out.
+  output::StagedDirectory staged(o.out, "--out");
+  const std::optional<fs::path> markdown_in_out = path_inside(o.markdown, staged.target());
+  check_report_outputs(staged.target(), markdown_in_out, o.traces);
+  if (!markdown_in_out) {
+    const fs::path parent = fs::absolute(o.markdown).parent_path();
+    output::prepare_output_directory(parent.string(), "--markdown");
+  }
   if (o.retune) {
     gains_path = retune(o);
     if (gains_path.empty()) return config::kExitInterrupted;
@@ -188,19 +232,19 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   const report::ReportContent content = report::build_report(inputs);
 
   // The computed results first: tables, figure data and scripts, traces.
-  const fs::path out(o.out);
-  output::prepare_output_directory((out / "data").string(), "--out");
-  output::prepare_output_directory((out / "plots").string(), "--out");
-  output::write_file_atomically((out / "claims.csv").string(), report::claims_csv(content.claims));
-  output::write_file_atomically((out / "claims.md").string(), report::claims_markdown(content.claims));
+  const fs::path out(o.out), stage(staged.path());
+  output::prepare_output_directory((stage / "data").string(), "--out");
+  output::prepare_output_directory((stage / "plots").string(), "--out");
+  output::write_file_atomically((stage / "claims.csv").string(), report::claims_csv(content.claims));
+  output::write_file_atomically((stage / "claims.md").string(), report::claims_markdown(content.claims));
   for (const report::FigureSection& s : content.figures) {
-    output::write_file_atomically((out / "data" / (s.figure.stem + ".dat")).string(), report::figure_data(s.figure));
+    output::write_file_atomically((stage / "data" / (s.figure.stem + ".dat")).string(), report::figure_data(s.figure));
     output::write_file_atomically(
-        (out / "plots" / (s.figure.stem + ".gp")).string(),
-        report::figure_script(s.figure, "../data/" + s.figure.stem + ".dat", "../" + s.figure.stem + ".png.tmp"));
+        (stage / "plots" / (s.figure.stem + ".gp")).string(),
+        report::figure_script(s.figure, "../data/" + s.figure.stem + ".dat", "../" + s.figure.stem + ".png"));
   }
   if (o.traces) {
-    output::prepare_output_directory((out / "traces").string(), "--out");
+    output::prepare_output_directory((stage / "traces").string(), "--out");
     for (const report::Flight& f : content.flights) {
       std::string name = f.spec.id;
       for (char& c : name) c = c == '/' ? '_' : c;
@@ -215,7 +259,7 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
         }
         csv << "\n";
       }
-      output::write_file_atomically((out / "traces" / (name + ".csv")).string(), csv.str());
+      output::write_file_atomically((stage / "traces" / (name + ".csv")).string(), csv.str());
     }
   }
 
@@ -225,8 +269,8 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   std::vector<output::PlotRun> runs(content.figures.size());
   for (std::size_t i = 0; i < content.figures.size() && have_gnuplot; ++i) {
     const std::string& stem = content.figures[i].figure.stem;
-    runs[i] = output::run_gnuplot(o.gnuplot, (out / "plots").string(), stem + ".gp", "../" + stem + ".png.tmp",
-                                  "../" + stem + ".png", stem + ".log");
+    runs[i] =
+        output::run_gnuplot(o.gnuplot, (stage / "plots").string(), stem + ".gp", "../" + stem + ".png", stem + ".log");
   }
   int drawn = 0;
   for (const output::PlotRun& r : runs) drawn += r.drawn;
@@ -272,7 +316,9 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
     md << s.markdown << "\n";
   }
   md << "## Every flight\n\n" << content.flights_markdown;
-  output::write_file_atomically(o.markdown, md.str());
+  if (markdown_in_out) output::write_file_atomically((stage / *markdown_in_out).string(), md.str());
+  staged.commit();
+  if (!markdown_in_out) output::write_file_atomically(o.markdown, md.str());
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!o.quiet) {

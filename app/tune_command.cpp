@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/commands.hpp"
@@ -88,6 +89,7 @@ int run(const TuneOptions& o) {
   tuning::Checkpoint checkpoint;
   config::Job job;
   std::string out_dir = o.out;
+  std::optional<output::DirectoryLock> lock;
   if (o.resume_given) {
     if (o.resume.empty()) throw config::InputError("--resume: must name the directory of an interrupted run, got \"\"");
     if (!o.job.empty())
@@ -96,6 +98,9 @@ int run(const TuneOptions& o) {
     if (o.out_given)
       throw config::InputError("--out " + o.out + ": a resumed run writes its outputs to its --resume directory " +
                                o.resume + "; copy that directory first to keep it");
+    // Locked before the checkpoint is read: a run still writing it (or committing its set)
+    // holds the lock, and what it leaves is what the resume must start from.
+    if (std::filesystem::is_directory(o.resume)) lock = tuning::lock_tune_directory(o.resume, "--resume");
     checkpoint = tuning::Checkpoint::load(o.resume);
     checkpoint.check_inputs(o.resume);
     job = config::parse_job(checkpoint.job_text, checkpoint.job_source, checkpoint.job_base_dir);
@@ -138,7 +143,10 @@ int run(const TuneOptions& o) {
     for (const std::string& name : tuning::tune_output_names())
       output::refuse_input_as_output((std::filesystem::path(out_dir) / name).string(), "--out", inputs);
   }
-  const output::DirectoryLock lock = tuning::claim_tune_directory(out_dir, "--out");
+  if (lock)
+    tuning::settle_tune_directory(*lock, out_dir);
+  else
+    lock.emplace(tuning::claim_tune_directory(out_dir, "--out"));
   if (cluster) cluster->share_job(checkpoint, job, o.threads);
 
   const bool terminal = !o.quiet && ::isatty(STDERR_FILENO);
@@ -183,7 +191,8 @@ int run(const TuneOptions& o) {
   } catch (const output::OutputError&) {
     // The set (or, after it, the checkpoint marking it complete) could not be written; the
     // table on stdout is then a copy of the result that survives, and a resume rewrites both.
-    if (!o.quiet) std::cout << tuning::table_markdown(job, outcome);
+    if (!o.quiet)
+      (o.log_jsonl == output::kStandardOutputPath ? std::cerr : std::cout) << tuning::table_markdown(job, outcome);
     throw;
   }
   // Said even with --quiet: a wall is a fact about the gains, not progress.
@@ -192,8 +201,10 @@ int run(const TuneOptions& o) {
   warn_validated_worse(outcome.validation);
   if (cluster && !o.quiet) std::cerr << "ladrc-tune: " << cluster->statistics(outcome.wall_seconds) << "\n";
   if (!o.quiet) {
-    std::cout << tuning::table_markdown(job, outcome);
-    std::cout << "outputs in " << out_dir << ": gains.json table.md table.csv gains.hpp history.csv metrics.json\n";
+    // With --log-jsonl -, stdout carries JSON lines only, for a reader that parses each line.
+    std::ostream& human = o.log_jsonl == output::kStandardOutputPath ? std::cerr : std::cout;
+    human << tuning::table_markdown(job, outcome);
+    human << "outputs in " << out_dir << ": gains.json table.md table.csv gains.hpp history.csv metrics.json\n";
   }
   return config::kExitSuccess;
 }

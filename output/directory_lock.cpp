@@ -24,7 +24,10 @@ std::string holder_pid(int fd) {
 
 }  // namespace
 
-DirectoryLock::DirectoryLock(const std::string& dir, const std::string& flag) {
+DirectoryLock::DirectoryLock(const std::string& dir, const std::string& flag)
+    : DirectoryLock(dir, flag, Holder::kRecordNow) {}
+
+DirectoryLock::DirectoryLock(const std::string& dir, const std::string& flag, Holder holder) {
   const std::string path = (std::filesystem::path(dir) / kFileName).string();
   fd_ = FileDescriptor(::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_NOCTTY | O_CLOEXEC, 0666));
   if (!fd_.valid())
@@ -38,6 +41,10 @@ DirectoryLock::DirectoryLock(const std::string& dir, const std::string& flag) {
                              (pid.empty() ? std::string("pid not yet recorded") : "pid " + pid) +
                              ") is writing into it; wait for it to end or choose another --out");
   }
+  if (holder == Holder::kRecordNow) record_holder();
+}
+
+void DirectoryLock::record_holder() {
   const std::string pid = std::to_string(::getpid()) + "\n";
   // The pid is a courtesy for the message above; a failure to record it changes nothing.
   if (::ftruncate(fd_.get(), 0) == 0) {

@@ -18,6 +18,13 @@ class DirectoryLock {
   // symbolic link placed there is not followed).
   DirectoryLock(const std::string& dir, const std::string& flag);
 
+  // Locks without writing the pid yet: a run that may still be refused (a resume whose
+  // checkpoint is read under the lock) leaves DIR as it found it until record_holder().
+  enum class Holder { kRecordNow, kRecordLater };
+  DirectoryLock(const std::string& dir, const std::string& flag, Holder holder);
+  // Writes this process's pid into the lock file, for a second run's message.
+  void record_holder();
+
   static constexpr const char* kFileName = ".lock";
 
  private:

@@ -30,8 +30,10 @@ class FileDescriptor {
 // and EINTR.
 int write_all(int fd, std::string_view bytes);
 
-// The directory `dir` ("" is ".") opened for *at() calls and fsync, never through a symlink
-// at its last component; invalid with errno set when it cannot be opened.
+// The directory `dir` ("" is ".") opened for *at() calls and fsync; invalid with errno set
+// when it cannot be opened. A symlink naming the directory itself is followed: the user
+// named it (`--out` on a scratch disk through a link), while every entry written inside is
+// opened with *at() and O_NOFOLLOW, so no link placed there is followed.
 FileDescriptor open_directory(const std::string& dir);
 
 }  // namespace ladrc::output

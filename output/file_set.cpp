@@ -186,37 +186,78 @@ void remove_stale_generations(const std::string& dir, const std::vector<std::str
   for (const fs::path& p : stale) fs::remove_all(p, error);
 }
 
-void commit_file_set(const std::string& dir, const std::vector<SetFile>& files) {
-  const FileDescriptor dir_fd = open_directory(dir);
-  if (!dir_fd.valid()) fail(dir, "cannot open the output directory", errno);
-  std::vector<std::string> names;
-  for (const SetFile& f : files) names.push_back(f.name);
-  check_slots(dir_fd.get(), dir, names, "");
-
-  const std::string gen = create_unique_directory(dir_fd.get(), kGenerationPrefix, dir);
-  PendingGeneration pending(dir, gen);
-  {
-    const FileDescriptor gen_fd(::openat(dir_fd.get(), gen.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
-    if (!gen_fd.valid()) fail(in_dir(dir, gen), "cannot open", errno);
-    for (const SetFile& f : files) write_generation_file(gen_fd.get(), in_dir(dir, f.name), f);
-    if (::fsync(gen_fd.get()) != 0) fail(in_dir(dir, gen), "write failed", errno);
+StagedFileSet::StagedFileSet(std::string dir, const std::vector<std::string>& names)
+    : dir_(std::move(dir)), dir_fd_(open_directory(dir_)), names_(names) {
+  if (!dir_fd_.valid()) fail(dir_, "cannot open the output directory", errno);
+  check_slots(dir_fd_.get(), dir_, names_, "");
+  generation_ = create_unique_directory(dir_fd_.get(), kGenerationPrefix, dir_);
+  generation_fd_ =
+      FileDescriptor(::openat(dir_fd_.get(), generation_.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
+  if (!generation_fd_.valid()) {
+    const int error = errno;
+    ::unlinkat(dir_fd_.get(), generation_.c_str(), AT_REMOVEDIR);
+    fail(in_dir(dir_, generation_), "cannot open", error);
   }
-  adopt_regular_files(dir_fd.get(), dir, names);
+}
+
+StagedFileSet::~StagedFileSet() {
+  if (generation_.empty()) return;
+  std::error_code ignored;
+  fs::remove_all(in_dir(dir_, generation_), ignored);
+}
+
+std::string StagedFileSet::path() const { return in_dir(dir_, generation_); }
+
+void StagedFileSet::write(const SetFile& file) {
+  write_generation_file(generation_fd_.get(), in_dir(dir_, file.name), file);
+  if (std::find(names_.begin(), names_.end(), file.name) == names_.end()) names_.push_back(file.name);
+}
+
+void StagedFileSet::adopt(const std::string& name) {
+  const FileDescriptor fd(::openat(generation_fd_.get(), name.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC));
+  struct stat st {};
+  if (!fd.valid() || ::fstat(fd.get(), &st) != 0 || !S_ISREG(st.st_mode))
+    fail(in_dir(dir_, name), "cannot take into the set", fd.valid() ? EINVAL : errno);
+  if (::fsync(fd.get()) != 0) fail(in_dir(dir_, name), "write failed", errno);
+  if (std::find(names_.begin(), names_.end(), name) == names_.end()) names_.push_back(name);
+}
+
+void StagedFileSet::commit() {
+  const int dir_fd = dir_fd_.get();
+  if (::fsync(generation_fd_.get()) != 0) fail(path(), "write failed", errno);
+  adopt_regular_files(dir_fd, dir_, names_);
   // Names not there yet get their link now: it resolves through .current, so until the
   // switch it shows the previous generation's file, or nothing.
-  for (const std::string& name : names) {
-    if (::symlinkat(link_target(name).c_str(), dir_fd.get(), name.c_str()) != 0 && errno != EEXIST)
-      fail(in_dir(dir, name), "cannot create", errno);
+  for (const std::string& name : names_) {
+    if (::symlinkat(link_target(name).c_str(), dir_fd, name.c_str()) != 0 && errno != EEXIST)
+      fail(in_dir(dir_, name), "cannot create", errno);
   }
-  check_slots(dir_fd.get(), dir, names, "");
-  const std::string previous = read_link(dir_fd.get(), kCurrent).value_or("");
-  relink(dir_fd.get(), dir, kCurrent, gen);  // the commit
-  pending.committed();
-  ::fsync(dir_fd.get());
-  if (is_generation_name(previous) && previous != gen) {
-    std::error_code ignored;  // a leftover is removed by the next run
-    fs::remove_all(in_dir(dir, previous), ignored);
+  check_slots(dir_fd, dir_, names_, "");
+  const std::string previous = read_link(dir_fd, kCurrent).value_or("");
+  relink(dir_fd, dir_, kCurrent, generation_);  // the commit
+  const std::string committed = generation_;
+  generation_.clear();
+  ::fsync(dir_fd);
+  if (!is_generation_name(previous) || previous == committed) return;
+  // A name only the previous set had would now dangle: its link goes (a kill before this
+  // leaves a dangling link of ours, which the next commit of that name reuses).
+  std::error_code error;
+  for (const fs::directory_entry& e : fs::directory_iterator(in_dir(dir_, previous), error)) {
+    const std::string name = e.path().filename().string();
+    unsigned mode = 0;
+    if (std::find(names_.begin(), names_.end(), name) == names_.end() &&
+        slot_of(dir_fd, name, link_target(name), &mode) == Slot::kLink)
+      ::unlinkat(dir_fd, name.c_str(), 0);
   }
+  fs::remove_all(in_dir(dir_, previous), error);  // a leftover is removed by the next run
+}
+
+void commit_file_set(const std::string& dir, const std::vector<SetFile>& files) {
+  std::vector<std::string> names;
+  for (const SetFile& f : files) names.push_back(f.name);
+  StagedFileSet set(dir, names);
+  for (const SetFile& f : files) set.write(f);
+  set.commit();
 }
 
 }  // namespace ladrc::output

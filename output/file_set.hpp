@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "output/file_descriptor.hpp"
+
 namespace ladrc::output {
 
 struct SetFile {
@@ -33,6 +35,37 @@ void check_file_set(const std::string& dir, const std::vector<std::string>& name
 // temporaries, and temporary files of `names` (atomic_file.hpp's `.NAME.XXXX.tmp` and the
 // `.NAME.tmp.PID` of earlier versions). Only with DIR locked (directory_lock.hpp).
 void remove_stale_generations(const std::string& dir, const std::vector<std::string>& names);
+
+// One set being written: a new generation, private to this run until the commit, that
+// receives the set's files (and files another program writes there by name, such as
+// gnuplot's pictures), then replaces the previous set in one step. Destroyed uncommitted
+// (an exception, a refusal), it removes the generation and leaves the previous set whole.
+class StagedFileSet {
+ public:
+  // Throws InputError when a name of `names` is occupied by something not ours (check_file_set).
+  StagedFileSet(std::string dir, const std::vector<std::string>& names);
+  ~StagedFileSet();
+  StagedFileSet(const StagedFileSet&) = delete;
+  StagedFileSet& operator=(const StagedFileSet&) = delete;
+
+  // The generation's directory: a fresh, unpredictable name that only this run writes into.
+  std::string path() const;
+  // Writes a file of the set; throws OutputError naming DIR/NAME when writing fails.
+  void write(const SetFile& file);
+  // Takes into the set a file that another program wrote into path() (synced here).
+  void adopt(const std::string& name);
+  // Switches .current to the generation and removes the previous one; a name the previous
+  // set had and this one has not (a plot not drawn this time) loses its link. Throws
+  // OutputError or InputError as commit_file_set.
+  void commit();
+
+ private:
+  std::string dir_;
+  FileDescriptor dir_fd_;
+  std::string generation_;
+  FileDescriptor generation_fd_;
+  std::vector<std::string> names_;
+};
 
 // Writes `files` into a new generation, syncs it, switches .current to it and removes the
 // previous generation. Throws OutputError naming DIR/NAME when writing fails, InputError when

@@ -42,37 +42,25 @@ int run_child(const std::vector<std::string>& argv, const std::string& directory
 }  // namespace
 
 PlotRun run_gnuplot(const std::string& gnuplot, const std::string& directory, const std::string& script,
-                    const std::string& temporary_png, const std::string& final_png, const std::string& log_file) {
+                    const std::string& png, const std::string& log_file) {
   PlotRun run;
   namespace fs = std::filesystem;
   std::error_code error;
-  const fs::path temporary = fs::path(directory) / temporary_png;
-  const fs::path target = fs::path(directory) / final_png;
-  // gnuplot opens the temporary by name, following a symlink: whatever sits there is removed
-  // first (remove never follows one). The picture is renamed only over a regular file.
-  fs::remove(temporary, error);
-  const fs::file_status existing = fs::symlink_status(target, error);
-  if (fs::exists(existing) && !fs::is_regular_file(existing)) {
-    run.message = target.string() + " exists and is not a regular file; the plot replaces only its own picture";
-    return run;
-  }
-  const int status = run_child({gnuplot, script}, directory, -1,
-                               log_file.empty() ? std::string() : (fs::path(directory) / log_file).string());
+  const fs::path picture = fs::path(directory) / png;
+  const std::string log_path = log_file.empty() ? std::string() : (fs::path(directory) / log_file).string();
+  const int status = run_child({gnuplot, script}, directory, -1, log_path);
   if (status == 127) {
     run.message = "gnuplot could not be started as \"" + gnuplot + "\"";
   } else if (status != 0) {
     run.message =
         "gnuplot failed (exit " + std::to_string(status) + ")" + (log_file.empty() ? "" : ", see " + log_file);
-  } else if (!fs::exists(temporary, error) || fs::file_size(temporary, error) == 0) {
+  } else if (!fs::is_regular_file(fs::symlink_status(picture, error)) || fs::file_size(picture, error) == 0) {
     run.message = "gnuplot wrote no picture" + (log_file.empty() ? std::string() : ", see " + log_file);
   } else {
-    fs::rename(temporary, target, error);
-    if (error)
-      run.message = "cannot rename " + temporary.string() + ": " + error.message();
-    else
-      run.drawn = true;
+    run.drawn = true;
   }
-  if (!run.drawn) fs::remove(temporary, error);
+  if (!run.drawn) fs::remove(picture, error);
+  if (run.drawn && !log_path.empty()) fs::remove(log_path, error);
   return run;
 }
 

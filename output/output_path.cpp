@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "config/input_error.hpp"
+#include "output/output_error.hpp"
 
 namespace ladrc::output {
 namespace {
@@ -81,12 +82,13 @@ void refuse_shared_outputs(const std::vector<std::pair<std::string, std::string>
 std::FILE* open_output_stream(const std::string& path, const std::string& flag) {
   const std::string named = flag + " " + path;
   if (check_output_path(path, flag) == OutputTarget::kStandardOutput) return stdout;
+  // The path passed the check: what fails from here is the writing (exit 1), not the argument.
   // O_NONBLOCK: a FIFO without a reader fails with ENXIO instead of blocking the open; it is
   // cleared before writing. O_NOFOLLOW: a symlink placed after the check is not followed.
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_NOCTTY | O_NONBLOCK | O_CLOEXEC, 0666);
   if (fd < 0) {
-    if (errno == ENXIO) throw config::InputError(named + ": is a FIFO that no process is reading");
-    throw config::InputError(named + ": cannot write (" + std::strerror(errno) + ")");
+    if (errno == ENXIO) throw OutputError(named + ": is a FIFO that no process is reading; nothing written");
+    throw OutputError(named + ": cannot write (" + std::strerror(errno) + ")");
   }
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !(S_ISREG(st.st_mode) || S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))) {
@@ -96,13 +98,13 @@ std::FILE* open_output_stream(const std::string& path, const std::string& flag) 
   if (S_ISREG(st.st_mode) && ::ftruncate(fd, 0) != 0) {
     const std::string reason = std::strerror(errno);
     ::close(fd);
-    throw config::InputError(named + ": cannot write (" + reason + ")");
+    throw OutputError(named + ": cannot write (" + reason + ")");
   }
   ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   std::FILE* f = ::fdopen(fd, "w");
   if (!f) {
     ::close(fd);
-    throw config::InputError(named + ": cannot write (" + std::strerror(errno) + ")");
+    throw OutputError(named + ": cannot write (" + std::strerror(errno) + ")");
   }
   return f;
 }

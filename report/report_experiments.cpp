@@ -48,6 +48,16 @@ constexpr FigureEntry kFigures[] = {
      1300, 1150},
 };
 
+}  // namespace
+
+std::vector<std::string> figure_stems() {
+  std::vector<std::string> stems;
+  for (const FigureEntry& e : kFigures) stems.push_back(e.stem);
+  return stems;
+}
+
+namespace {
+
 FigureSection figure_section(const FigureEntry& entry, FigureContent&& content) {
   FigureSection s;
   s.heading = entry.heading;

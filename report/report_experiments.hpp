@@ -43,4 +43,8 @@ struct ReportContent {
 // Throws InputError for bad scenarios or gains.
 ReportContent build_report(const ReportInputs& inputs);
 
+// The stems of every figure build_report draws (data/<stem>.dat, plots/<stem>.gp, <stem>.png),
+// known before any flight is flown.
+std::vector<std::string> figure_stems();
+
 }  // namespace ladrc::report

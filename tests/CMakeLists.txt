@@ -25,7 +25,7 @@ add_dependencies(ladrc_tests ladrc-tune)
 # rest. One label per test: gtest_discover_tests flattens a list of labels. One discovery
 # per label, filtering by suite name.
 set(LADRC_CLI_SUITES "Cli*:BadInputCli*:OutputSafety*:TraceReplay*:TuneClusterCli*")
-set(LADRC_SLOW_CLI_SUITES "BadInputCli*:CliTune*:CliResume*:CliReport*:CliSimulate*")
+set(LADRC_SLOW_CLI_SUITES "BadInputCli*:CliTune*:CliResume*:CliReport*:CliSimulate*:CliOutputSet*")
 gtest_discover_tests(ladrc_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*-${LADRC_CLI_SUITES}:Mpi*"
                      PROPERTIES TIMEOUT 300 LABELS unit)
 gtest_discover_tests(ladrc_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${LADRC_CLI_SUITES}-${LADRC_SLOW_CLI_SUITES}"

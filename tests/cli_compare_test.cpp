@@ -79,4 +79,18 @@ TEST(CliCompare, BadArgumentsExitTwoNamingThemAndWriteNothing) {
   EXPECT_NE(r.output.find("nlopt:NOPE"), std::string::npos) << r.output;
 }
 
+TEST(CliCompare, AMethodRefusingTheProblemExitsTwoNamingTheOptimiser) {
+  // LN_NEWUOA needs two dimensions or more: NLopt refuses a one-dimensional problem with
+  // INVALID_ARGS once the run starts, which is the argument's fault, not an internal error.
+  TempDir dir;
+  const auto r = run_cli(
+      "compare --problem sphere --dim 1 --optimizers pso,nlopt:LN_NEWUOA --seeds 1 --budget 40 "
+      "--quiet --out " +
+      dir.file("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--optimizers nlopt:LN_NEWUOA: "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out") + "/compare.json"));
+}
+
 }  // namespace

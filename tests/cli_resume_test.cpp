@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 
@@ -14,6 +15,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "config/input_file.hpp"
+#include "output/directory_lock.hpp"
 #include "test_support.hpp"
 
 namespace ladrc {
@@ -134,6 +137,45 @@ TEST_F(CliResume, ResumeOfAnEmptyPathOrWithAnotherOutExitsTwo) {
   EXPECT_NE(elsewhere.output.find("--out"), std::string::npos) << elsewhere.output;
   EXPECT_FALSE(std::filesystem::exists(other));
   EXPECT_EQ(read_text(checkpoint), pristine);
+}
+
+// The checksum as the tool computes it (tuning/checkpoint.cpp), so that a test can make an
+// edit the checksum alone would not catch.
+json with_checksum(json document) {
+  document.erase("checksum");
+  document["checksum"] = config::hash_hex(config::fnv1a64(document.dump()));
+  return document;
+}
+
+TEST_F(CliResume, CheckpointOfAnotherBuildExitsTwoNamingBothVersions) {
+  const json original = json::parse(pristine);
+  ASSERT_TRUE(original.contains("tool_version"));
+  json other = original;
+  other["tool_version"] = "0.0.9 (build 0123456789ab)";
+  std::ofstream(checkpoint, std::ios::trunc) << with_checksum(other).dump();
+  const CommandResult r = resume();
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("written by ladrc-tune 0.0.9 (build 0123456789ab), this is ladrc-tune "), std::string::npos)
+      << r.output;
+  // The same document with the build's own identity resumes: the edit, not the checksum, was refused.
+  std::ofstream(checkpoint, std::ios::trunc) << with_checksum(original).dump();
+  EXPECT_EQ(resume().exit_code, 0);
+}
+
+TEST_F(CliResume, ResumeOfALockedDirectoryExitsTwoNamingTheHolderBeforeReadingTheCheckpoint) {
+  // A damaged checkpoint under a held lock: the run holding it may be mid-way through writing
+  // it, so the lock is what a second run must report.
+  std::ofstream(checkpoint, std::ios::trunc) << "{ not yet";
+  {
+    const output::DirectoryLock held(out, "--out");
+    const CommandResult r = resume();
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(std::to_string(::getpid())), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("not valid JSON"), std::string::npos) << r.output;
+  }
+  const CommandResult unlocked = resume();
+  EXPECT_EQ(unlocked.exit_code, 2) << unlocked.output;
+  EXPECT_NE(unlocked.output.find("checkpoint.json"), std::string::npos) << unlocked.output;
 }
 
 }  // namespace

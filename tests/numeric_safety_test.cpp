@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "config/gains_file.hpp"
@@ -103,6 +104,57 @@ TEST(NumericSafety, FlyingIntoTheGroundEndsEarlyWithAFinitePenalty) {
     EXPECT_TRUE(std::isfinite(cost));
     EXPECT_GE(cost, objectives::CostSpec{}.divergence_penalty);
   }
+}
+
+// A controller whose state turns non-finite mid-flight (an observer overflowing, a NaN
+// measurement fed through): from period `at` on, its commands carry NaN in the tilt command
+// the position loop hands the attitude loop, as a poisoned state would give.
+template <class Cascade>
+struct PoisonedAt {
+  const Cascade& inner;
+  int at;
+  struct State {
+    decltype(std::declval<const Cascade&>().initial_state(std::declval<control::Measurement<double>>())) inner;
+    int k = 0;
+  };
+  State initial_state(const control::Measurement<double>& y) const { return {inner.initial_state(y), 0}; }
+  control::CascadeCommand<double> step(State& s, const control::Measurement<double>& y,
+                                       const control::Setpoint<double>& sp) const {
+    control::CascadeCommand<double> c = inner.step(s.inner, y, sp);
+    if (s.k++ >= at) c.ux = std::numeric_limits<double>::quiet_NaN();
+    return c;
+  }
+};
+
+// Counts the periods a trace would hold and whether any of them had a non-finite number.
+struct FiniteRowsRecorder {
+  int rows = 0;
+  bool all_finite = true;
+  template <class Record>
+  void record(const Record& r) {
+    ++rows;
+    for (double v : r.state) all_finite &= std::isfinite(v);
+    for (double v : r.command.U) all_finite &= std::isfinite(v);
+    all_finite &= std::isfinite(r.command.ux) && std::isfinite(r.command.uy);
+    for (double v : r.rotor_speeds) all_finite &= std::isfinite(v);
+  }
+};
+
+TEST(NumericSafety, AControllerStateTurningNonFiniteEndsTheFlightThereAsDivergedWithNoNonFiniteRow) {
+  const config::LoadedScenario loaded =
+      config::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
+  const simulation::PreparedScenario prepared = simulation::prepare_scenario(loaded.scenario, loaded.plant);
+  const auto cascade = objectives::make_ladrc_cascade(loaded.plant, config::hand_picked_gains().ladrc);
+  const int at = 250;
+  FiniteRowsRecorder recorder;
+  const simulation::RolloutMetrics m = simulation::fly(prepared, PoisonedAt<decltype(cascade)>{cascade, at}, recorder);
+  ASSERT_TRUE(m.diverged);
+  EXPECT_EQ(m.reason, simulation::DivergenceReason::kNonFinite);
+  EXPECT_EQ(m.steps, at);
+  EXPECT_NEAR(m.flown_time, at * loaded.plant.sample_time, 1e-9);
+  EXPECT_EQ(recorder.rows, at) << "the poisoned period is not flown, nor recorded";
+  EXPECT_TRUE(recorder.all_finite);
+  EXPECT_TRUE(std::isfinite(objectives::rollout_cost(objectives::CostSpec{}, m)));
 }
 
 // Every corner of the stage's box (the optimiser's walls, where particles pile up with

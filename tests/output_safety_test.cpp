@@ -275,6 +275,34 @@ TEST(OutputSafety, LogJsonlRefusesTheRunsOwnInputsAndAMissingDirectoryBeforeCrea
   EXPECT_FALSE(fs::exists(dir.file("out")));
 }
 
+TEST(OutputSafety, TuneWithLogJsonlOnStdoutWritesOnlyJsonLinesThereAndTheTableToStderr) {
+  TempDir dir;
+  const std::string job = dir.write("job.json", small_job(dir).dump(2));
+  const auto log = run_in(dir.path().string(), "tune " + job + " --out out --log-jsonl -", false);
+  ASSERT_EQ(log.exit_code, 0) << log.output;
+  std::istringstream lines(log.output);
+  std::string line;
+  int parsed = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_TRUE(json::accept(line)) << "not a JSON line on stdout: " << line;
+    ++parsed;
+  }
+  EXPECT_GT(parsed, 0);
+  const auto both = run_in(dir.path().string(), "tune " + job + " --out out --log-jsonl -", true);
+  EXPECT_NE(both.output.find("| cascade | loop |"), std::string::npos) << "the table went nowhere:\n" << both.output;
+}
+
+TEST(OutputSafety, LogJsonlToAFifoNobodyReadsExitsOneNamingIt) {
+  TempDir dir;
+  const std::string fifo = dir.file("fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string job = dir.write("job.json", small_job(dir).dump(2));
+  const auto r = run_cli("tune " + job + " --quiet --out " + dir.file("out") + " --log-jsonl " + fifo);
+  EXPECT_EQ(r.exit_code, 1) << r.output;  // an output that cannot be written, as for --metrics
+  EXPECT_NE(r.output.find(fifo + ": is a FIFO that no process is reading"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(fifo)));
+}
+
 // The six outputs' bytes (a missing file as ""), less the wall times that differ between two
 // runs of one job: table.md's last line and history.csv's wall_seconds column.
 std::map<std::string, std::string> set_bytes(const std::string& out) {

@@ -6,6 +6,7 @@
 #include "config/input_file.hpp"
 #include "config/job_files.hpp"
 #include "output/atomic_file.hpp"
+#include "output/version.hpp"
 
 namespace ladrc::tuning {
 namespace {
@@ -16,6 +17,8 @@ std::string checksum_of(config::Json document) {
   document.erase("checksum");
   return config::hash_hex(config::fnv1a64(document.dump()));
 }
+
+std::string tool_identity() { return std::string(output::kToolVersion) + " (build " + output::kBuildId + ")"; }
 
 const config::Json& member(const config::Json& j, const char* key, bool (config::Json::*is)() const noexcept,
                            const char* type, const std::string& path) {
@@ -31,10 +34,16 @@ void Checkpoint::save(const std::string& dir, bool sync) const {
   for (const auto& batches : stage_batches) stages.push_back(batches_to_json(batches));
   config::Json files = config::Json::array();
   for (const config::InputFile& f : inputs) files.push_back({{"path", f.path}, {"fnv1a64", config::hash_hex(f.hash)}});
-  config::Json j = {
-      {"format", "ladrc-checkpoint"}, {"version", kVersion},      {"complete", complete}, {"job_source", job_source},
-      {"job_base_dir", job_base_dir}, {"only_stage", only_stage}, {"job_text", job_text}, {"inputs", files},
-      {"stage_batches", stages}};
+  config::Json j = {{"format", "ladrc-checkpoint"},
+                    {"version", kVersion},
+                    {"complete", complete},
+                    {"job_source", job_source},
+                    {"tool_version", tool_identity()},
+                    {"job_base_dir", job_base_dir},
+                    {"only_stage", only_stage},
+                    {"job_text", job_text},
+                    {"inputs", files},
+                    {"stage_batches", stages}};
   j["checksum"] = checksum_of(j);
   output::write_file_atomically(path_in(dir), j.dump() + "\n", sync);
 }
@@ -60,6 +69,16 @@ Checkpoint Checkpoint::load(const std::string& dir) {
                              ": its content does not match its checksum: the checkpoint was edited or damaged since "
                              "ladrc-tune wrote it, and resuming would replay costs no run computed; start the run "
                              "afresh");
+  // Another build of the tool may fly a batch differently: replaying its logged costs would
+  // then finish with gains neither build would return. (Checkpoints of version 2 written
+  // before this key existed carry none and are taken as this build's.)
+  if (j.contains("tool_version")) {
+    const std::string tool = member(j, "tool_version", &config::Json::is_string, "a string", path).get<std::string>();
+    if (tool != tool_identity())
+      throw config::InputError(path + ": written by ladrc-tune " + tool + ", this is ladrc-tune " + tool_identity() +
+                               ": the logged costs were flown by other code, so a resume could finish with gains "
+                               "neither version returns; resume with that version or start the run afresh");
+  }
   Checkpoint c;
   c.complete = member(j, "complete", &config::Json::is_boolean, "true or false", path).get<bool>();
   c.job_source = member(j, "job_source", &config::Json::is_string, "a string", path).get<std::string>();

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "config/input_error.hpp"
@@ -417,18 +418,40 @@ const std::vector<std::string>& tune_output_names() {
   return names;
 }
 
-output::DirectoryLock claim_tune_directory(const std::string& dir, const std::string& flag) {
-  std::vector<std::string> names = tune_output_names();
-  output::check_file_set(dir, names, flag);
+namespace {
+
+// An output name or checkpoint.json occupied by something tune does not replace.
+void check_tune_directory(const std::string& dir, const std::string& flag) {
+  output::check_file_set(dir, tune_output_names(), flag);
   const std::string checkpoint = Checkpoint::path_in(dir);
   struct stat st {};
   if (::lstat(checkpoint.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
     throw config::InputError(flag + " " + checkpoint + ": exists and is " + output::file_type_name(st.st_mode) +
                              "; tune replaces only its own outputs: remove it or choose another --out");
-  output::prepare_output_directory(dir, flag);
-  output::DirectoryLock lock(dir, flag);
+}
+
+}  // namespace
+
+std::optional<output::DirectoryLock> lock_tune_directory(const std::string& dir, const std::string& flag) {
+  check_tune_directory(dir, flag);
+  struct stat st {};
+  const std::string lock_file = (std::filesystem::path(dir) / output::DirectoryLock::kFileName).string();
+  if (::lstat(lock_file.c_str(), &st) != 0) return std::nullopt;
+  return std::optional<output::DirectoryLock>(std::in_place, dir, flag, output::DirectoryLock::Holder::kRecordLater);
+}
+
+void settle_tune_directory(output::DirectoryLock& lock, const std::string& dir) {
+  lock.record_holder();
+  std::vector<std::string> names = tune_output_names();
   names.push_back("checkpoint.json");
   output::remove_stale_generations(dir, names);
+}
+
+output::DirectoryLock claim_tune_directory(const std::string& dir, const std::string& flag) {
+  check_tune_directory(dir, flag);
+  output::prepare_output_directory(dir, flag);
+  output::DirectoryLock lock(dir, flag, output::DirectoryLock::Holder::kRecordLater);
+  settle_tune_directory(lock, dir);
   return lock;
 }
 

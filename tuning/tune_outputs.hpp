@@ -10,6 +10,7 @@
 //   metrics.json per stage and scenario: metrics of the job's initial gains, of the gains
 //                the stage was handed, of the stage's tuned gains, and of the final gains
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,14 @@ const std::vector<std::string>& tune_output_names();
 // for this process (a second run exits 2 naming the holder's pid) and removes what a killed
 // run left. The lock lasts as long as the returned object.
 output::DirectoryLock claim_tune_directory(const std::string& dir, const std::string& flag);
+
+// The two halves of claim_tune_directory, for `--resume`, which reads its checkpoint under
+// the lock and may still be refused: lock_tune_directory checks and locks DIR and writes
+// nothing — nullopt when DIR has no lock file yet, which no run can then be holding (the
+// caller claims the directory once the checkpoint passed); settle_tune_directory then
+// records the holder and removes what a killed run left.
+std::optional<output::DirectoryLock> lock_tune_directory(const std::string& dir, const std::string& flag);
+void settle_tune_directory(output::DirectoryLock& lock, const std::string& dir);
 
 // Commits all six as one set, then saves `checkpoint` (marked complete by run_tune) into DIR,
 // so that the file says complete only beside the outputs it produced. Throws OutputError
