@@ -9,6 +9,7 @@
 #   P/include/ladrc/control/*.hpp          the runtime headers (include root P/include)
 #   P/share/ladrc/cmake/ladrc*.cmake       package config, version and exported targets
 #   P/bin/ladrc-tune                       the tuner, so the prefix can regenerate gains.hpp
+#   P/lib/ladrc-tune/ladrc-tune-pagmo.so   its pagmo2 peers, loaded when one is named (with pagmo2)
 #   P/share/doc/ladrc-tune/integration.md      how to consume it
 # The package is architecture independent (header-only runtime): it lives under share/, and
 # its version file does not check the consumer's pointer size.
@@ -42,4 +43,8 @@ install(FILES ${PROJECT_SOURCE_DIR}/docs/integration.md DESTINATION ${CMAKE_INST
 
 if(LADRC_INSTALL_TOOL)
   install(TARGETS ladrc-tune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(TARGET ladrc_pagmo_peers)
+    # Where the tool looks for it: the same place relative to bin/ (optimizer/pagmo/).
+    install(TARGETS ladrc_pagmo_peers LIBRARY DESTINATION ${LADRC_PAGMO_MODULE_INSTALL_DIR})
+  endif()
 endif()

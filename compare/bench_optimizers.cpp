@@ -56,6 +56,12 @@ optimizer::OptionIssues validate_bench_optimizer(const optimizer::OptimizerOptio
     issue.field = issue.field == "population" ? "pso.swarm_size" : "name";
     issues.push_back(std::move(issue));
   }
+  // A valid pagmo: name loads the module now, so that a missing one is bad input before any
+  // run rather than a failure after the others have run.
+  if (issues.empty()) {
+    const std::string module_error = optimizer::pagmo_module_error();
+    if (!module_error.empty()) issues.push_back({"name", options.name, module_error});
+  }
 #else
   issues.push_back({"name", options.name,
                     "this build has no pagmo2 (install libpagmo-dev, e.g. with scripts/deps.sh, and reconfigure)"});

@@ -19,7 +19,8 @@ bool have_pagmo();
 std::vector<std::string> bench_optimizer_names();
 // Every issue of `options` for its optimiser, fields named as OptimizerOptions::validate
 // does (a pagmo population issue is reported as pso.swarm_size, which sets it). A pagmo:
-// name in a build without pagmo2 is an issue on "name" saying so.
+// name in a build without pagmo2, or whose module cannot be loaded (it is loaded here, once:
+// optimizer/pagmo/pagmo_module.hpp), is an issue on "name" saying so.
 optimizer::OptionIssues validate_bench_optimizer(const optimizer::OptimizerOptions& options);
 // Runs it; throws std::invalid_argument listing every issue if the options are invalid.
 optimizer::Summary minimize_bench_optimizer(const optimizer::Problem& problem,

@@ -16,6 +16,10 @@ target_compile_definitions(ladrc_tests PRIVATE
 if(LADRC_MPI_TESTS)
   target_compile_definitions(ladrc_tests PRIVATE LADRC_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+if(TARGET ladrc::optimizer_pagmo)
+  # The pagmo peers' tests (optimizer_pagmo_adapter_test.cpp) and the module they load.
+  target_link_libraries(ladrc_tests PRIVATE ladrc::optimizer_pagmo)
+endif()
 ladrc_target_defaults(ladrc_tests)
 add_dependencies(ladrc_tests ladrc-tune)
 # Labels (README "Building and testing by hand"): `unit` runs no process of ours (seconds:

@@ -1,3 +1,5 @@
+// The pagmo peers' module (ladrc-tune-pagmo.so): the only code that includes pagmo2, loaded
+// by pagmo_loader.cpp when a pagmo: optimiser is first checked or run (pagmo_module.hpp).
 #include "optimizer/pagmo/pagmo_adapter.hpp"
 
 #include <pagmo/algorithm.hpp>
@@ -14,34 +16,18 @@
 #include <pagmo/types.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 
 #include "optimizer/counted_objective.hpp"
+#include "optimizer/pagmo/pagmo_module.hpp"
 #include "optimizer/random_stream.hpp"
 #include "optimizer/run_recorder.hpp"
 
 namespace ladrc::optimizer {
 namespace {
-
-struct AlgorithmInfo {
-  const char* name;
-  std::size_t min_population;  // pagmo's own minimum, checked up front for a clear message
-};
-
-constexpr AlgorithmInfo kAlgorithms[] = {
-    {"pso", 2}, {"pso_gen", 2}, {"cmaes", 5}, {"sade", 7}, {"de1220", 7},
-};
-
-const AlgorithmInfo* find_algorithm(std::string_view name) {
-  for (const AlgorithmInfo& a : kAlgorithms) {
-    if (name == a.name) return &a;
-  }
-  return nullptr;
-}
 
 // Unwinds pagmo's evolve() once a stopping criterion is met (pagmo has no way to stop a
 // run between two fitness calls). Never escapes minimize_pagmo.
@@ -167,57 +153,10 @@ unsigned generations_for(const StoppingCriteria& stop, std::size_t population) {
   return unsigned(g);
 }
 
-}  // namespace
-
-OptionIssues PagmoOptions::validate() const {
-  OptionIssues issues;
-  const AlgorithmInfo* a = find_algorithm(algorithm);
-  if (a == nullptr) {
-    std::string names;
-    for (const std::string& n : pagmo_algorithm_names()) names += (names.empty() ? "" : ", ") + n;
-    issues.push_back({"algorithm", algorithm, "must be one of " + names});
-  } else if (population < a->min_population) {
-    issues.push_back({"population", issue_value(population),
-                      "must be >= " + std::to_string(a->min_population) + " for pagmo's " + algorithm});
-  }
-  if (population > std::numeric_limits<unsigned>::max()) {
-    issues.push_back({"population", issue_value(population), "must fit pagmo's unsigned population size"});
-  }
-  return issues;
-}
-
-bool is_pagmo_spec(std::string_view spec) { return spec.substr(0, 6) == "pagmo:"; }
-
-bool parse_pagmo_spec(std::string_view spec, PagmoOptions& options, std::string& error) {
-  if (!is_pagmo_spec(spec)) {
-    error = "must start with pagmo:";
-    return false;
-  }
-  std::string name(spec.substr(6));
-  for (char& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if (find_algorithm(name) == nullptr) {
-    std::string names;
-    for (const std::string& n : pagmo_algorithm_names()) names += (names.empty() ? "" : ", ") + n;
-    error = "unknown pagmo algorithm \"" + name + "\" (expected one of " + names + ")";
-    return false;
-  }
-  options.algorithm = name;
-  return true;
-}
-
-std::vector<std::string> pagmo_algorithm_names() {
-  std::vector<std::string> out;
-  for (const AlgorithmInfo& a : kAlgorithms) out.emplace_back(a.name);
-  return out;
-}
-
-Summary minimize_pagmo(const Problem& problem, const PagmoOptions& options, const StoppingCriteria& stop,
-                       std::uint64_t seed) {
-  OptionIssues issues;
-  append_prefixed(issues, options.validate(), "pagmo");
-  append_prefixed(issues, stop.validate(), "stop");
-  if (!issues.empty()) throw std::invalid_argument(options.canonical_name() + ": invalid options: " + join(issues));
-
+// minimize_pagmo's body, called through the module's entry point by the loader
+// (pagmo_loader.cpp), which has validated the options and the stopping criteria.
+Summary run_pagmo(const Problem& problem, const PagmoOptions& options, const StoppingCriteria& stop,
+                  std::uint64_t seed) {
   RandomStream seeds(seed, 0, 0, StreamPurpose::kPagmoSeed);
   const auto population_seed = static_cast<unsigned>(seeds.next() >> 32);
   const auto algorithm_seed = static_cast<unsigned>(seeds.next() >> 32);
@@ -248,4 +187,12 @@ Summary minimize_pagmo(const Problem& problem, const PagmoOptions& options, cons
   return state.recorder.finish(options.canonical_name(), reason, message);
 }
 
+constexpr PagmoModule kModule{kPagmoModuleAbi, kPagmoModuleBuild, &run_pagmo};
+
+}  // namespace
 }  // namespace ladrc::optimizer
+
+// The module's one exported symbol (pagmo_module.hpp); everything else in it is hidden.
+extern "C" __attribute__((visibility("default"))) const ladrc::optimizer::PagmoModule* ladrc_pagmo_module() {
+  return &ladrc::optimizer::kModule;
+}

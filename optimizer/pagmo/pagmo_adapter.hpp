@@ -3,7 +3,10 @@
 // budget (the `pagmo:<NAME>` optimisers of `ladrc-tune compare` and `optimize`).
 //
 // This adapter is its own library (ladrc::optimizer_pagmo), built only when CMake finds
-// pagmo2: the core library never depends on it (DESIGN.md: pagmo2 is a bench peer).
+// pagmo2: the core library never depends on it (DESIGN.md: pagmo2 is a bench peer). The
+// names and options below need no pagmo2 (pagmo_options.cpp); minimize_pagmo runs pagmo2 in
+// a module loaded on its first call, so a run that names no pagmo peer never loads libpagmo
+// (pagmo_module.hpp: its load costs ~60 ms).
 //
 // Names: pagmo:pso, pagmo:pso_gen, pagmo:cmaes, pagmo:sade, pagmo:de1220, each with
 // pagmo's own defaults except
@@ -66,7 +69,13 @@ bool parse_pagmo_spec(std::string_view spec, PagmoOptions& options, std::string&
 // The algorithm names accepted after "pagmo:".
 std::vector<std::string> pagmo_algorithm_names();
 
-// Throws std::invalid_argument listing every issue if options or stop are invalid; rethrows
+// Loads the pagmo peers' module if it is not loaded yet (once per process). Returns "" when
+// it is loaded, else why not, naming the module's path: a missing or foreign module is bad
+// installation, reported before any run (compare::validate_bench_optimizer).
+std::string pagmo_module_error();
+
+// Throws std::invalid_argument listing every issue if options or stop are invalid, and
+// std::runtime_error with pagmo_module_error() if the module cannot be loaded; rethrows
 // whatever the objective threw.
 Summary minimize_pagmo(const Problem& problem, const PagmoOptions& options, const StoppingCriteria& stop,
                        std::uint64_t seed);
