@@ -3,7 +3,8 @@
 #   1. install the built project to a temporary prefix;
 #   2. check that the installed runtime headers include nothing but the standard library
 #      and each other (by file name, beside themselves);
-#   3. tune configs/quick.json with the installed ladrc-tune to get a fresh gains.hpp;
+#   3. tune configs/quick.json with the installed ladrc-tune to get a fresh gains.hpp (and,
+#      in a build with pagmo2, run a pagmo: peer, which it loads from its installed module);
 #   4. copy examples/consumer out of the tree, configure it against the prefix alone
 #      (find_package(ladrc CONFIG REQUIRED)), build it warning-free as C++17 without
 #      exceptions, with the controller in float and in double, its include root -I PREFIX/include
@@ -44,6 +45,12 @@ done < <(grep -rh --include='*.hpp' -H '^[[:space:]]*#[[:space:]]*include' "$PRE
 
 "$PREFIX/bin/ladrc-tune" tune "$LADRC_ROOT/configs/quick.json" --quiet --threads 2 --out "$WORK/gains" \
   || fail "tuning configs/quick.json"
+# A build with pagmo2 installs its pagmo: peers as a module the tool loads from beside itself
+# (docs/optimizer.md): where the built tool runs one, the installed tool must too.
+pagmo_run=(optimize --problem sphere --dim 2 --optimizer pagmo:cmaes --budget 20 --threads 1)
+if "$BUILD_DIR/bin/ladrc-tune" "${pagmo_run[@]}" >/dev/null 2>&1; then
+  "$PREFIX/bin/ladrc-tune" "${pagmo_run[@]}" >/dev/null || fail "the installed ladrc-tune cannot run its pagmo: peers"
+fi
 [ -f "$WORK/gains/gains.hpp" ] || fail "tune wrote no gains.hpp"
 
 cp -r "$LADRC_ROOT/examples/consumer" "$WORK/consumer"

@@ -1,5 +1,5 @@
 // The pagmo: peers of `compare` and `optimize` as a user meets them: libpagmo is loaded only
-// by a run that names one (optimizer/pagmo/pagmo_module.hpp: its load costs ~60 ms), and a
+// by a run that names one (optimizer/pagmo/pagmo_module.hpp: its load costs ~55 ms), and a
 // bad name or a missing module is bad input naming the option. Compiled only in a build that
 // found pagmo2 (LADRC_HAVE_PAGMO, set by linking ladrc::optimizer_pagmo).
 
@@ -58,9 +58,9 @@ TEST(CliPagmoPeers, ExitTwoNamingTheOptionWithoutLoadingPagmoWhenTheNameIsUnknow
   EXPECT_FALSE(loads_libpagmo(r));
 
   TempDir dir;
-  expect_refused("compare " + source_path("configs/quick.json") + " --optimizers hpso,pagmo:NOPE --out " +
-                     dir.file("out"),
-                 "--optimizers pagmo:NOPE");
+  expect_refused(
+      "compare " + source_path("configs/quick.json") + " --optimizers hpso,pagmo:NOPE --out " + dir.file("out"),
+      "--optimizers pagmo:NOPE");
   EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
 }
 

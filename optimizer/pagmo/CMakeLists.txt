@@ -3,7 +3,7 @@
 #   ladrc::optimizer_pagmo  static, linked by the app (compare, optimize) and the tests: the
 #                           names and options, and minimize_pagmo, which dlopens
 #   ladrc_pagmo_peers       the module ladrc-tune-pagmo.so: the adapter, the only code that
-#                           links libpagmo, whose load costs every process ~60 ms.
+#                           links libpagmo, whose load costs every process ~55 ms.
 # ladrc::optimizer never depends on either; both are built only when CMake found pagmo2.
 
 # The module's place relative to the tool's directory: the install layout's, which the build

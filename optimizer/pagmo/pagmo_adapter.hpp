@@ -6,7 +6,7 @@
 // pagmo2: the core library never depends on it (DESIGN.md: pagmo2 is a bench peer). The
 // names and options below need no pagmo2 (pagmo_options.cpp); minimize_pagmo runs pagmo2 in
 // a module loaded on its first call, so a run that names no pagmo peer never loads libpagmo
-// (pagmo_module.hpp: its load costs ~60 ms).
+// (pagmo_module.hpp: its load costs ~55 ms).
 //
 // Names: pagmo:pso, pagmo:pso_gen, pagmo:cmaes, pagmo:sade, pagmo:de1220, each with
 // pagmo's own defaults except

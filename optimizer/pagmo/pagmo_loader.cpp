@@ -49,9 +49,9 @@ LoadedModule load_module() {
   const PagmoModule* module = reinterpret_cast<PagmoModuleEntry>(entry)();
   if (module == nullptr || module->abi != kPagmoModuleAbi || module->build == nullptr ||
       std::strcmp(module->build, kPagmoModuleBuild) != 0 || module->minimize == nullptr) {
-    fail(std::string("was built for another ladrc-tune (module: ") +
-         (module && module->build ? module->build : "?") + ", abi " + std::to_string(module ? module->abi : 0) +
-         "; tool: " + kPagmoModuleBuild + ", abi " + std::to_string(kPagmoModuleAbi) + ")");
+    fail(std::string("was built for another ladrc-tune (module: ") + (module && module->build ? module->build : "?") +
+         ", abi " + std::to_string(module ? module->abi : 0) + "; tool: " + kPagmoModuleBuild + ", abi " +
+         std::to_string(kPagmoModuleAbi) + ")");
     return loaded;
   }
   loaded.module = module;

@@ -3,7 +3,7 @@
 //
 // Why a module: libpagmo's static initialisers copy its CEC 2013/2014 test-suite tables
 // (about 16 MB of constants in its .rodata) into heap vectors when the library is loaded,
-// ~60 ms of page faults and memcpy before main(), whether or not a pagmo peer is used
+// ~55 ms of page faults and memcpy before main(), whether or not a pagmo peer is used
 // (docs/hardening.md). So the code that includes pagmo (pagmo_adapter.cpp) is a shared
 // module that only minimize_pagmo() dlopens, the first time a pagmo: name is checked or run;
 // names and options are parsed without it (pagmo_options.cpp).
