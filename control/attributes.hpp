@@ -9,3 +9,13 @@
 #else
 #define LADRC_NODISCARD(reason) [[nodiscard]]
 #endif
+
+// A small law or helper that must be inlined into its caller: instantiated with a simulator's
+// lane type (eight values in four registers) the compiler's size estimate keeps it out of line,
+// and every operand and result then makes a round trip through memory (docs/benchmarks.md,
+// "Rollout maths written once"). Plain inline for compilers without the GNU attribute.
+#if defined(__GNUC__)
+#define LADRC_ALWAYS_INLINE [[gnu::always_inline]] inline
+#else
+#define LADRC_ALWAYS_INLINE inline
+#endif

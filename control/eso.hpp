@@ -71,8 +71,8 @@ struct EsoCoefficients {
 // array filled element by element: the vectoriser would read such an array back as pairs,
 // which stalls on the stores it just made.
 template <class T, int Order>
-std::array<T, Order + 1> eso_estimate(const EsoCoefficients<T, Order>& c, const EsoState<T, Order>& s,
-                                      const T& y) noexcept {
+LADRC_ALWAYS_INLINE std::array<T, Order + 1> eso_estimate(const EsoCoefficients<T, Order>& c,
+                                                          const EsoState<T, Order>& s, const T& y) noexcept {
   const T& ts = c.sample_time;
   const T& b0 = c.b0;
   const std::array<T, Order + 1>& l = c.correction;

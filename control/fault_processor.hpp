@@ -158,9 +158,7 @@ template <class T, class V>
 std::array<V, 4> fault_processor_update(const FaultProcessorLaw<T>& law, FaultProcessorState<V>& s,
                                         const Measurement<V>& y, const std::array<V, 4>& u) noexcept {
   using Mask = MaskOf<V>;
-  const Mask accepted =
-      all_true(is_finite(u[0]), is_finite(u[1]), is_finite(u[2]), is_finite(u[3]), is_finite(y.phi), is_finite(y.dphi),
-               is_finite(y.theta), is_finite(y.dtheta), is_finite(y.dpsi), is_finite(y.dz));
+  const Mask accepted = all_finite(u[0], u[1], u[2], u[3], y.phi, y.dphi, y.theta, y.dtheta, y.dpsi, y.dz);
   // The estimate, from the measurement of the last accepted period (kept where not primed).
   const Mask estimating = accepted & s.primed;
   const Measurement<V>& p = s.y_prev;

@@ -59,7 +59,7 @@ T ladrc_update(const LadrcLaw<T, Order>& law, EsoState<T, Order>& s, const T& y,
   T u0 = law.kp * (r - z[0]);
   if constexpr (Order == 2) u0 -= law.kd * z[1];
   const T u = clamp((u0 - z[Order]) * law.inverse_b0, law.u_min, law.u_max);
-  const auto ok = all_true(is_finite(y), is_finite(r), u == u);
+  const auto ok = all_true(all_finite(y, r), u == u);
   for (int i = 0; i <= Order; ++i) s.z[i] = select(ok, z[i], s.z[i]);
   s.y_prev = select(ok, y, s.y_prev);
   s.u_prev = select(ok, u, s.u_prev);

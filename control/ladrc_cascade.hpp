@@ -68,26 +68,28 @@ using LoopTag = std::integral_constant<Loop, L>;
 template <class V, class StepLoop>
 CascadeCommand<V> ladrc_cascade_update(const Measurement<V>& y, const Setpoint<V>& r, const V& yaw_estimate,
                                        StepLoop&& step) noexcept {
-  CascadeCommand<V> cmd{};
+  // Every field is computed before the command is built whole: a command value-initialised
+  // and then overwritten field by field cost a lane type a 700-byte memset each period.
+  V vx_ref(0.0), vy_ref(0.0), ux(0.0), uy(0.0), theta_ref, phi_ref;
   if (r.attitude_mode) {
-    cmd.theta_ref = r.theta;
-    cmd.phi_ref = r.phi;
+    theta_ref = r.theta;
+    phi_ref = r.phi;
   } else {
-    cmd.vx_ref = step(LoopTag<Loop::kX>{}, y.x, r.x);
-    cmd.vy_ref = step(LoopTag<Loop::kY>{}, y.y, r.y);
-    cmd.ux = step(LoopTag<Loop::kVx>{}, y.dx, cmd.vx_ref);
-    cmd.uy = step(LoopTag<Loop::kVy>{}, y.dy, cmd.vy_ref);
+    vx_ref = step(LoopTag<Loop::kX>{}, y.x, r.x);
+    vy_ref = step(LoopTag<Loop::kY>{}, y.y, r.y);
+    ux = step(LoopTag<Loop::kVx>{}, y.dx, vx_ref);
+    uy = step(LoopTag<Loop::kVy>{}, y.dy, vy_ref);
     const V psi = select(is_finite(y.psi), y.psi, yaw_estimate);
-    const AttitudeSetpoint<V> a = tilt_to_attitude(cmd.ux, cmd.uy, psi);
-    cmd.theta_ref = a.theta;
-    cmd.phi_ref = a.phi;
+    const AttitudeSetpoint<V> a = tilt_to_attitude(ux, uy, psi);
+    theta_ref = a.theta;
+    phi_ref = a.phi;
   }
-  cmd.vz_ref = step(LoopTag<Loop::kZ>{}, y.z, r.z);
-  cmd.U[0] = step(LoopTag<Loop::kVz>{}, y.dz, cmd.vz_ref);
-  cmd.U[1] = step(LoopTag<Loop::kPhi>{}, y.phi, cmd.phi_ref);
-  cmd.U[2] = step(LoopTag<Loop::kTheta>{}, y.theta, cmd.theta_ref);
-  cmd.U[3] = step(LoopTag<Loop::kPsi>{}, y.psi, r.psi);
-  return cmd;
+  const V vz_ref = step(LoopTag<Loop::kZ>{}, y.z, r.z);
+  const V u1 = step(LoopTag<Loop::kVz>{}, y.dz, vz_ref);
+  const V u2 = step(LoopTag<Loop::kPhi>{}, y.phi, phi_ref);
+  const V u3 = step(LoopTag<Loop::kTheta>{}, y.theta, theta_ref);
+  const V u4 = step(LoopTag<Loop::kPsi>{}, y.psi, r.psi);
+  return {{u1, u2, u3, u4}, vx_ref, vy_ref, vz_ref, ux, uy, theta_ref, phi_ref};
 }
 
 template <class T>

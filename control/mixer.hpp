@@ -51,7 +51,7 @@ inline constexpr std::array<std::array<double, 4>, kCommandAxes> kAxisSigns{{{1.
 
 // Thrust squares s_i = alpha_i w_i^2 [rad^2/s^2] to U [N, N m, N m, N m] (2.4).
 template <class T, class V = T>
-std::array<V, 4> mix(const MixerGeometry<T>& g, const std::array<V, 4>& s) {
+inline std::array<V, 4> mix(const MixerGeometry<T>& g, const std::array<V, 4>& s) {
   static_assert(mixer_detail::kSameScalar<T, V>, "geometry and values in one scalar type");
   const T b = g.thrust_coeff;
   const T bl = b * g.arm_length;
@@ -62,7 +62,7 @@ std::array<V, 4> mix(const MixerGeometry<T>& g, const std::array<V, 4>& s) {
 
 // Unclamped w_i^2 [rad^2/s^2] that produce U exactly; entries may be negative.
 template <class T, class V = T>
-std::array<V, 4> inverse_mix(const MixerGeometry<T>& g, const std::array<V, 4>& u) {
+inline std::array<V, 4> inverse_mix(const MixerGeometry<T>& g, const std::array<V, 4>& u) {
   static_assert(mixer_detail::kSameScalar<T, V>, "geometry and values in one scalar type");
   const V s = u[0] / g.thrust_coeff;
   const V r = u[1] / (g.thrust_coeff * g.arm_length);
@@ -74,7 +74,7 @@ std::array<V, 4> inverse_mix(const MixerGeometry<T>& g, const std::array<V, 4>& 
 
 // w_i^2 clamped to [0, w_max^2]: the motors neither reverse nor exceed their limit.
 template <class T, class V = T>
-std::array<V, 4> clamp_rotor_squares(const MixerGeometry<T>& g, std::array<V, 4> squares) {
+inline std::array<V, 4> clamp_rotor_squares(const MixerGeometry<T>& g, std::array<V, 4> squares) {
   static_assert(mixer_detail::kSameScalar<T, V>, "geometry and values in one scalar type");
   const T upper = g.rotor_speed_max * g.rotor_speed_max;
   for (V& s : squares) s = clamp(s, V(T(0)), V(upper));

@@ -19,6 +19,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "attributes.hpp"
+
 namespace ladrc::control {
 
 template <class T>
@@ -53,6 +55,17 @@ constexpr T min(T a, T b) {
 template <class T, scalar_ops_detail::IfScalar<T> = 0>
 bool is_finite(T v) {
   return std::isfinite(v);
+}
+
+// Whether every value is finite (per element for a lane type): x - x is +0 for a finite x and
+// NaN for inf and NaN, and a sum holding a NaN is NaN, so the sum of the differences equals
+// itself exactly when all the values are finite. The same truth as all_true(is_finite(a),
+// is_finite(b), ...), at two operations a value instead of four for a lane type.
+template <class V, class... More>
+LADRC_ALWAYS_INLINE constexpr auto all_finite(const V& first, const More&... more) {
+  V sum = first - first;
+  ((sum = sum + (more - more)), ...);
+  return sum == sum;
 }
 
 // Every (all_true) or any (any_true) of several truths, each evaluated in full as & and | do

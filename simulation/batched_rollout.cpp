@@ -50,7 +50,7 @@ struct Workspace {
   explicit Workspace(const PreparedScenario& p) : metrics(p.scenario, p.events, metric_scales(p)) {}
 
   LaneState x;
-  LaneState y;  // the measurement, in the plant's state order
+  control::Measurement<Lanes> y;  // measure() writes it in place: the cascade reads it as it is
   lanes::CascadeLanes cascade;
   control::FaultProcessorState<Lanes> processor;
   MetricsAccumulatorOf<Lanes> metrics;
@@ -82,9 +82,10 @@ class LaneFlight {
     }
     measure(0);
     for (int l = 0; l < N; ++l) {
-      std::array<double, plant::kStateSize> measured;
-      for (int i = 0; i < plant::kStateSize; ++i) measured[i] = w.y[i][l];
-      const control::Measurement<double> y0 = control::measurement_from_state(measured);
+      control::Measurement<double> y0;
+      for (int i = 0; i < plant::kStateSize; ++i) {
+        y0.*control::kMeasurementSignals<double>[i] = (w.y.*control::kMeasurementSignals<Lanes>[i])[l];
+      }
       lanes::set_lane(w.cascade.state, l, cascades_[static_cast<std::size_t>(l < n ? l : 0)].initial_state(y0));
       if (processed) {
         const double hover_thrust = p_.nominal.mass * p_.nominal.gravity;
@@ -96,7 +97,7 @@ class LaneFlight {
     for (int k = 0; k < p_.steps && live > 0; ++k) {
       const double t = k * ts;
       if (k > 0) measure(k);
-      const control::Measurement<Lanes> y = control::measurement_from_state(w.y);
+      const control::Measurement<Lanes>& y = w.y;
       const ChannelValues& r = p_.references[static_cast<std::size_t>(k)];
       const control::CascadeCommand<Lanes> command = w.cascade.step(y, setpoint_from<Lanes>(s_, r));
       const std::array<Lanes, 4> mixer_command =
@@ -120,7 +121,9 @@ class LaneFlight {
   void measure(int k) {
     Workspace& w = ws_;
     const double* noise = p_.noise.empty() ? nullptr : p_.noise.at(k);
-    for (int i = 0; i < plant::kStateSize; ++i) w.y[i] = noise ? w.x[i] + noise[i] : w.x[i];
+    for (int i = 0; i < plant::kStateSize; ++i) {
+      w.y.*control::kMeasurementSignals<Lanes>[i] = noise ? w.x[i] + noise[i] : w.x[i];
+    }
   }
 
   // MetricsAccumulator::add for every lane on x_k (before the plant step); a step that ends
@@ -143,10 +146,11 @@ class LaneFlight {
     const double position_ref[3] = {r[0], r[1], r[2]};
     const DivergenceFlags<Mask> f = divergence_flags(s_.guard, ws_.x, position_ref, s_.attitude_mode);
     const Mask dead = f.any();
+    if (!dead.any()) return 0;  // dead_now is read only by shadow_dead_lanes, after end_lanes
     const int died = end_lanes(dead, t_end, out, [&](int l) {
       return first_reason(f.non_finite[l], f.tilt[l], f.ground_impact[l], f.runaway[l], f.spin[l]);
     });
-    if (dead.any()) shadow_dead_lanes();
+    shadow_dead_lanes();
     return died;
   }
 

@@ -50,7 +50,7 @@ struct NullRecorder {
 // The period's references as a cascade's setpoint, in the value type V of its loops (every
 // lane of a lane group flies the same references).
 template <class V = double>
-control::Setpoint<V> setpoint_from(const Scenario& s, const ChannelValues& r) {
+inline control::Setpoint<V> setpoint_from(const Scenario& s, const ChannelValues& r) {
   control::Setpoint<V> sp;
   sp.x = V(r[static_cast<int>(Channel::kX)]);
   sp.y = V(r[static_cast<int>(Channel::kY)]);

@@ -36,13 +36,13 @@ inline DivergenceReason first_reason(bool non_finite, bool tilt, bool ground_imp
 // z) of the reference; in attitude mode only z is held, so only the altitude error counts
 // toward a runaway.
 template <class X>
-auto divergence_flags(const DivergenceGuard& g, const X& x, const double* position_ref, bool attitude_mode) {
+inline auto divergence_flags(const DivergenceGuard& g, const X& x, const double* position_ref, bool attitude_mode) {
   using V = std::decay_t<decltype(x[0])>;
-  using control::is_finite;
   using std::abs;
   DivergenceFlags<control::MaskOf<V>> f;
-  f.non_finite = !is_finite(x[0]);
-  for (int i = 1; i < plant::kStateSize; ++i) f.non_finite = f.non_finite | !is_finite(x[i]);
+  f.non_finite = !control::all_finite(x[plant::kPhi], x[plant::kDphi], x[plant::kTheta], x[plant::kDtheta],
+                                      x[plant::kPsi], x[plant::kDpsi], x[plant::kX], x[plant::kDx], x[plant::kY],
+                                      x[plant::kDy], x[plant::kZ], x[plant::kDz]);
   f.tilt = control::any_true(abs(x[plant::kPhi]) > g.max_tilt, abs(x[plant::kTheta]) > g.max_tilt);
   f.ground_impact = x[plant::kZ] < g.ground_z;
   const V ex = attitude_mode ? V(0.0) : V(x[plant::kX] - position_ref[0]);
@@ -61,13 +61,9 @@ auto divergence_flags(const DivergenceGuard& g, const X& x, const double* positi
 // and flown on, so the flight ends before that period instead (a finite flight never has one,
 // so none of its bits changes).
 template <class V>
-control::MaskOf<V> non_finite_command(const control::CascadeCommand<V>& c, const std::array<V, 4>& mixer) {
-  using control::is_finite;
-  control::MaskOf<V> bad =
-      control::any_true(!is_finite(c.vx_ref), !is_finite(c.vy_ref), !is_finite(c.vz_ref), !is_finite(c.ux),
-                        !is_finite(c.uy), !is_finite(c.theta_ref), !is_finite(c.phi_ref));
-  for (int i = 0; i < 4; ++i) bad = control::any_true(bad, !is_finite(c.U[i]), !is_finite(mixer[i]));
-  return bad;
+inline control::MaskOf<V> non_finite_command(const control::CascadeCommand<V>& c, const std::array<V, 4>& mixer) {
+  return !control::all_finite(c.vx_ref, c.vy_ref, c.vz_ref, c.ux, c.uy, c.theta_ref, c.phi_ref, c.U[0], c.U[1], c.U[2],
+                              c.U[3], mixer[0], mixer[1], mixer[2], mixer[3]);
 }
 
 inline DivergenceReason check_divergence(const DivergenceGuard& g, const plant::StateVector& x,

@@ -28,6 +28,10 @@
 
 #include "control/sin_cos.hpp"
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 namespace ladrc::simulation::lanes {
 
 inline constexpr int kLanes = 8;
@@ -175,9 +179,24 @@ inline Lanes clamp(const Lanes& v, const Lanes& lo, const Lanes& hi) {
 inline Lanes clamp(const Lanes& v, double lo, double hi) { return clamp(v, Lanes(lo), Lanes(hi)); }
 inline Lanes max(const Lanes& a, const Lanes& b) { return select(a < b, b, a); }
 inline Lanes min(const Lanes& a, const Lanes& b) { return select(b < a, b, a); }
+// std::sqrt per lane, one machine square root per chunk: IEEE sqrt is correctly rounded, so
+// sqrtpd gives each lane the bits of the scalar sqrtsd (NaN in, NaN out). Not through set():
+// eight narrow stores read back as wide chunks stall on store forwarding.
 inline Lanes sqrt(const Lanes& x) {
   Lanes r;
+#if defined(__SSE2__)
+  for (int i = 0; i < kChunks; ++i) {
+#if defined(__AVX512F__)
+    r.c[i] = (Chunk)_mm512_sqrt_pd((__m512d)x.c[i]);
+#elif defined(__AVX__)
+    r.c[i] = (Chunk)_mm256_sqrt_pd((__m256d)x.c[i]);
+#else
+    r.c[i] = (Chunk)_mm_sqrt_pd((__m128d)x.c[i]);
+#endif
+  }
+#else
   for (int l = 0; l < kLanes; ++l) r.set(l, std::sqrt(x[l]));
+#endif
   return r;
 }
 

@@ -22,7 +22,8 @@ struct RotorAllocation {
 };
 
 template <class V>
-RotorAllocation<V> allocate_rotors(const control::MixerGeometry<double>& mixer, const std::array<V, 4>& command) {
+inline RotorAllocation<V> allocate_rotors(const control::MixerGeometry<double>& mixer,
+                                          const std::array<V, 4>& command) {
   using std::sqrt;
   const std::array<V, 4> raw = control::inverse_mix(mixer, command);
   RotorAllocation<V> a{control::clamp_rotor_squares(mixer, raw), {}, control::MaskOf<V>(false)};
