@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -33,6 +34,32 @@ FileDescriptor lock_directory(const std::string& path) {
   FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
   if (fd.valid() && ::flock(fd.get(), LOCK_EX | LOCK_NB) != 0) return FileDescriptor();
   return fd;
+}
+
+// The pid that /proc/locks lists for an flock on the inode open as `fd`, "" when it lists
+// none (another kernel's format, or the holder just ended).
+std::string flock_holder(int fd) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return "";
+  std::FILE* locks = std::fopen("/proc/locks", "re");
+  if (!locks) return "";
+  // "1: FLOCK  ADVISORY  WRITE 4242 fd:01:1835023 0 EOF": the device in hex, the inode in decimal.
+  char line[256];
+  std::string pid;
+  while (pid.empty() && std::fgets(line, sizeof line, locks)) {
+    char kind[16], mode[16], access[16], device_inode[64];
+    long holder = 0;
+    if (std::sscanf(line, "%*s %15s %15s %15s %ld %63s", kind, mode, access, &holder, device_inode) != 5) continue;
+    unsigned major_number = 0, minor_number = 0;
+    unsigned long long inode = 0;
+    if (std::string(kind) != "FLOCK" ||
+        std::sscanf(device_inode, "%x:%x:%llu", &major_number, &minor_number, &inode) != 3)
+      continue;
+    if (inode == st.st_ino && major_number == major(st.st_dev) && minor_number == minor(st.st_dev))
+      pid = std::to_string(holder);
+  }
+  std::fclose(locks);
+  return pid;
 }
 
 // Stages beside `dir` that no live run holds: a run killed before its exchange left its new
@@ -103,17 +130,30 @@ StagedDirectory::StagedDirectory(const std::string& dir, const std::string& flag
   std::error_code error;
   const fs::path given = fs::absolute(dir.empty() ? std::string(".") : dir, error);
   const fs::file_status status = fs::status(given, error);
-  if (fs::exists(status) && !fs::is_directory(status)) throw config::InputError(named + ": exists and is not a directory");
+  if (fs::exists(status) && !fs::is_directory(status))
+    throw config::InputError(named + ": exists and is not a directory");
   const fs::path resolved = fs::weakly_canonical(given, error);
   if (error) throw config::InputError(named + ": cannot resolve (" + error.message() + ")");
   const fs::path cwd = fs::canonical(fs::current_path(error), error);
   const auto [end, ignored] = std::mismatch(resolved.begin(), resolved.end(), cwd.begin(), cwd.end());
   if (!error && end == resolved.end())
-    throw config::InputError(named + ": is the working directory or one of its parents, and the report replaces its "
-                                     "--out directory whole: give a directory of its own (the default is ./report)");
+    throw config::InputError(named +
+                             ": is the working directory or one of its parents, and the report replaces its "
+                             "--out directory whole: give a directory of its own (the default is ./report)");
   if (resolved.filename().empty() || resolved == resolved.root_path())
     throw config::InputError(named + ": must name a directory below another");
   dir_ = resolved.string();
+  // One run per --out: an flock on the directory itself. The exchange hands its name to our
+  // stage, which we also hold, so a second run is refused before the commit and after it.
+  if (fs::is_directory(status)) {
+    out_lock_ = FileDescriptor(::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+    if (out_lock_.valid() && ::flock(out_lock_.get(), LOCK_EX | LOCK_NB) != 0) {
+      const std::string pid = flock_holder(out_lock_.get());
+      throw config::InputError(named + ": another ladrc-tune run (" +
+                               (pid.empty() ? std::string("pid unknown") : "pid " + pid) +
+                               ") is writing into it; wait for it to end or choose another --out");
+    }
+  }
   const fs::path parent = resolved.parent_path();
   fs::create_directories(parent, error);
   if (error) throw config::InputError(named + ": cannot create " + parent.string() + " (" + error.message() + ")");
@@ -149,8 +189,7 @@ void StagedDirectory::commit() {
     // which DIR is missing and the previous tree waits beside it under the stage prefix.
     const fs::path parent = fs::path(dir_).parent_path();
     const FileDescriptor parent_fd(::open(parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
-    const std::string previous =
-        (parent / create_unique_directory(parent_fd.get(), stage_prefix(dir_), dir_)).string();
+    const std::string previous = (parent / create_unique_directory(parent_fd.get(), stage_prefix(dir_), dir_)).string();
     if (::rename(dir_.c_str(), previous.c_str()) != 0) {
       const int e = errno;
       ::rmdir(previous.c_str());

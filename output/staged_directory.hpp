@@ -24,7 +24,8 @@ class StagedDirectory {
   // Resolves `dir` (following links to the directory it names), removes stages that runs
   // killed mid-way left beside it, and creates this run's stage. Throws InputError naming
   // `flag` when `dir` exists and is not a directory, is the working directory or one of its
-  // parents (it is replaced whole), or its parent cannot be written.
+  // parents (it is replaced whole), its parent cannot be written, or another run holds it
+  // (naming that run's pid).
   StagedDirectory(const std::string& dir, const std::string& flag);
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
@@ -43,6 +44,7 @@ class StagedDirectory {
  private:
   std::string dir_;
   std::string stage_;
+  FileDescriptor out_lock_;    // flock on the directory as it was: one run per --out
   FileDescriptor stage_lock_;  // flock on the stage: a run beside ours does not remove it
 };
 

@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "output/staged_directory.hpp"
 #include "test_support.hpp"
 
 namespace ladrc {
@@ -175,8 +176,18 @@ TEST(CliOutputSet, CompareKilledAtItsCommitLeavesThePreviousSetAndANextRunLandsW
   TempDir dir;
   const std::string out = dir.file("cmp");
   const auto arguments = [&](int budget) {
-    return std::vector<std::string>{"compare", source_path("configs/quick.json"), "--stage", "yaw", "--optimizers",
-                                    "pso", "--seeds", "1", "--budget", std::to_string(budget), "--quiet", "--out",
+    return std::vector<std::string>{"compare",
+                                    source_path("configs/quick.json"),
+                                    "--stage",
+                                    "yaw",
+                                    "--optimizers",
+                                    "pso",
+                                    "--seeds",
+                                    "1",
+                                    "--budget",
+                                    std::to_string(budget),
+                                    "--quiet",
+                                    "--out",
                                     out};
   };
   ASSERT_EQ(run_cli(command_of(arguments(16))).exit_code, 0);
@@ -197,6 +208,19 @@ TEST(CliOutputSet, CompareKilledAtItsCommitLeavesThePreviousSetAndANextRunLandsW
   std::size_t generations = 0;
   for (const auto& e : fs::directory_iterator(out)) generations += e.path().filename().string().rfind(".gen-", 0) == 0;
   EXPECT_EQ(generations, 1u) << "the killed run's generation is removed by the next";
+}
+
+TEST(CliOutputSet, ASecondReportOnTheSameOutExitsTwoNamingTheFirstsPid) {
+  TempDir dir;
+  const std::string out = dir.file("rep");
+  ASSERT_EQ(run_cli("report --gnuplot /nonexistent/gnuplot --quiet --out " + out).exit_code, 0);
+  const Tree before = tree_of(out);
+  const output::StagedDirectory first(out, "--out");  // a report in progress, as far as --out can tell
+  const auto r = run_cli("report --gnuplot /nonexistent/gnuplot --quiet --out " + out);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("another ladrc-tune run (pid " + std::to_string(::getpid()) + ")"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(tree_of(out), before);
 }
 
 }  // namespace

@@ -141,5 +141,22 @@ TEST(StagedDirectory, ASymlinkNamingTheDirectoryIsFollowedAndStays) {
   EXPECT_EQ(read_text((dir.path() / "real" / "claims.csv").string()), "new\n");
 }
 
+TEST(StagedDirectory, ASecondRunOnTheSameDirectoryIsRefusedNamingTheFirstsPid) {
+  TempDir dir;
+  const fs::path out = dir.path() / "rep";
+  write(out / "claims.csv", "old\n");
+  StagedDirectory first(out.string(), "--out");
+  try {
+    StagedDirectory second(out.string(), "--out");
+    FAIL() << "a second run on a held --out must be refused";
+  } catch (const config::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pid " + std::to_string(::getpid())), std::string::npos) << e.what();
+  }
+  write(fs::path(first.path()) / "claims.csv", "new\n");
+  first.commit();
+  // After the exchange the name is the first run's stage, still held.
+  EXPECT_THROW(StagedDirectory(out.string(), "--out"), config::InputError);
+}
+
 }  // namespace
 }  // namespace ladrc
