@@ -22,6 +22,7 @@
 #include "output/directory_lock.hpp"
 #include "output/gnuplot.hpp"
 #include "output/output_directory.hpp"
+#include "output/output_error.hpp"
 #include "output/output_path.hpp"
 #include "output/staged_directory.hpp"
 #include "output/version.hpp"
@@ -141,6 +142,17 @@ std::optional<fs::path> path_inside(const std::string& path, const std::string& 
   return relative;
 }
 
+// Whether `relative` (to --out) is one of the report's own outputs: what a new report
+// replaces, and drops when it does not write it again (a picture not drawn this time).
+bool is_report_output(const fs::path& relative) {
+  const std::string top = relative.begin()->string();
+  if (top == "claims.csv" || top == "claims.md" || top == "data" || top == "plots" || top == "traces") return true;
+  if (std::next(relative.begin()) != relative.end()) return false;
+  for (const std::string& stem : report::figure_stems())
+    if (top == stem + ".png") return true;
+  return false;
+}
+
 // An output of the report occupied by something it does not replace (a symlink, a FIFO, a
 // directory where a file goes) is refused before any flight, as tune refuses its own.
 void check_report_outputs(const std::string& out, const std::optional<fs::path>& markdown_in_out, bool traces) {
@@ -180,7 +192,14 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
     throw config::InputError("--scenarios " + o.scenarios + ": not a directory");
   if (o.gnuplot.empty()) throw config::InputError("--gnuplot: must name a program");
   if (!markdown_given) o.markdown = (fs::path(o.out) / "report.md").string();
-  if (markdown_given) output::check_output_path(o.markdown, "--markdown");
+  // report.md goes into the new tree when it lies in --out (the default), else beside it.
+  std::error_code error;
+  const std::string resolved_out = fs::weakly_canonical(fs::absolute(o.out).lexically_normal(), error).string();
+  const std::optional<fs::path> markdown_in_out = path_inside(o.markdown, resolved_out);
+  if (markdown_in_out && is_report_output(*markdown_in_out))
+    throw config::InputError("--markdown " + o.markdown + ": is one of the report's own outputs in --out " + o.out +
+                             "; give the markdown another name");
+  if (markdown_given && !markdown_in_out) output::check_output_path(o.markdown, "--markdown");
 
   // Every input is read and checked before anything is written.
   std::string gains_path = o.gains;
@@ -204,145 +223,158 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   if (markdown_given) output::refuse_input_as_output(o.markdown, "--markdown", {gains_path, history_path});
   // Everything is written into a stage and replaces --out whole at the end (a kill or a full
   // disk leaves the previous report); report.md goes into the stage when it lies in --out.
-  output::StagedDirectory staged(o.out, "--out");
-  const std::optional<fs::path> markdown_in_out = path_inside(o.markdown, staged.target());
-  check_report_outputs(staged.target(), markdown_in_out, o.traces);
-  if (!markdown_in_out) {
-    const fs::path parent = fs::absolute(o.markdown).parent_path();
-    output::prepare_output_directory(parent.string(), "--markdown");
-  }
-  if (o.retune) {
-    gains_path = retune(o);
-    if (gains_path.empty()) return config::kExitInterrupted;
-    tuned = config::overlay(config::hand_picked_gains(), config::load_gains_file(gains_path));
-    if (!history_given) {
-      history_path = (fs::path(gains_path).parent_path() / "history.csv").string();
-      history = report::load_history_csv(history_path);
+  std::optional<output::StagedDirectory> staged_slot;
+  try {
+    staged_slot.emplace(o.out, "--out", [&markdown_in_out](const fs::path& relative) {
+      return is_report_output(relative) || (markdown_in_out && relative == *markdown_in_out);
+    });
+    output::StagedDirectory& staged = *staged_slot;
+    check_report_outputs(staged.target(), markdown_in_out, o.traces);
+    if (!markdown_in_out) {
+      const fs::path parent = fs::absolute(o.markdown).parent_path();
+      output::prepare_output_directory(parent.string(), "--markdown");
     }
-  }
-  tuned.source = gains_path;
-
-  report::ReportInputs inputs;
-  inputs.tuned = &tuned;
-  inputs.initial = &config::hand_picked_gains();
-  inputs.gains_argument = gains_path;
-  inputs.history = history;
-  inputs.history_source = history_path;
-  inputs.scenarios = scenarios;
-  const report::ReportContent content = report::build_report(inputs);
-
-  // The computed results first: tables, figure data and scripts, traces.
-  const fs::path out(o.out), stage(staged.path());
-  output::prepare_output_directory((stage / "data").string(), "--out");
-  output::prepare_output_directory((stage / "plots").string(), "--out");
-  output::write_file_atomically((stage / "claims.csv").string(), report::claims_csv(content.claims));
-  output::write_file_atomically((stage / "claims.md").string(), report::claims_markdown(content.claims));
-  for (const report::FigureSection& s : content.figures) {
-    output::write_file_atomically((stage / "data" / (s.figure.stem + ".dat")).string(), report::figure_data(s.figure));
-    output::write_file_atomically(
-        (stage / "plots" / (s.figure.stem + ".gp")).string(),
-        report::figure_script(s.figure, "../data/" + s.figure.stem + ".dat", "../" + s.figure.stem + ".png"));
-  }
-  if (o.traces) {
-    output::prepare_output_directory((stage / "traces").string(), "--out");
-    for (const report::Flight& f : content.flights) {
-      std::string name = f.spec.id;
-      for (char& c : name) c = c == '/' ? '_' : c;
-      std::ostringstream csv;
-      for (std::size_t i = 0; i < f.columns.size(); ++i) csv << (i ? "," : "") << f.columns[i];
-      csv << "\n";
-      char buffer[32];
-      for (int r = 0; r < f.rows; ++r) {
-        for (std::size_t i = 0; i < f.columns.size(); ++i) {
-          std::snprintf(buffer, sizeof buffer, "%.17g", f.values[static_cast<std::size_t>(r) * f.columns.size() + i]);
-          csv << (i ? "," : "") << buffer;
-        }
-        csv << "\n";
+    if (o.retune) {
+      gains_path = retune(o);
+      if (gains_path.empty()) return config::kExitInterrupted;
+      tuned = config::overlay(config::hand_picked_gains(), config::load_gains_file(gains_path));
+      if (!history_given) {
+        history_path = (fs::path(gains_path).parent_path() / "history.csv").string();
+        history = report::load_history_csv(history_path);
       }
-      output::write_file_atomically((stage / "traces" / (name + ".csv")).string(), csv.str());
     }
-  }
+    tuned.source = gains_path;
 
-  // Then the pictures.
-  std::string gnuplot_version;
-  const bool have_gnuplot = output::gnuplot_available(o.gnuplot, &gnuplot_version);
-  std::vector<output::PlotRun> runs(content.figures.size());
-  for (std::size_t i = 0; i < content.figures.size() && have_gnuplot; ++i) {
-    const std::string& stem = content.figures[i].figure.stem;
-    runs[i] =
-        output::run_gnuplot(o.gnuplot, (stage / "plots").string(), stem + ".gp", "../" + stem + ".png", stem + ".log");
-  }
-  int drawn = 0;
-  for (const output::PlotRun& r : runs) drawn += r.drawn;
+    report::ReportInputs inputs;
+    inputs.tuned = &tuned;
+    inputs.initial = &config::hand_picked_gains();
+    inputs.gains_argument = gains_path;
+    inputs.history = history;
+    inputs.history_source = history_path;
+    inputs.scenarios = scenarios;
+    const report::ReportContent content = report::build_report(inputs);
 
-  std::ostringstream md;
-  md << "# Reproduction of the paper's section 4 (Figures 6-13)\n\n"
-     << "Generated by `ladrc-tune " << output::kToolVersion << "` with\n\n    "
-     << command_line(o, gains_given, history_given, markdown_given, gnuplot_given, scenarios_given)
-     << "\n\nfrom the repository root. Do not edit by hand: re-run the command.\n\n"
-     << "- Gains under test: `" << gains_path << "` (" << provenance_line(tuned)
-     << "); loops it does not list fly the hand-picked gains.\n"
-     << "- Before optimisation (Fig. 6): the hand-picked set `configs/gains/hand_picked.json`, the paper job's "
-        "`initial_gains`.\n"
-     << "- Tuning history (Fig. 6 b): " << (history_path.empty() ? std::string("none") : "`" + history_path + "`")
-     << ".\n"
-     << "- Scenarios: "
-     << (scenarios_given ? "`" + o.scenarios + "`"
-                         : std::string("the built-in copies of `configs/scenarios/paper_*.json`"))
-     << "; " << content.flights.size() << " flights.\n";
-  if (!have_gnuplot) {
-    md << "- **Plots: gnuplot was not found (`" << o.gnuplot
-       << "` could not be started), so no PNG was drawn.** "
-          "Every table below is complete; the figure data (`data/*.dat`) and gnuplot scripts (`plots/*.gp`) are "
-          "written. Install gnuplot (Debian: `gnuplot-nox`, scripts/deps.sh) and re-run, or run `gnuplot NAME.gp` "
-          "in `plots/`.\n";
-  } else {
-    md << "- Plots: " << drawn << " of " << content.figures.size() << " drawn with " << gnuplot_version
-       << " (pngcairo).\n";
-  }
-  if (!content.warnings_markdown.empty()) md << "\n## Read this first\n\n" << content.warnings_markdown;
-  md << "\n## Claims, paper against ours\n\n"
-     << report::claims_markdown(content.claims) << "\n## How the numbers are measured\n\n"
-     << content.definitions_markdown << "\n";
-  for (std::size_t i = 0; i < content.figures.size(); ++i) {
-    const report::FigureSection& s = content.figures[i];
-    md << "## " << s.heading << "\n\n";
-    if (runs[i].drawn) {
-      md << "![" << s.heading << "](" << image_link(o.markdown, (out / (s.figure.stem + ".png")).string()) << ")\n\n";
+    // The computed results first: tables, figure data and scripts, traces. An error names the
+    // file as the user will find it in --out, not in the hidden stage.
+    const fs::path out(o.out), stage(staged.path());
+    output::prepare_output_directory((stage / "data").string(), "--out");
+    output::prepare_output_directory((stage / "plots").string(), "--out");
+    output::write_file_atomically((stage / "claims.csv").string(), report::claims_csv(content.claims));
+    output::write_file_atomically((stage / "claims.md").string(), report::claims_markdown(content.claims));
+    for (const report::FigureSection& s : content.figures) {
+      output::write_file_atomically((stage / "data" / (s.figure.stem + ".dat")).string(),
+                                    report::figure_data(s.figure));
+      output::write_file_atomically(
+          (stage / "plots" / (s.figure.stem + ".gp")).string(),
+          report::figure_script(s.figure, "../data/" + s.figure.stem + ".dat", "../" + s.figure.stem + ".png"));
+    }
+    if (o.traces) {
+      output::prepare_output_directory((stage / "traces").string(), "--out");
+      for (const report::Flight& f : content.flights) {
+        std::string name = f.spec.id;
+        for (char& c : name) c = c == '/' ? '_' : c;
+        std::ostringstream csv;
+        for (std::size_t i = 0; i < f.columns.size(); ++i) csv << (i ? "," : "") << f.columns[i];
+        csv << "\n";
+        char buffer[32];
+        for (int r = 0; r < f.rows; ++r) {
+          for (std::size_t i = 0; i < f.columns.size(); ++i) {
+            std::snprintf(buffer, sizeof buffer, "%.17g", f.values[static_cast<std::size_t>(r) * f.columns.size() + i]);
+            csv << (i ? "," : "") << buffer;
+          }
+          csv << "\n";
+        }
+        output::write_file_atomically((stage / "traces" / (name + ".csv")).string(), csv.str());
+      }
+    }
+
+    // Then the pictures.
+    std::string gnuplot_version;
+    const bool have_gnuplot = output::gnuplot_available(o.gnuplot, &gnuplot_version);
+    std::vector<output::PlotRun> runs(content.figures.size());
+    for (std::size_t i = 0; i < content.figures.size() && have_gnuplot; ++i) {
+      const std::string& stem = content.figures[i].figure.stem;
+      runs[i] = output::run_gnuplot(o.gnuplot, (stage / "plots").string(), stem + ".gp", "../" + stem + ".png",
+                                    stem + ".log");
+    }
+    int drawn = 0;
+    for (const output::PlotRun& r : runs) drawn += r.drawn;
+
+    std::ostringstream md;
+    md << "# Reproduction of the paper's section 4 (Figures 6-13)\n\n"
+       << "Generated by `ladrc-tune " << output::kToolVersion << "` with\n\n    "
+       << command_line(o, gains_given, history_given, markdown_given, gnuplot_given, scenarios_given)
+       << "\n\nfrom the repository root. Do not edit by hand: re-run the command.\n\n"
+       << "- Gains under test: `" << gains_path << "` (" << provenance_line(tuned)
+       << "); loops it does not list fly the hand-picked gains.\n"
+       << "- Before optimisation (Fig. 6): the hand-picked set `configs/gains/hand_picked.json`, the paper job's "
+          "`initial_gains`.\n"
+       << "- Tuning history (Fig. 6 b): " << (history_path.empty() ? std::string("none") : "`" + history_path + "`")
+       << ".\n"
+       << "- Scenarios: "
+       << (scenarios_given ? "`" + o.scenarios + "`"
+                           : std::string("the built-in copies of `configs/scenarios/paper_*.json`"))
+       << "; " << content.flights.size() << " flights.\n";
+    if (!have_gnuplot) {
+      md << "- **Plots: gnuplot was not found (`" << o.gnuplot
+         << "` could not be started), so no PNG was drawn.** "
+            "Every table below is complete; the figure data (`data/*.dat`) and gnuplot scripts (`plots/*.gp`) are "
+            "written. Install gnuplot (Debian: `gnuplot-nox`, scripts/deps.sh) and re-run, or run `gnuplot NAME.gp` "
+            "in `plots/`.\n";
     } else {
-      md << "*(not drawn: " << (have_gnuplot ? runs[i].message : std::string("gnuplot not found")) << "; data in `data/"
-         << s.figure.stem << ".dat`, script `plots/" << s.figure.stem << ".gp`)*\n\n";
+      md << "- Plots: " << drawn << " of " << content.figures.size() << " drawn with " << gnuplot_version
+         << " (pngcairo).\n";
     }
-    md << s.markdown << "\n";
-  }
-  md << "## Every flight\n\n" << content.flights_markdown;
-  if (markdown_in_out) output::write_file_atomically((stage / *markdown_in_out).string(), md.str());
-  staged.commit();
-  if (!markdown_in_out) output::write_file_atomically(o.markdown, md.str());
+    if (!content.warnings_markdown.empty()) md << "\n## Read this first\n\n" << content.warnings_markdown;
+    md << "\n## Claims, paper against ours\n\n"
+       << report::claims_markdown(content.claims) << "\n## How the numbers are measured\n\n"
+       << content.definitions_markdown << "\n";
+    for (std::size_t i = 0; i < content.figures.size(); ++i) {
+      const report::FigureSection& s = content.figures[i];
+      md << "## " << s.heading << "\n\n";
+      if (runs[i].drawn) {
+        md << "![" << s.heading << "](" << image_link(o.markdown, (out / (s.figure.stem + ".png")).string()) << ")\n\n";
+      } else {
+        md << "*(not drawn: " << (have_gnuplot ? runs[i].message : std::string("gnuplot not found"))
+           << "; data in `data/" << s.figure.stem << ".dat`, script `plots/" << s.figure.stem << ".gp`)*\n\n";
+      }
+      md << s.markdown << "\n";
+    }
+    md << "## Every flight\n\n" << content.flights_markdown;
+    if (markdown_in_out) {
+      fs::create_directories((stage / *markdown_in_out).parent_path());
+      output::write_file_atomically((stage / *markdown_in_out).string(), md.str());
+    }
+    staged.commit();
+    if (!markdown_in_out) output::write_file_atomically(o.markdown, md.str());
 
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (!o.quiet) {
-    int reproduced = 0, partly = 0, not_reproduced = 0;
-    for (const report::ClaimRow& c : content.claims) {
-      reproduced += c.verdict == report::Verdict::kReproduced;
-      partly += c.verdict == report::Verdict::kPartly;
-      not_reproduced += c.verdict == report::Verdict::kNotReproduced;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (!o.quiet) {
+      int reproduced = 0, partly = 0, not_reproduced = 0;
+      for (const report::ClaimRow& c : content.claims) {
+        reproduced += c.verdict == report::Verdict::kReproduced;
+        partly += c.verdict == report::Verdict::kPartly;
+        not_reproduced += c.verdict == report::Verdict::kNotReproduced;
+      }
+      std::cout << "report: " << content.claims.size() << " claims: " << reproduced << " reproduced, " << partly
+                << " partly, " << not_reproduced << " not reproduced; " << content.flights.size() << " flights; ";
+      if (have_gnuplot)
+        std::cout << drawn << " of " << content.figures.size() << " figures drawn";
+      else
+        std::cout << "gnuplot not found (" << o.gnuplot << "): tables only, no figures";
+      std::cout << "; " << std::fixed;
+      std::cout.precision(2);
+      std::cout << seconds << " s\nwrote " << o.markdown << " and " << (out / "claims.csv").string() << "\n";
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        if (have_gnuplot && !runs[i].drawn)
+          std::cout << "  " << content.figures[i].figure.stem << ": " << runs[i].message << "\n";
+      }
     }
-    std::cout << "report: " << content.claims.size() << " claims: " << reproduced << " reproduced, " << partly
-              << " partly, " << not_reproduced << " not reproduced; " << content.flights.size() << " flights; ";
-    if (have_gnuplot)
-      std::cout << drawn << " of " << content.figures.size() << " figures drawn";
-    else
-      std::cout << "gnuplot not found (" << o.gnuplot << "): tables only, no figures";
-    std::cout << "; " << std::fixed;
-    std::cout.precision(2);
-    std::cout << seconds << " s\nwrote " << o.markdown << " and " << (out / "claims.csv").string() << "\n";
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      if (have_gnuplot && !runs[i].drawn)
-        std::cout << "  " << content.figures[i].figure.stem << ": " << runs[i].message << "\n";
-    }
+    return config::kExitSuccess;
+  } catch (const output::OutputError& e) {
+    if (staged_slot) throw output::OutputError(staged_slot->shown(e.what()));
+    throw;
   }
-  return config::kExitSuccess;
 }
 
 }  // namespace

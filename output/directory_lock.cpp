@@ -1,10 +1,12 @@
 #include "output/directory_lock.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -19,6 +21,11 @@ std::string holder_pid(int fd) {
   const ssize_t n = ::pread(fd, buffer, sizeof buffer - 1, 0);
   std::string pid = n > 0 ? std::string(buffer, static_cast<std::size_t>(n)) : std::string();
   while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+  // A holder that locked without recording yet (a resume reading its checkpoint) leaves the
+  // pid of the run before it, which has ended: not the holder.
+  char* end = nullptr;
+  const long number = pid.empty() ? 0 : std::strtol(pid.c_str(), &end, 10);
+  if (number <= 0 || *end != '\0' || (::kill(static_cast<pid_t>(number), 0) != 0 && errno == ESRCH)) return "";
   return pid;
 }
 

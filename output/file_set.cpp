@@ -43,10 +43,9 @@ std::optional<std::string> read_link(int dir_fd, const std::string& name) {
   return std::string(buffer, static_cast<std::size_t>(n));
 }
 
-bool is_generation_name(const std::string& s) {
-  return s.rfind(kGenerationPrefix, 0) == 0 && s.size() > std::strlen(kGenerationPrefix) &&
-         s.find('/') == std::string::npos;
-}
+// Exactly the names create_unique_directory gives: a directory of the user's that merely
+// starts alike (".gen-mynotes") is never taken for one of ours, nor removed.
+bool is_generation_name(const std::string& s) { return is_unique_name(s, kGenerationPrefix); }
 
 // What DIR/NAME is, for the set.
 enum class Slot { kAbsent, kLink, kRegular, kForeign };
@@ -179,7 +178,10 @@ void remove_stale_generations(const std::string& dir, const std::vector<std::str
   for (const fs::directory_entry& e : fs::directory_iterator(dir, error)) {
     const std::string name = e.path().filename().string();
     const fs::file_status status = e.symlink_status(error);
-    if (is_generation_name(name) && name != current && fs::is_directory(status)) stale.push_back(e.path());
+    struct stat st {};
+    if (is_generation_name(name) && name != current && fs::is_directory(status) &&
+        ::lstat(e.path().c_str(), &st) == 0 && st.st_uid == ::geteuid())
+      stale.push_back(e.path());
     if (name.rfind(kLinkPrefix, 0) == 0 && fs::is_symlink(status)) stale.push_back(e.path());
     if (is_temporary_of(name, names) && fs::is_regular_file(status)) stale.push_back(e.path());
   }
@@ -187,9 +189,10 @@ void remove_stale_generations(const std::string& dir, const std::vector<std::str
 }
 
 StagedFileSet::StagedFileSet(std::string dir, const std::vector<std::string>& names)
-    : dir_(std::move(dir)), dir_fd_(open_directory(dir_)), names_(names) {
+    : dir_(std::move(dir)), dir_fd_(open_directory(dir_)) {
   if (!dir_fd_.valid()) fail(dir_, "cannot open the output directory", errno);
-  check_slots(dir_fd_.get(), dir_, names_, "");
+  // Every name the set may hold is checked now; only those written or adopted are linked.
+  check_slots(dir_fd_.get(), dir_, names, "");
   generation_ = create_unique_directory(dir_fd_.get(), kGenerationPrefix, dir_);
   generation_fd_ =
       FileDescriptor(::openat(dir_fd_.get(), generation_.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));

@@ -42,7 +42,8 @@ void remove_stale_generations(const std::string& dir, const std::vector<std::str
 // (an exception, a refusal), it removes the generation and leaves the previous set whole.
 class StagedFileSet {
  public:
-  // Throws InputError when a name of `names` is occupied by something not ours (check_file_set).
+  // Throws InputError when a name of `names` (every name the set may hold) is occupied by
+  // something not ours (check_file_set). The set holds what write() and adopt() give it.
   StagedFileSet(std::string dir, const std::vector<std::string>& names);
   ~StagedFileSet();
   StagedFileSet(const StagedFileSet&) = delete;

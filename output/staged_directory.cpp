@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <system_error>
 #include <vector>
 
@@ -62,53 +63,67 @@ std::string flock_holder(int fd) {
   return pid;
 }
 
-// Stages beside `dir` that no live run holds: a run killed before its exchange left its new
-// tree, one killed after it the previous tree. Only while `dir` itself exists, so that the
-// one case that may leave it missing (the two-rename fallback below) keeps the previous tree.
+// Stages of ours beside `dir`: exactly the names create_unique_directory gives, owned by
+// this user, so a directory of the user's that merely starts alike is never touched.
+std::vector<fs::path> stages_beside(const fs::path& dir) {
+  std::error_code error;
+  std::vector<fs::path> stages;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir.parent_path(), error)) {
+    struct stat st {};
+    if (is_unique_name(e.path().filename().string(), stage_prefix(dir)) && ::lstat(e.path().c_str(), &st) == 0 &&
+        S_ISDIR(st.st_mode) && st.st_uid == ::geteuid())
+      stages.push_back(e.path());
+  }
+  return stages;
+}
+
+// Stages no live run holds: a run killed before its exchange left its new tree, one killed
+// after it the previous tree.
 void remove_stale_stages(const fs::path& dir) {
   std::error_code error;
-  if (!fs::is_directory(dir, error)) return;
-  const std::string prefix = stage_prefix(dir);
-  std::vector<fs::path> stale;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir.parent_path(), error)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind(prefix, 0) == 0 && fs::is_directory(e.symlink_status(error))) stale.push_back(e.path());
-  }
-  for (const fs::path& p : stale) {
+  for (const fs::path& p : stages_beside(dir)) {
     const FileDescriptor held = lock_directory(p.string());
     if (held.valid()) fs::remove_all(p, error);
   }
 }
 
-// Puts into `to` (in the stage) what `from` (in the old tree) holds and the stage does not:
-// directories as directories, links as links, anything else as a hard link to the same inode
-// (a copy where the file system has none), so the old tree's entries survive its removal.
-void carry(const fs::path& from, const fs::path& to) {
+// Puts into `to` (in the stage) what `from` (in the old tree) holds that is not ours and
+// that the stage lacks: directories as directories with their mode and owner, links as
+// links, anything else as a hard link to the same inode, so the old tree's entries survive
+// its removal. A directory of the old tree where the new one wrote a file is refused rather
+// than dropped with the old tree.
+void carry(const fs::path& from, const fs::path& to, const fs::path& relative, const StagedDirectory::IsOurs& is_ours) {
+  if (!relative.empty() && is_ours(relative)) return;
   std::error_code ignored, error;  // a missing `to` is the usual case, not an error
-  const fs::file_status source = fs::symlink_status(from, ignored);
+  struct stat source {};
+  if (::lstat(from.c_str(), &source) != 0) return;  // gone meanwhile
   const fs::file_status present = fs::symlink_status(to, ignored);
-  if (fs::is_directory(source)) {
+  if (S_ISDIR(source.st_mode)) {
     if (!fs::exists(present)) {
-      fs::create_directory(to, from, error);
-      if (error) throw OutputError(to.string() + ": cannot create (" + error.message() + ")");
+      if (::mkdir(to.c_str(), 0700) != 0) fail(to.string(), "cannot create", errno);
+      ::chmod(to.c_str(), source.st_mode & 07777);
+      [[maybe_unused]] const int owned = ::lchown(to.c_str(), source.st_uid, source.st_gid);  // root only
     } else if (!fs::is_directory(present)) {
-      return;  // the new tree writes a file where the old had a directory: the new one wins
+      throw OutputError(from.string() +
+                        ": is a directory where the new tree writes a file; nothing replaced: move "
+                        "it away and run again");
     }
-    for (const fs::directory_entry& e : fs::directory_iterator(from, error)) carry(e.path(), to / e.path().filename());
+    for (const fs::directory_entry& e : fs::directory_iterator(from, error))
+      carry(e.path(), to / e.path().filename(), relative / e.path().filename(), is_ours);
     if (error) throw OutputError(from.string() + ": cannot read (" + error.message() + ")");
     return;
   }
   if (fs::exists(present) || fs::is_symlink(present)) return;  // written by this run
-  if (fs::is_symlink(source)) {
+  if (S_ISLNK(source.st_mode)) {
     fs::copy_symlink(from, to, error);
   } else if (::link(from.c_str(), to.c_str()) != 0) {
-    fs::copy_file(from, to, error);
+    fs::copy_file(from, to, error);  // hard links refused (protected_hardlinks, some FUSE file systems)
   }
   if (error) throw OutputError(from.string() + ": cannot keep in the new tree (" + error.message() + ")");
 }
 
-// fsync of every regular file and directory of the tree, so that the exchange never makes
-// visible a tree whose bytes a crash could still lose.
+// fsync of every regular file and directory the run wrote, before anything is carried, so
+// that the exchange never makes visible a tree whose bytes a crash could still lose.
 void sync_tree(const fs::path& root) {
   std::error_code error;
   std::vector<fs::path> paths{root};
@@ -123,13 +138,36 @@ void sync_tree(const fs::path& root) {
   }
 }
 
+void sync_directory(const fs::path& dir) {
+  const FileDescriptor fd(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (fd.valid()) ::fsync(fd.get());
+}
+
+// The first entry under `root` (itself included) on another file system than `device`.
+std::optional<fs::path> first_mount_point(const fs::path& root, dev_t device) {
+  std::error_code error;
+  struct stat st {};
+  if (::lstat(root.c_str(), &st) == 0 && st.st_dev != device) return root;
+  for (fs::recursive_directory_iterator it(root, error), end; !error && it != end; it.increment(error)) {
+    if (::lstat(it->path().c_str(), &st) == 0 && st.st_dev != device) return it->path();
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
-StagedDirectory::StagedDirectory(const std::string& dir, const std::string& flag) {
+StagedDirectory::StagedDirectory(const std::string& dir, const std::string& flag, IsOurs is_ours)
+    : is_ours_(std::move(is_ours)) {
   const std::string named = flag + " " + dir;
   std::error_code error;
-  const fs::path given = fs::absolute(dir.empty() ? std::string(".") : dir, error);
+  fs::path given = fs::absolute(dir.empty() ? std::string(".") : dir, error).lexically_normal();
+  if (given.filename().empty()) given = given.parent_path();  // "new/": the directory new
+  const fs::file_status link = fs::symlink_status(given, error);
   const fs::file_status status = fs::status(given, error);
+  if (fs::is_symlink(link) && !fs::exists(status))
+    throw config::InputError(named +
+                             ": is a symbolic link to nothing; make the directory it names, or choose another "
+                             "--out");
   if (fs::exists(status) && !fs::is_directory(status))
     throw config::InputError(named + ": exists and is not a directory");
   const fs::path resolved = fs::weakly_canonical(given, error);
@@ -143,9 +181,22 @@ StagedDirectory::StagedDirectory(const std::string& dir, const std::string& flag
   if (resolved.filename().empty() || resolved == resolved.root_path())
     throw config::InputError(named + ": must name a directory below another");
   dir_ = resolved.string();
-  // One run per --out: an flock on the directory itself. The exchange hands its name to our
-  // stage, which we also hold, so a second run is refused before the commit and after it.
-  if (fs::is_directory(status)) {
+  const fs::path parent = resolved.parent_path();
+  fs::create_directories(parent, error);
+  if (error) throw config::InputError(named + ": cannot create " + parent.string() + " (" + error.message() + ")");
+  if (::access(parent.c_str(), W_OK) != 0)
+    throw config::InputError(named + ": its parent " + parent.string() +
+                             " is not writable, and the report writes its new tree beside --out");
+  const bool exists = fs::is_directory(status);
+  if (exists) {
+    struct stat parent_st {};
+    ::stat(parent.c_str(), &parent_st);
+    if (const std::optional<fs::path> mount = first_mount_point(resolved, parent_st.st_dev))
+      throw config::InputError(named + ": " + mount->string() +
+                               " is on another file system than --out's parent, and the report replaces --out whole "
+                               "by a rename, which cannot cross file systems: choose a directory inside it");
+    // One run per --out: an flock on the directory itself. The exchange hands its name to
+    // our stage, which we also hold, so a second run is refused before the commit and after.
     out_lock_ = FileDescriptor(::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
     if (out_lock_.valid() && ::flock(out_lock_.get(), LOCK_EX | LOCK_NB) != 0) {
       const std::string pid = flock_holder(out_lock_.get());
@@ -153,13 +204,19 @@ StagedDirectory::StagedDirectory(const std::string& dir, const std::string& flag
                                (pid.empty() ? std::string("pid unknown") : "pid " + pid) +
                                ") is writing into it; wait for it to end or choose another --out");
     }
+    remove_stale_stages(resolved);
+  } else {
+    // Missing while a tree of ours waits beside it: a two-rename replacement (below) was
+    // interrupted between its renames, and that tree is the previous report.
+    for (const fs::path& p : stages_beside(resolved)) {
+      const FileDescriptor held = lock_directory(p.string());
+      if (held.valid())
+        throw config::InputError(named + ": is missing while " + p.string() +
+                                 " waits beside it (a replacement on a file system without exchange was interrupted): "
+                                 "move it back to " +
+                                 dir_ + " or remove it, then run again");
+    }
   }
-  const fs::path parent = resolved.parent_path();
-  fs::create_directories(parent, error);
-  if (error) throw config::InputError(named + ": cannot create " + parent.string() + " (" + error.message() + ")");
-  if (::access(parent.c_str(), W_OK) != 0)
-    throw config::InputError(named + ": its parent " + parent.string() + " is not writable");
-  remove_stale_stages(resolved);
   const FileDescriptor parent_fd(::open(parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
   if (!parent_fd.valid()) fail(parent.string(), "cannot open", errno);
   stage_ = (parent / create_unique_directory(parent_fd.get(), stage_prefix(resolved), dir_)).string();
@@ -173,11 +230,28 @@ StagedDirectory::~StagedDirectory() {
   if (!stage_.empty()) fs::remove_all(stage_, ignored);
 }
 
+std::string StagedDirectory::shown(std::string message) const {
+  for (std::size_t at = message.find(stage_); !stage_.empty() && at != std::string::npos;
+       at = message.find(stage_, at + dir_.size()))
+    message.replace(at, stage_.size(), dir_);
+  return message;
+}
+
 void StagedDirectory::commit() {
-  std::error_code error;
-  const bool exists = fs::is_directory(fs::symlink_status(dir_, error));
-  if (exists) carry(dir_, stage_);
-  sync_tree(stage_);
+  struct stat old {};
+  const bool exists = ::lstat(dir_.c_str(), &old) == 0 && S_ISDIR(old.st_mode);
+  try {
+    sync_tree(stage_);
+  } catch (const OutputError& e) {
+    throw OutputError(shown(e.what()));
+  }
+  if (exists) {
+    carry(dir_, stage_, "", is_ours_);
+    // --out keeps its mode and owner (a private report stays private).
+    ::chmod(stage_.c_str(), old.st_mode & 07777);
+    [[maybe_unused]] const int owned = ::chown(stage_.c_str(), old.st_uid, old.st_gid);  // root only
+    sync_directory(stage_);
+  }
   if (!exists) {
     if (::renameat2(AT_FDCWD, stage_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_NOREPLACE) != 0 &&
         (errno != EINVAL || ::rename(stage_.c_str(), dir_.c_str()) != 0))
@@ -186,7 +260,8 @@ void StagedDirectory::commit() {
   } else if (::renameat2(AT_FDCWD, stage_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) != 0) {
     if (errno != EINVAL && errno != ENOSYS) fail(dir_, "cannot replace", errno);
     // A file system without the exchange (some network ones): two renames, with a moment in
-    // which DIR is missing and the previous tree waits beside it under the stage prefix.
+    // which DIR is missing and the previous tree waits beside it under the stage prefix,
+    // which the next run reports instead of removing.
     const fs::path parent = fs::path(dir_).parent_path();
     const FileDescriptor parent_fd(::open(parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
     const std::string previous = (parent / create_unique_directory(parent_fd.get(), stage_prefix(dir_), dir_)).string();
@@ -197,14 +272,14 @@ void StagedDirectory::commit() {
     }
     if (::rename(stage_.c_str(), dir_.c_str()) != 0) {
       const int e = errno;
-      ::rename(previous.c_str(), dir_.c_str());
+      if (::rename(previous.c_str(), dir_.c_str()) != 0)
+        throw OutputError(dir_ + ": cannot replace (" + std::strerror(e) + "), and the previous tree could not be " +
+                          "moved back from " + previous);
       fail(dir_, "cannot replace", e);
     }
-    fs::remove_all(stage_, error);
     stage_ = previous;
   }
-  const FileDescriptor parent_fd(::open(fs::path(dir_).parent_path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
-  if (parent_fd.valid()) ::fsync(parent_fd.get());
+  sync_directory(fs::path(dir_).parent_path());
 }
 
 }  // namespace ladrc::output

@@ -48,6 +48,14 @@ std::string random_name_part() {
   return out;
 }
 
+bool is_unique_name(std::string_view name, std::string_view prefix) {
+  if (name.size() != prefix.size() + 12 || name.substr(0, prefix.size()) != prefix) return false;
+  for (const char c : name.substr(prefix.size())) {
+    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9'))) return false;
+  }
+  return true;
+}
+
 CreatedFile create_unique_file(int dir_fd, std::string_view prefix, std::string_view suffix, const std::string& what) {
   CreatedFile created;
   created.name = create_unique(prefix, suffix, what, [&](const std::string& name) {

@@ -12,6 +12,9 @@ namespace ladrc::output {
 
 // 12 characters of [A-Za-z0-9] from the kernel's random source (about 71 bits).
 std::string random_name_part();
+// Whether `name` is `prefix` followed by exactly what random_name_part() makes: how a clean-up
+// tells what a run of ours created from a name of the user's that merely starts alike.
+bool is_unique_name(std::string_view name, std::string_view prefix);
 
 struct CreatedFile {
   int fd = -1;       // open for writing, close-on-exec

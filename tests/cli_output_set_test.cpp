@@ -215,12 +215,63 @@ TEST(CliOutputSet, ASecondReportOnTheSameOutExitsTwoNamingTheFirstsPid) {
   const std::string out = dir.file("rep");
   ASSERT_EQ(run_cli("report --gnuplot /nonexistent/gnuplot --quiet --out " + out).exit_code, 0);
   const Tree before = tree_of(out);
-  const output::StagedDirectory first(out, "--out");  // a report in progress, as far as --out can tell
+  const output::StagedDirectory first(
+      out, "--out", [](const fs::path&) { return false; });  // a report in progress, as far as --out can tell
   const auto r = run_cli("report --gnuplot /nonexistent/gnuplot --quiet --out " + out);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("another ladrc-tune run (pid " + std::to_string(::getpid()) + ")"), std::string::npos)
       << r.output;
   EXPECT_EQ(tree_of(out), before);
+}
+
+TEST(CliOutputSet, ANewReportDropsItsOwnEarlierOutputsItDoesNotWriteAgain) {
+  TempDir dir;
+  const std::string out = dir.file("rep");
+  ASSERT_EQ(run_cli("report --gnuplot /nonexistent/gnuplot --quiet --traces --out " + out).exit_code, 0);
+  ASSERT_TRUE(fs::is_directory(out + "/traces"));
+  ASSERT_EQ(run_cli("report --gnuplot /nonexistent/gnuplot --quiet --out " + out).exit_code, 0);
+  EXPECT_FALSE(fs::exists(out + "/traces")) << "the earlier report's traces are not this report's";
+}
+
+TEST(CliOutputSet, ReportKeepsItsOutsModeAndWritesAMarkdownInASubfolderOfIt) {
+  TempDir dir;
+  const std::string out = dir.file("rep");
+  fs::create_directories(out + "/sub");
+  fs::permissions(out, fs::perms::owner_all);
+  const auto r =
+      run_cli("report --gnuplot /nonexistent/gnuplot --quiet --out " + out + " --markdown " + out + "/sub/report.md");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(read_text(out + "/sub/report.md").find("## Claims, paper against ours"), std::string::npos);
+  EXPECT_EQ(fs::status(out).permissions(), fs::perms::owner_all) << "a private report stays private";
+  const auto clash =
+      run_cli("report --gnuplot /nonexistent/gnuplot --quiet --out " + out + " --markdown " + out + "/claims.csv");
+  EXPECT_EQ(clash.exit_code, 2) << clash.output;
+  EXPECT_NE(clash.output.find("--markdown"), std::string::npos) << clash.output;
+}
+
+TEST(CliOutputSet, ALinkToNothingAsReportOutExitsTwoBeforeAnyFlight) {
+  TempDir dir;
+  fs::create_symlink(dir.file("nowhere"), dir.path() / "dangling");
+  const auto r = run_cli("report --gnuplot /nonexistent/gnuplot --quiet --out " + dir.file("dangling"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("symbolic link to nothing"), std::string::npos) << r.output;
+  const auto slash = run_cli("report --gnuplot /nonexistent/gnuplot --quiet --out " + dir.file("new") + "/");
+  EXPECT_EQ(slash.exit_code, 0) << slash.output;
+  EXPECT_TRUE(fs::exists(dir.file("new") + "/claims.csv"));
+}
+
+TEST(CliOutputSet, CompareWithoutGnuplotLinksOnlyTheFilesItWrote) {
+  TempDir dir;
+  const std::string out = dir.file("cmp");
+  const auto r =
+      run_shell("PATH=/nonexistent " + std::string(LADRC_CLI_PATH) + " compare " + source_path("configs/quick.json") +
+                " --stage yaw --optimizers pso --seeds 1 --budget 16 --quiet --out " + out + " 2>&1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const auto& e : fs::directory_iterator(out)) {
+    const bool dangles = fs::is_symlink(e.symlink_status()) && !fs::exists(e.path());
+    EXPECT_FALSE(dangles) << e.path().filename();
+  }
+  EXPECT_FALSE(fs::exists(fs::symlink_status(out + "/convergence.png")));
 }
 
 }  // namespace

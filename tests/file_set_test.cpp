@@ -108,7 +108,7 @@ TEST(FileSet, OccupiedNameIsRefusedBeforeAndAtTheCommitLeavingThePreviousSet) {
   EXPECT_EQ(fs::read_symlink(out + "/c.md").string(), dir.file("theirs"));
 }
 
-TEST(FileSet, WhatAKilledRunLeftIsRemovedAndTheCommittedSetKept) {
+TEST(FileSet, WhatAKilledRunLeftIsRemovedAndTheCommittedSetAndLookAlikesKept) {
   TempDir dir;
   const std::string out = dir.path().string();
   commit_file_set(out, set_of("kept"));
@@ -118,8 +118,12 @@ TEST(FileSet, WhatAKilledRunLeftIsRemovedAndTheCommittedSetKept) {
   dir.write(".a.json.abcdefghijkl.tmp", "half\n");
   dir.write(".c.md.tmp.4242", "an earlier version's temporary\n");
   dir.write("notes.txt", "the user's\n");
+  fs::create_directory(out + "/.gen-mynotes");  // the user's, named alike
+  dir.write(".gen-mynotes/a.txt", "keep\n");
   remove_stale_generations(out, kNames);
   expect_set(out, "kept");
+  EXPECT_EQ(read_text(out + "/.gen-mynotes/a.txt"), "keep\n");
+  fs::remove_all(out + "/.gen-mynotes");
   EXPECT_EQ(generations(out), 1u);
   const std::set<std::string> left = listing(out);
   EXPECT_EQ(

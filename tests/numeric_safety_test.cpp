@@ -140,7 +140,7 @@ struct FiniteRowsRecorder {
   }
 };
 
-TEST(NumericSafety, AControllerStateTurningNonFiniteEndsTheFlightThereAsDivergedWithNoNonFiniteRow) {
+TEST(NumericSafety, AControllerWhoseCommandsTurnNonFiniteEndsTheFlightThereAsDivergedWithNoNonFiniteRow) {
   const config::LoadedScenario loaded =
       config::load_scenario(testing::source_path("configs/scenarios/paper_hover_noise.json"));
   const simulation::PreparedScenario prepared = simulation::prepare_scenario(loaded.scenario, loaded.plant);
