@@ -25,6 +25,7 @@
 // sin_cos falls back to std::sin and std::cos. glibc's sin and cos differ from it in the last
 // bit for about 3 % of angles in [-1, 1]. No sign of zero is promised: sin(-0) is +0.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -126,6 +127,14 @@ SinCosOf<T> sin_cos_of(T x) {
   } else {
     return {std::sin(x), std::cos(x)};
   }
+}
+
+// Three angles at once (the plant's attitude), each exactly as sin_cos_of(x) gives it. A lane
+// type's overload runs its vectorised kernel once over all three: one copy of the kernel's
+// code in the derivative instead of three.
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+std::array<SinCosOf<T>, 3> sin_cos_of(T a, T b, T c) {
+  return {sin_cos_of(a), sin_cos_of(b), sin_cos_of(c)};
 }
 
 }  // namespace ladrc::control

@@ -90,7 +90,7 @@ template <class X, class T,
           std::enable_if_t<!std::is_base_of_v<Eigen::EigenBase<X>, X> || std::is_same_v<X, StateVector>, int>>
 X QuadrotorPlant::derivative(const X& x, const HeldInputsOf<T>& u, const ForceVector& w) const {
   using control::sin_cos_of;
-  const auto phi = sin_cos_of(x[kPhi]), theta = sin_cos_of(x[kTheta]), psi = sin_cos_of(x[kPsi]);
+  const auto [phi, theta, psi] = sin_cos_of(x[kPhi], x[kTheta], x[kPsi]);
   const T& sphi = phi.sin;
   const T& cphi = phi.cos;
   const T& stheta = theta.sin;
@@ -121,9 +121,13 @@ void QuadrotorPlant::integrate(X& x, double t, double dt, int steps, const HeldI
   const double h = dt / steps;
   const bool disturbed = !disturbances.empty();
   const ForceVector none = ForceVector::Zero();
-  // x + step * slope, coefficient by coefficient.
+  // x + step * slope, coefficient by coefficient. The two loops over the states stay loops
+  // (unroll 1): fully unrolled for lanes they were 4.7 kB of the lane period's code, which then
+  // no longer fit the instruction cache (docs/benchmarks.md, issue 15); for double the compiler
+  // still vectorises them.
   const auto advance = [&x](double step, const X& slope) {
     X to;
+#pragma GCC unroll 1
     for (int s = 0; s < kStateSize; ++s) to[s] = x[s] + step * slope[s];
     return to;
   };
@@ -137,6 +141,7 @@ void QuadrotorPlant::integrate(X& x, double t, double dt, int steps, const HeldI
     const X k3 = derivative(advance(0.5 * h, k2), u, w_mid);
     const X k4 = derivative(advance(h, k3), u, w1);
     const double sixth = h / 6.0;
+#pragma GCC unroll 1
     for (int s = 0; s < kStateSize; ++s) x[s] += sixth * (k1[s] + 2.0 * k2[s] + 2.0 * k3[s] + k4[s]);
   }
 }

@@ -38,11 +38,12 @@ inline DivergenceReason first_reason(bool non_finite, bool tilt, bool ground_imp
 template <class X>
 inline auto divergence_flags(const DivergenceGuard& g, const X& x, const double* position_ref, bool attitude_mode) {
   using V = std::decay_t<decltype(x[0])>;
+  using control::all_finite;  // or the lane type's, found by argument-dependent lookup
   using std::abs;
   DivergenceFlags<control::MaskOf<V>> f;
-  f.non_finite = !control::all_finite(x[plant::kPhi], x[plant::kDphi], x[plant::kTheta], x[plant::kDtheta],
-                                      x[plant::kPsi], x[plant::kDpsi], x[plant::kX], x[plant::kDx], x[plant::kY],
-                                      x[plant::kDy], x[plant::kZ], x[plant::kDz]);
+  f.non_finite =
+      !all_finite(x[plant::kPhi], x[plant::kDphi], x[plant::kTheta], x[plant::kDtheta], x[plant::kPsi], x[plant::kDpsi],
+                  x[plant::kX], x[plant::kDx], x[plant::kY], x[plant::kDy], x[plant::kZ], x[plant::kDz]);
   f.tilt = control::any_true(abs(x[plant::kPhi]) > g.max_tilt, abs(x[plant::kTheta]) > g.max_tilt);
   f.ground_impact = x[plant::kZ] < g.ground_z;
   const V ex = attitude_mode ? V(0.0) : V(x[plant::kX] - position_ref[0]);
@@ -62,8 +63,9 @@ inline auto divergence_flags(const DivergenceGuard& g, const X& x, const double*
 // so none of its bits changes).
 template <class V>
 inline control::MaskOf<V> non_finite_command(const control::CascadeCommand<V>& c, const std::array<V, 4>& mixer) {
-  return !control::all_finite(c.vx_ref, c.vy_ref, c.vz_ref, c.ux, c.uy, c.theta_ref, c.phi_ref, c.U[0], c.U[1], c.U[2],
-                              c.U[3], mixer[0], mixer[1], mixer[2], mixer[3]);
+  using control::all_finite;
+  return !all_finite(c.vx_ref, c.vy_ref, c.vz_ref, c.ux, c.uy, c.theta_ref, c.phi_ref, c.U[0], c.U[1], c.U[2], c.U[3],
+                     mixer[0], mixer[1], mixer[2], mixer[3]);
 }
 
 inline DivergenceReason check_divergence(const DivergenceGuard& g, const plant::StateVector& x,

@@ -20,6 +20,7 @@
 // Header-only, for the simulator's lane code (never installed with the runtime); no
 // allocation.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -171,6 +172,20 @@ inline Lanes abs(const Lanes& x) {
 }
 // std::isfinite per lane: false for inf and NaN.
 inline Mask is_finite(const Lanes& x) { return abs(x) <= std::numeric_limits<double>::max(); }
+// control::all_finite per lane: the same sum of the differences x - x in the same order, lane
+// by lane, but one chunk's chain at a time. Written generically over the Lanes operators the
+// compiler loads every value first and spills most of them (half the guard's code).
+template <class... More>
+inline Mask all_finite(const Lanes& first, const More&... more) {
+  static_assert((std::is_same_v<More, Lanes> && ...), "lanes with lanes");
+  Mask m;
+  for (int i = 0; i < kChunks; ++i) {
+    Chunk sum = first.c[i] - first.c[i];
+    ((sum = sum + (more.c[i] - more.c[i])), ...);
+    m.c[i] = sum == sum;
+  }
+  return m;
+}
 // control/scalar_ops.hpp's clamp, max and min per lane (libstdc++'s comparisons, so that NaN
 // passes as it does there).
 inline Lanes clamp(const Lanes& v, const Lanes& lo, const Lanes& hi) {
@@ -234,6 +249,20 @@ inline control::SinCosOf<Lanes> sin_cos_of(const Lanes& x) {
   x.store(xs);
   sin_cos_lanes<kLanes>(xs, s, c);
   return {Lanes::load(s), Lanes::load(c)};
+}
+
+// control::sin_cos_of of three angles for Lanes: the kernel once over their 3 kLanes values,
+// a loop the compiler keeps rolled, where three calls of the one-angle form would inline three
+// unrolled copies (the lane period's code must fit the instruction cache, docs/benchmarks.md).
+inline std::array<control::SinCosOf<Lanes>, 3> sin_cos_of(const Lanes& a, const Lanes& b, const Lanes& c) {
+  alignas(64) double xs[3 * kLanes], s[3 * kLanes], co[3 * kLanes];
+  a.store(xs);
+  b.store(xs + kLanes);
+  c.store(xs + 2 * kLanes);
+  sin_cos_lanes<3 * kLanes>(xs, s, co);
+  return {{{Lanes::load(s), Lanes::load(co)},
+           {Lanes::load(s + kLanes), Lanes::load(co + kLanes)},
+           {Lanes::load(s + 2 * kLanes), Lanes::load(co + 2 * kLanes)}}};
 }
 
 }  // namespace ladrc::simulation::lanes
