@@ -221,6 +221,9 @@ inline Lanes sqrt(const Lanes& x) {
 // never overlap, and without that promise the loops would need overlap checks.
 template <int N>
 inline void sin_cos_lanes(const double* __restrict x, double* __restrict s, double* __restrict c) {
+  // Kept a loop (unroll 1): fully unrolled, each inlined call was 2-3 kB of the lane period's
+  // code, which must fit the instruction cache (docs/benchmarks.md, issue 15).
+#pragma GCC unroll 1
   for (int l = 0; l < N; ++l) {
     const control::SinCos v = control::sin_cos_reduced(x[l]);
     s[l] = v.sin;
