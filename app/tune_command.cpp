@@ -186,13 +186,14 @@ int run(const TuneOptions& o) {
     outcome.ranks = cluster->size();
     outcome.layout = cluster->layout();
   }
+  // With --log-jsonl -, stdout carries JSON lines only, for a reader that parses each line.
+  std::ostream& human = o.log_jsonl == output::kStandardOutputPath ? std::cerr : std::cout;
   try {
     tuning::write_tune_outputs(out_dir, job, outcome, checkpoint);
   } catch (const output::OutputError&) {
     // The set (or, after it, the checkpoint marking it complete) could not be written; the
     // table on stdout is then a copy of the result that survives, and a resume rewrites both.
-    if (!o.quiet)
-      (o.log_jsonl == output::kStandardOutputPath ? std::cerr : std::cout) << tuning::table_markdown(job, outcome);
+    if (!o.quiet) human << tuning::table_markdown(job, outcome);
     throw;
   }
   // Said even with --quiet: a wall is a fact about the gains, not progress.
@@ -201,8 +202,6 @@ int run(const TuneOptions& o) {
   warn_validated_worse(outcome.validation);
   if (cluster && !o.quiet) std::cerr << "ladrc-tune: " << cluster->statistics(outcome.wall_seconds) << "\n";
   if (!o.quiet) {
-    // With --log-jsonl -, stdout carries JSON lines only, for a reader that parses each line.
-    std::ostream& human = o.log_jsonl == output::kStandardOutputPath ? std::cerr : std::cout;
     human << tuning::table_markdown(job, outcome);
     human << "outputs in " << out_dir << ": gains.json table.md table.csv gains.hpp history.csv metrics.json\n";
   }

@@ -44,24 +44,6 @@ Tree tree_of(const fs::path& root) {
   return tree;
 }
 
-// Starts ladrc-tune with `arguments` behind `prefix` (a tracer, or nothing); returns its pid.
-pid_t start(std::vector<std::string> prefix, const std::vector<std::string>& arguments, const std::string& log) {
-  prefix.push_back(LADRC_CLI_PATH);
-  for (const std::string& a : arguments) prefix.push_back(a);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (std::string& w : prefix) argv.push_back(w.data());
-    argv.push_back(nullptr);
-    const int quiet = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(quiet, 1);
-    dup2(quiet, 2);
-    execvp(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 std::vector<std::string> report_arguments(const std::string& gains, const std::string& out) {
   return {"report", "--gains", gains, "--gnuplot", "/nonexistent/gnuplot", "--quiet", "--out", out};
 }
@@ -95,10 +77,10 @@ TEST(CliOutputSet, ReportKilledAtAnyMomentLeavesTheWholePreviousOrTheWholeNewRep
   for (const int ms : kills) {
     ASSERT_EQ(run_cli(command_of(previous)).exit_code, 0);
     int status = 0;
-    const pid_t pid = ms == 0 ? start({"strace", "-f", "-qq", "-o", out + ".strace", "-e", "trace=renameat2", "-e",
-                                       "inject=renameat2:signal=SIGKILL:when=1"},
-                                      next, out + ".log")
-                              : start({}, next, out + ".log");
+    const pid_t pid = ms == 0 ? start_cli({"strace", "-f", "-qq", "-o", out + ".strace", "-e", "trace=renameat2", "-e",
+                                           "inject=renameat2:signal=SIGKILL:when=1"},
+                                          next, out + ".log")
+                              : start_cli({}, next, out + ".log");
     ASSERT_GT(pid, 0);
     if (ms > 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(ms / 2, ms)(random)));
@@ -195,9 +177,9 @@ TEST(CliOutputSet, CompareKilledAtItsCommitLeavesThePreviousSetAndANextRunLandsW
   ASSERT_TRUE(fs::is_symlink(out + "/compare.json")) << "a set: each name a link into the committed generation";
   int status = 0;
   // The commit is the rename of a new link over .current: killed on entry to it.
-  const pid_t pid = start({"strace", "-f", "-qq", "-o", out + ".strace", "-e", "trace=renameat", "-e",
-                           "inject=renameat:signal=SIGKILL:when=1"},
-                          arguments(24), out + ".log");
+  const pid_t pid = start_cli({"strace", "-f", "-qq", "-o", out + ".strace", "-e", "trace=renameat", "-e",
+                               "inject=renameat:signal=SIGKILL:when=1"},
+                              arguments(24), out + ".log");
   ASSERT_GT(pid, 0);
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) != 0));

@@ -378,22 +378,7 @@ TEST(OutputSafety, FullDiskExitsOneNamingTheFileAndLeavesThePreviousSetWhole) {
 
 // Starts `tune job --out out` with `prefix` (a tracer, or nothing) in front; returns its pid.
 pid_t start_tune(const std::vector<std::string>& prefix, const std::string& job, const std::string& out) {
-  std::vector<std::string> words = prefix;
-  for (const std::string& w : {std::string(LADRC_CLI_PATH), std::string("tune"), job, std::string("--quiet"),
-                               std::string("--threads"), std::string("2"), std::string("--out"), out})
-    words.push_back(w);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (std::string& w : words) argv.push_back(w.data());
-    argv.push_back(nullptr);
-    const int quiet = ::open((out + ".log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(quiet, 1);
-    dup2(quiet, 2);
-    execvp(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
+  return start_cli(prefix, {"tune", job, "--quiet", "--threads", "2", "--out", out}, out + ".log");
 }
 
 TEST(OutputSafety, KillNineAtAnyMomentLeavesTheWholePreviousOrTheWholeNewSet) {

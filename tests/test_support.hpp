@@ -2,8 +2,10 @@
 // Helpers shared by the tests: paths into the source tree, running the CLI and checking that
 // it refuses bad input, validation messages, temp folders.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -76,6 +78,26 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// Starts ladrc-tune with `arguments` behind `prefix` (a tracer such as strace, or nothing),
+// its stdout and stderr to `log`; returns its pid at once, for a test that kills it mid-run.
+inline pid_t start_cli(std::vector<std::string> prefix, const std::vector<std::string>& arguments,
+                       const std::string& log) {
+  prefix.push_back(LADRC_CLI_PATH);
+  for (const std::string& a : arguments) prefix.push_back(a);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (std::string& w : prefix) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    const int quiet = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(quiet, 1);
+    dup2(quiet, 2);
+    execvp(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
 
 inline std::string read_text(const std::string& path) {
   std::ifstream in(path);
