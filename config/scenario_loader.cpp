@@ -122,6 +122,11 @@ plant::QuadrotorParams parse_plant_params(ObjectReader& r, plant::QuadrotorParam
   p.sample_time = r.positive("sample_time", p.sample_time);
   p.rotor_speed_max = r.non_negative("rotor_speed_max", p.rotor_speed_max);
   p.substeps = static_cast<int>(r.integer("substeps", p.substeps, 1, 1000));
+  p.motor_time_constant = r.non_negative("motor_time_constant", p.motor_time_constant);
+  p.rotor_accel_max = r.non_negative("rotor_accel_max", p.rotor_accel_max);
+  p.measurement_delay =
+      static_cast<int>(r.integer("measurement_delay", p.measurement_delay, 0, plant::kMaxMeasurementDelay));
+  p.rotor_speed_min = r.non_negative("rotor_speed_min", p.rotor_speed_min);
   add_validation_issues(r.issues(), r.pointer(), p.validate());
   return p;
 }

@@ -52,6 +52,34 @@ std::vector<std::string> QuadrotorParams::validate() const {
             << " rad/s or the aircraft cannot hold altitude, got " << rotor_speed_max;
     errors.push_back(message.str());
   }
+  const auto require_non_negative = [&errors](const char* field, double value, const char* zero_means) {
+    if (!std::isfinite(value) || value < 0.0) {
+      std::ostringstream message;
+      message << field << ": must be 0 (" << zero_means << ") or a positive finite number, got " << value;
+      errors.push_back(message.str());
+    }
+  };
+  require_non_negative("motor_time_constant", motor_time_constant, "rotors follow their command at once");
+  require_non_negative("rotor_accel_max", rotor_accel_max, "no limit");
+  require_non_negative("rotor_speed_min", rotor_speed_min, "no idle speed");
+  if (rotor_accel_max > 0.0 && !(motor_time_constant > 0.0)) {
+    std::ostringstream message;
+    message << "rotor_accel_max: limits a lagging rotor's acceleration, so it needs motor_time_constant > 0, got "
+            << rotor_accel_max << " with motor_time_constant " << motor_time_constant;
+    errors.push_back(message.str());
+  }
+  if (errors.empty() && rotor_speed_min >= hover_rotor_speed()) {
+    std::ostringstream message;
+    message << "rotor_speed_min: must be below the hover speed " << hover_rotor_speed()
+            << " rad/s or the aircraft cannot descend, got " << rotor_speed_min;
+    errors.push_back(message.str());
+  }
+  if (measurement_delay < 0 || measurement_delay > kMaxMeasurementDelay) {
+    std::ostringstream message;
+    message << "measurement_delay: must be an integer in [0, " << kMaxMeasurementDelay << "] control periods, got "
+            << measurement_delay;
+    errors.push_back(message.str());
+  }
   if (substeps < 1 || substeps > 1000) {
     std::ostringstream message;
     message << "substeps: must be an integer in [1, 1000], got " << substeps;

@@ -9,6 +9,9 @@
 
 namespace ladrc::plant {
 
+// Periods of measurement the closed loop keeps to delay them (a fixed ring, no allocation).
+inline constexpr int kMaxMeasurementDelay = 16;
+
 struct QuadrotorParams {
   double mass = 1.731;              // m [kg]
   double gravity = 9.7913;          // g [m/s^2], Table 1's local value
@@ -25,6 +28,12 @@ struct QuadrotorParams {
   // Zero or negative means "use that default" (see max_rotor_speed()).
   double rotor_speed_max = 0.0;  // w_max [rad/s]
   int substeps = 1;              // RK4 steps per control period
+  // What a real aircraft adds to the paper's model (docs/model.md, "Motors and delay"). Each
+  // is off at its default, which flies the paper's model exactly.
+  double motor_time_constant = 0.0;  // tau_m [s]: first-order rotor dynamics; 0 = rotors follow at once
+  double rotor_accel_max = 0.0;      // |dw/dt| limit [rad/s^2] of a lagging rotor; 0 = none
+  int measurement_delay = 0;         // d: the controller acts on y[k - d] (whole control periods)
+  double rotor_speed_min = 0.0;      // w_min [rad/s], idle: the lower clamp of every rotor
 
   // Rotor speed [rad/s] at which four healthy rotors carry the weight.
   double hover_rotor_speed() const;
