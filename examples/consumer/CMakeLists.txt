@@ -2,7 +2,8 @@
 # simulator would consume them: only the installed package, only the standard library.
 #
 #   cmake -S examples/consumer -B build-consumer -DCMAKE_PREFIX_PATH=<prefix> \
-#         -DLADRC_GAINS_DIR=<dir holding gains.hpp from `ladrc-tune tune`>
+#         -DLADRC_GAINS_DIR=<dir holding gains.hpp from `ladrc-tune tune`> \
+#         [-DLADRC_GAINS_NAMESPACE=<the job's header_namespace, default tuned_gains>]
 #   cmake --build build-consumer && build-consumer/hover
 cmake_minimum_required(VERSION 3.16)
 project(ladrc_consumer LANGUAGES CXX)
@@ -16,6 +17,13 @@ if(NOT EXISTS "${LADRC_GAINS_DIR}/gains.hpp")
   message(FATAL_ERROR "LADRC_GAINS_DIR='${LADRC_GAINS_DIR}' holds no gains.hpp; run "
                       "`ladrc-tune tune <job> --out <dir>` and pass -DLADRC_GAINS_DIR=<dir>")
 endif()
+# The namespace gains.hpp declares: the job's `header_namespace` (docs/jobs.md), tuned_gains
+# unless the job names another.
+set(LADRC_GAINS_NAMESPACE "tuned_gains" CACHE STRING "Namespace of gains.hpp: the tuning job's header_namespace")
+if(NOT LADRC_GAINS_NAMESPACE MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
+  message(FATAL_ERROR "LADRC_GAINS_NAMESPACE='${LADRC_GAINS_NAMESPACE}' is not a C++ identifier; pass the "
+                      "job's header_namespace")
+endif()
 set(LADRC_CONSUMER_SCALAR float CACHE STRING "Scalar of the controller: float (microcontroller) or double")
 set_property(CACHE LADRC_CONSUMER_SCALAR PROPERTY STRINGS float double)
 
@@ -24,7 +32,8 @@ add_executable(hover main.cpp)
 # own there must not shadow the runtime's headers (<ladrc/control/...>).
 target_include_directories(hover PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${LADRC_GAINS_DIR})
 target_link_libraries(hover PRIVATE ladrc::control)
-target_compile_definitions(hover PRIVATE LADRC_CONSUMER_SCALAR=${LADRC_CONSUMER_SCALAR})
+target_compile_definitions(hover PRIVATE LADRC_CONSUMER_SCALAR=${LADRC_CONSUMER_SCALAR}
+                                         LADRC_GAINS_NAMESPACE=${LADRC_GAINS_NAMESPACE})
 # C++17, no exceptions, no RTTI: the settings of a typical embedded build, which the runtime
 # must compile under.
 set_target_properties(hover PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
