@@ -342,8 +342,14 @@ int run_report(ReportOptions o, bool gains_given, bool history_given, bool markd
   } else if (history_given) {
     history = report::load_history_csv(history_path);  // checked now, although --retune makes its own
   }
-  const report::ScenarioSource scenarios(scenarios_given ? o.scenarios : "");
+  // The flights are on the airframe the gains were tuned for (--retune tunes the paper's job,
+  // whose airframe is Table 1, the default), each scenario's own plant keys over it.
+  const report::ScenarioSource scenarios(scenarios_given ? o.scenarios : "",
+                                         tuned.airframe.value_or(plant::QuadrotorParams{}));
   scenarios.check_all();
+  if (tuned.airframe) {
+    for (const std::string& w : scenarios.airframe_warnings(gains_path)) std::cerr << w << "\n";
+  }
   if (markdown_given) output::refuse_input_as_output(o.markdown, "--markdown", {gains_path, history_path});
   // Everything is written into a stage and replaces --out whole at the end (a kill or a full
   // disk leaves the previous report); report.md goes into the stage when it lies in --out.

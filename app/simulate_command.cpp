@@ -2,7 +2,10 @@
 // went; optionally write the per-period trace and the metrics. `--fault-processor` switches
 // the time-delay-control fault processor (control/fault_processor.hpp) on or off over the
 // scenario's own setting; `--fault-sweep` flies the rotor-loss grid of simulation/fault_sweep.hpp
-// instead of the single flight.
+// instead of the single flight. The flight is on the airframe the gains were tuned for
+// (gains.json "airframe"), the scenario's own plant keys over it; stderr says when the two
+// differ. `simulate --job JOB.json [--stage NAME]` instead prints each stage's cost of the
+// gains on the job's flights, as metrics.json's "cost_final" (tuning/stage_cost.hpp).
 
 #include <algorithm>
 #include <cmath>
@@ -16,8 +19,11 @@
 
 #include "app/commands.hpp"
 #include "app/thread_option.hpp"
+#include "config/airframe_mismatch.hpp"
 #include "config/gains_file.hpp"
 #include "config/input_error.hpp"
+#include "config/job_loader.hpp"
+#include "config/plant_keys.hpp"
 #include "config/scenario_loader.hpp"
 #include "control/enum_names.hpp"
 #include "control/ladrc_gains.hpp"
@@ -31,6 +37,7 @@
 #include "simulation/fault_recovery.hpp"
 #include "simulation/fault_sweep.hpp"
 #include "simulation/trace_recorder.hpp"
+#include "tuning/stage_cost.hpp"
 
 namespace ladrc::app {
 namespace {
@@ -38,6 +45,8 @@ namespace {
 struct SimulateOptions {
   std::string scenario;
   std::string gains;
+  std::string job;    // --job: score the job's stages instead of flying one scenario
+  std::string stage;  // --stage: that stage only
   std::string controller = "ladrc";
   std::string eso = "zoh";
   std::string trace;
@@ -51,7 +60,7 @@ struct SimulateOptions {
   double fault_time = -1.0;  // < 0: the scenario's first fault, else 20 s
   long long threads = 0;
   std::string sweep_json;
-  std::vector<std::string> given_flags;  // --filter-tau and the sweep-only options, if given
+  std::vector<std::string> given_flags;  // those of kSingleFlightFlags given
 
   bool given(const std::string& flag) const {
     return std::find(given_flags.begin(), given_flags.end(), flag) != given_flags.end();
@@ -293,7 +302,71 @@ int run_sweep(const SimulateOptions& o, const config::LoadedScenario& loaded, co
   return config::kExitSuccess;
 }
 
+// Flags that shape one scenario's flight, which a job's stages set themselves.
+constexpr const char* kSingleFlightFlags[] = {"--controller",      "--eso",        "--trace",       "--metrics",
+                                              "--fault-processor", "--filter-tau", "--fault-sweep", "--sweep-step",
+                                              "--sweep-max",       "--fault-time", "--threads",     "--sweep-json"};
+
+// `simulate --job`: each stage's cost of the gains on the job's airframe and flights.
+int run_job_costs(const SimulateOptions& o) {
+  if (!o.scenario.empty())
+    throw config::InputError("scenario " + o.scenario + ": not with --job (it flies the job's stage scenarios)");
+  for (const char* flag : kSingleFlightFlags) {
+    if (o.given(flag)) throw config::InputError(std::string(flag) + ": not with --job (the job sets its flights)");
+  }
+  const config::Job job = config::load_job(o.job);
+  std::vector<std::size_t> stages;
+  for (std::size_t i = 0; i < job.stages.size(); ++i) {
+    if (o.stage.empty() || job.stages[i].name == o.stage) stages.push_back(i);
+  }
+  if (stages.empty()) {
+    std::vector<std::string> names;
+    std::string listed;
+    for (const config::StageSpec& s : job.stages) {
+      names.push_back(s.name);
+      listed += " " + s.name;
+    }
+    std::string message = "--stage " + o.stage + ": " + o.job + " has no such stage";
+    if (auto s = config::did_you_mean(o.stage, names)) message += " (did you mean \"" + *s + "\"?)";
+    throw config::InputError(message + "; its stages:" + listed);
+  }
+  // Loops the gains file lacks keep the job's initial gains, which --gains defaults to.
+  objectives::LadrcGainSet gains = job.initial_gains;
+  std::string gains_source = "the job's initial gains (" + job.initial_gains_source + ")";
+  if (!o.gains.empty()) {
+    const config::GainsFile file = config::load_gains_file(o.gains);
+    for (int i = 0; i < control::kLoopCount; ++i) {
+      if (file.has_ladrc[i]) gains[i] = file.ladrc[i];
+    }
+    gains_source = o.gains;
+    if (file.airframe) {
+      const std::vector<std::string> keys = config::differing_plant_keys(*file.airframe, job.plant);
+      if (!keys.empty())
+        std::cerr << "ladrc-tune: warning: the gains (" << o.gains
+                  << ") were tuned for another airframe than the job's ("
+                  << config::describe_plant_changes(*file.airframe, job.plant, keys) << "); flying the job's\n";
+    }
+  }
+  std::vector<double> costs;
+  for (std::size_t i : stages) costs.push_back(tuning::stage_cost(job, job.stages[i], gains, 1));
+  if (!o.quiet) {
+    std::cout << "job " << job.name << " (" << o.job << ") with LADRC gains from " << gains_source
+              << ": each stage's cost on its training flights (metrics.json \"cost_final\" for the gains tune wrote)\n";
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+      const config::StageSpec& stage = job.stages[stages[k]];
+      std::cout << "stage " << stage.name << ": cost " << config::shortest(costs[k]) << " ("
+                << objectives::criterion_name(stage.cost.criterion) << ", "
+                << objectives::aggregate_name(stage.ensemble.aggregate) << " over " << stage.scenarios.size()
+                << " flight(s))\n";
+    }
+  }
+  return config::kExitSuccess;
+}
+
 int run_simulate(const SimulateOptions& o) {
+  if (!o.stage.empty() && o.job.empty()) throw config::InputError("--stage: only with --job JOB.json");
+  if (!o.job.empty()) return run_job_costs(o);
+  if (o.scenario.empty()) throw config::InputError("scenario: a scenario file is required (or --job JOB.json)");
   if (o.controller != "ladrc" && o.controller != "pid")
     throw config::InputError("--controller: must be ladrc or pid, got \"" + o.controller + "\"");
   const std::optional<control::EsoDiscretisation> discretisation =
@@ -325,11 +398,18 @@ int run_simulate(const SimulateOptions& o) {
   }
   output::refuse_shared_outputs(outputs);
 
-  config::LoadedScenario loaded = config::load_scenario(o.scenario);
-  loaded.scenario.fault_processor = processor_spec(o, loaded.scenario);
   const config::GainsFile gains = o.gains.empty()
                                       ? config::hand_picked_gains()
                                       : config::overlay(config::hand_picked_gains(), config::load_gains_file(o.gains));
+  // The airframe the gains were tuned for, the scenario's own plant keys over it.
+  const plant::QuadrotorParams airframe = gains.airframe.value_or(plant::QuadrotorParams{});
+  config::LoadedScenario loaded = config::load_scenario(o.scenario, airframe);
+  loaded.scenario.fault_processor = processor_spec(o, loaded.scenario);
+  if (gains.airframe) {
+    for (const std::string& w :
+         config::airframe_mismatch_warnings(airframe, loaded.plant, loaded.scenario.name, gains.source))
+      std::cerr << w << "\n";
+  }
   if (o.fault_sweep) return run_sweep(o, loaded, gains, *discretisation);
 
   const simulation::PreparedScenario prepared = [&] {
@@ -389,9 +469,15 @@ int run_simulate(const SimulateOptions& o) {
 void add_simulate_command(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<SimulateOptions>();
   CLI::App* sub = root.add_subcommand("simulate", "Fly one scenario with a gain set and report its metrics");
-  sub->add_option("scenario", options->scenario, "Scenario file (configs/scenarios/*.json)")->required();
+  sub->add_option("scenario", options->scenario, "Scenario file (configs/scenarios/*.json); not with --job");
   sub->add_option("--gains", options->gains,
-                  "Gains file (format ladrc-gains); loops it lacks keep the built-in hand-picked gains");
+                  "Gains file (format ladrc-gains); loops it lacks keep the built-in hand-picked gains (with --job: "
+                  "the job's initial gains). The flight is on the file's \"airframe\", the scenario's plant keys "
+                  "over it");
+  sub->add_option("--job", options->job,
+                  "Tuning job: print each stage's cost of the gains on the job's airframe and flights, with its "
+                  "cost, ensemble and weights (metrics.json \"cost_final\")");
+  sub->add_option("--stage", options->stage, "With --job: that stage only (default: every stage, a line each)");
   sub->add_option("--controller", options->controller, "ladrc (default) or pid (the paper's baseline)");
   sub->add_option("--eso", options->eso, "LADRC observer discretisation: zoh (default) or euler");
   sub->add_option("--trace", options->trace, "Write the per-period trace CSV here");
@@ -413,8 +499,7 @@ void add_simulate_command(CLI::App& root, int& exit_code) {
   sub->add_option("--sweep-json", options->sweep_json, "Fault sweep: write every cell's result as JSON here");
   sub->callback([options, sub, &exit_code] {
     options->given_flags.clear();
-    for (const char* flag :
-         {"--filter-tau", "--sweep-step", "--sweep-max", "--fault-time", "--sweep-json", "--threads"}) {
+    for (const char* flag : kSingleFlightFlags) {
       if (sub->count(flag) > 0) options->given_flags.emplace_back(flag);
     }
     exit_code = run_simulate(*options);

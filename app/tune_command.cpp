@@ -15,8 +15,10 @@
 #include "app/commands.hpp"
 #include "app/thread_option.hpp"
 #include "cluster/tune_cluster.hpp"
+#include "config/airframe_file.hpp"
 #include "config/input_error.hpp"
 #include "config/job_loader.hpp"
+#include "config/plant_keys.hpp"
 #include "output/directory_lock.hpp"
 #include "output/output_error.hpp"
 #include "output/output_path.hpp"
@@ -234,13 +236,30 @@ void add_tune_command(CLI::App& root, int& exit_code) {
 void add_validate_command(CLI::App& root, int& exit_code) {
   auto job = std::make_shared<std::string>();
   CLI::App* sub = root.add_subcommand("validate", "Check a job file and report every problem with its JSON pointer");
-  sub->add_option("job", *job, "Job file")->required();
+  sub->add_option("job", *job, "Job file, or an airframe file (configs/airframes/*.json)")->required();
   sub->callback([job, &exit_code] {
+    // An airframe file has no stages and only an airframe's keys; anything else is read as a
+    // job, so that a job lacking its stages is told so.
+    if (config::looks_like_airframe(config::read_json_file(*job))) {
+      const config::AirframeFile airframe = config::load_airframe_file(*job);  // InputError: exit 2
+      std::cout << *job << ": valid airframe \"" << airframe.name << "\": m = " << config::shortest(airframe.plant.mass)
+                << " kg, Ts = " << config::shortest(airframe.plant.sample_time)
+                << " s, w_max = " << config::shortest(airframe.plant.max_rotor_speed()) << " rad/s\n";
+      exit_code = config::kExitSuccess;
+      return;
+    }
     const config::Job parsed = config::load_job(*job);  // throws InputError (exit 2) with every problem
     std::size_t scenarios = 0;
     for (const config::StageSpec& s : parsed.stages) scenarios += s.scenarios.size();
     std::cout << *job << ": valid job \"" << parsed.name << "\" with " << parsed.stages.size() << " stage(s) and "
-              << scenarios << " stage scenario(s)\n";
+              << scenarios << " stage scenario(s)";
+    if (!parsed.airframe_source.empty()) std::cout << ", airframe from " << parsed.airframe_source;
+    std::cout << "\n";
+    // Not a problem (a scenario's plant keys take precedence, docs/jobs.md), but a job's
+    // airframe replaced for some flights should not go unseen.
+    for (const config::PlantOverride& p : parsed.plant_overrides)
+      std::cout << "note: " << p.at << ": scenario " << p.scenario << " overrides the job's airframe: " << p.changes
+                << "\n";
     exit_code = config::kExitSuccess;
   });
 }

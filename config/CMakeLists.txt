@@ -13,6 +13,10 @@ ladrc_library(config
   stage_loader.cpp
   validation_loader.cpp
   job_loader.cpp
+  plant_keys.cpp
+  airframe_file.cpp
+  plant_overrides.cpp
+  airframe_mismatch.cpp
   flown_sample_time.cpp
   header_namespace.cpp
   LINKS ladrc::objectives ladrc::simulation ladrc::optimizer ladrc::plant ladrc::control

@@ -1,37 +1,24 @@
 #include "config/flown_sample_time.hpp"
 
-#include <sstream>
+#include "config/plant_keys.hpp"
 
 namespace ladrc::config {
-namespace {
 
-std::string entry_pointer(std::size_t stage, std::size_t entry) {
-  return child_pointer(child_pointer(child_pointer("/stages", stage), "scenarios"), entry);
-}
-
-}  // namespace
-
-void settle_flown_sample_time(Job& job, JsonIssues& issues) {
-  const StageScenarioSpec* first = nullptr;
-  std::string first_at;
+void check_flown_sample_time(const Job& job, JsonIssues& issues) {
   for (std::size_t i = 0; i < job.stages.size(); ++i) {
-    for (const StageScenarioSpec& flight : job.stages[i].scenarios) {
-      if (!first) {
-        first = &flight;
-        first_at = entry_pointer(i, flight.entry);
-        continue;
-      }
-      if (flight.plant.sample_time == first->plant.sample_time) continue;
-      std::ostringstream m;
-      m.precision(17);
-      m << "flies at sample time " << flight.plant.sample_time << " s (" << flight.name << "), but " << first_at
-        << " flies at " << first->plant.sample_time << " s (" << first->name
-        << "): a job's gains are tuned for one sample time, so every flight must share plant.sample_time";
-      issues.add(entry_pointer(i, flight.entry), m.str());
-      return;
+    const std::vector<StageScenarioSpec>& flights = job.stages[i].scenarios;
+    for (std::size_t f = 0; f < flights.size(); ++f) {
+      const StageScenarioSpec& flight = flights[f];
+      // Variants of one entry share its plant: one message per entry.
+      if (f > 0 && flights[f - 1].entry == flight.entry) continue;
+      if (flight.plant.sample_time == job.plant.sample_time) continue;
+      issues.add(child_pointer(child_pointer(child_pointer("/stages", i), "scenarios"), flight.entry),
+                 "scenario " + flight.scenario.name + " sets plant.sample_time " + shortest(flight.plant.sample_time) +
+                     " s, but the job's airframe flies " + shortest(job.plant.sample_time) +
+                     " s: a job's gains are tuned for one sample time, its airframe's; remove the scenario's "
+                     "sample_time or set the job's plant.sample_time");
     }
   }
-  if (first) job.plant.sample_time = first->plant.sample_time;
 }
 
 }  // namespace ladrc::config

@@ -2,6 +2,7 @@
 
 #include "config/embedded_hand_picked_gains.hpp"
 #include "config/input_error.hpp"
+#include "config/scenario_loader.hpp"
 
 namespace ladrc::config {
 namespace {
@@ -96,6 +97,12 @@ GainsFile parse_gains(const Json& json, const std::string& source) {
         issues.add(r.pointer(informational), "must be an object (what tune recorded), got " + describe(*v));
     }
     if (const Json* p = r.any("provenance")) g.provenance = *p;
+    // Read exactly as a job's plant block (it was written to be pasted as one), so a bad
+    // value is refused at its key: a gains file must not fly an airframe it does not state.
+    if (auto airframe = r.object("airframe")) {
+      g.airframe = parse_plant_params(*airframe, plant::QuadrotorParams{});
+      airframe->finish();
+    }
     if (const Json* d = r.any("description"); d != nullptr && !d->is_string())
       issues.add(r.pointer("description"), "must be a string, got " + describe(*d));
     r.mark_known("table");
@@ -131,6 +138,7 @@ GainsFile overlay(const GainsFile& base, const GainsFile& over) {
       out.has_pid[i] = true;
     }
   }
+  out.airframe = over.airframe;
   out.provenance = over.provenance;
   out.source = over.source;
   return out;

@@ -62,12 +62,25 @@ struct ValidationSpec {
   std::string off_reason;  // why noise_seeds is empty, for metrics.json
 };
 
+// A scenario of the job that flies other plant keys than the job's airframe (validate says
+// so; docs/jobs.md, "Plant"): one per stage scenarios entry.
+struct PlantOverride {
+  std::string at;                 // the entry's pointer, "/stages/0/scenarios/1"
+  std::string scenario;           // its scenario's name
+  std::vector<std::string> keys;  // in config/plant_keys.hpp order
+  std::string changes;            // "substeps 1 -> 4": the job's value, then the scenario's
+};
+
 struct Job {
   std::string name = "job";
   std::string description;
   std::string source;  // file path or "built-in configs/paper.json"
   std::string text;    // the job as read, so a checkpoint can resume it unchanged
+  // The job's airframe of record: every flight starts from it, the gains are tuned for it and
+  // gains.json's "airframe" records it (its sample time is every flight's).
   plant::QuadrotorParams plant;
+  std::string airframe_source;  // the airframe file it was read from (as InputFile::path), or empty
+  std::vector<PlantOverride> plant_overrides;
   control::EsoDiscretisation eso = control::EsoDiscretisation::kZeroOrderHold;
   objectives::LadrcGainSet initial_gains{};  // what every loop starts from
   std::string initial_gains_source;
@@ -80,9 +93,9 @@ struct Job {
   std::string header_namespace = "tuned_gains";  // C++ namespace of gains.hpp
   std::vector<StageSpec> stages;
   ValidationSpec validation;
-  // Every file the job was read from: the job file (when read from one), each scenario file
-  // and the initial gains file, in reading order, a file once per reading. A checkpoint
-  // records them so that a resume refuses inputs that changed (tuning/checkpoint.hpp).
+  // Every file the job was read from, in reading order, a file once per reading: the job file
+  // (when read from one), the airframe file, the initial gains file and each scenario file. A
+  // checkpoint records them so that a resume refuses inputs that changed (tuning/checkpoint.hpp).
   std::vector<InputFile> inputs;
 };
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/airframe_file.hpp"
 #include "config/flown_sample_time.hpp"
 #include "config/gains_file.hpp"
 #include "config/header_namespace.hpp"
@@ -13,6 +14,7 @@
 #include "config/input_file.hpp"
 #include "config/job_files.hpp"
 #include "config/overrides_loader.hpp"
+#include "config/plant_overrides.hpp"
 #include "config/scenario_loader.hpp"
 #include "config/stage_loader.hpp"
 #include "config/validation_loader.hpp"
@@ -130,7 +132,8 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
 
   job.name = r.string("name", std::filesystem::path(source).stem().string());
   job.description = r.string("description", "");
-  r.read_object("plant", [&](ObjectReader& p) { job.plant = parse_plant_params(p, job.plant); });
+  if (const Json* plant = r.any("plant"))
+    job.plant = parse_job_plant(*plant, r.pointer("plant"), issues, base_dir, job.inputs, job.airframe_source);
   job.eso = r.enumerated("eso", "ESO discretisation", control::kEsoDiscretisationNames, job.eso);
   job.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, (1LL << 53)));
   job.threads = static_cast<int>(r.integer("threads", 0, 0, 1024));
@@ -153,7 +156,8 @@ Job parse_job(const std::string& text, const std::string& source, const std::str
   defaults.optimizer.seed = job.seed;
   parse_overrides(r, defaults);
   parse_stages(r, defaults, base_dir, job);
-  settle_flown_sample_time(job, issues);
+  check_flown_sample_time(job, issues);
+  job.plant_overrides = find_plant_overrides(job);
   parse_validation(r, job);  // after the stages: its seeds avoid theirs
   r.finish();
   if (issues.empty()) check_work_limits(job, issues);

@@ -327,13 +327,17 @@ void check_control_periods(const simulation::Scenario& s, const plant::Quadrotor
   }
 }
 
-LoadedScenario load_scenario_text(const std::string& text, const std::string& source) {
-  return load_scenario_json(parse_json_text(text, source), source, std::filesystem::path(source).stem().string());
+LoadedScenario load_scenario_text(const std::string& text, const std::string& source,
+                                  const plant::QuadrotorParams& airframe) {
+  return load_scenario_json(parse_json_text(text, source), source, std::filesystem::path(source).stem().string(),
+                            airframe);
 }
 
-LoadedScenario load_scenario_json(const Json& json, const std::string& source, const std::string& stem) {
+LoadedScenario load_scenario_json(const Json& json, const std::string& source, const std::string& stem,
+                                  const plant::QuadrotorParams& airframe) {
   JsonIssues issues(source);
   LoadedScenario loaded;
+  loaded.plant = airframe;
   loaded.scenario = parse_scenario(json, "", issues, stem);
   if (json.is_object() && json.contains("plant")) {
     ObjectReader plant_reader(json["plant"], "/plant", issues);
@@ -347,9 +351,9 @@ LoadedScenario load_scenario_json(const Json& json, const std::string& source, c
   return loaded;
 }
 
-LoadedScenario load_scenario(const std::string& path) {
+LoadedScenario load_scenario(const std::string& path, const plant::QuadrotorParams& airframe) {
   require_utf8_path(path, "scenario file");  // its stem names the scenario in outputs
-  return load_scenario_text(read_text_file(path), path);
+  return load_scenario_text(read_text_file(path), path, airframe);
 }
 
 }  // namespace ladrc::config

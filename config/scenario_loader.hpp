@@ -13,17 +13,21 @@ namespace ladrc::config {
 
 struct LoadedScenario {
   simulation::Scenario scenario;
-  // A scenario may override the nominal plant (Table 1) it is flown with, e.g. substeps.
+  // The airframe it is flown on, with the scenario's own plant keys over it key by key (e.g.
+  // substeps): Table 1, or the airframe a gains file was tuned for.
   plant::QuadrotorParams plant;
 };
 
-// Throws InputError naming the file and every bad field.
-LoadedScenario load_scenario(const std::string& path);
+// Throws InputError naming the file and every bad field. `airframe`: what the scenario's
+// plant keys override.
+LoadedScenario load_scenario(const std::string& path, const plant::QuadrotorParams& airframe = {});
 // The same from a file's text; `source` names it in messages.
-LoadedScenario load_scenario_text(const std::string& text, const std::string& source);
+LoadedScenario load_scenario_text(const std::string& text, const std::string& source,
+                                  const plant::QuadrotorParams& airframe = {});
 // The same from a file's parsed JSON (possibly edited by the caller); `stem` is the
 // scenario's default name.
-LoadedScenario load_scenario_json(const Json& json, const std::string& source, const std::string& stem);
+LoadedScenario load_scenario_json(const Json& json, const std::string& source, const std::string& stem,
+                                  const plant::QuadrotorParams& airframe = {});
 
 // Most control periods one flight may have (1e6: 10^4 s at Ts = 0.01 s, ~150 MB prepared).
 inline constexpr long long kMaxControlPeriods = 1000000;

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "config/airframe_mismatch.hpp"
 #include "config/embedded_config_files.hpp"
 #include "config/input_error.hpp"
 #include "config/scenario_loader.hpp"
@@ -44,10 +45,15 @@ std::string ScenarioSource::describe(const std::string& stem) const {
 
 namespace {
 
-// The scenario file `json` of `stem` parsed into `flight`: InputError naming `where`.
+// The paper scenarios the report reads (DESIGN.md section 4).
+constexpr const char* kPaperScenarios[] = {"paper_attitude_steps", "paper_hover_noise",     "paper_disturbance",
+                                           "paper_mass_plus30",    "paper_inertia_minus30", "paper_rotor_fault",
+                                           "paper_ellipse",        "paper_ellipse_fault"};
+
+// The scenario file `json` of `stem` parsed into `flight` on `airframe`: InputError naming `where`.
 void parse_flight_scenario(const config::Json& json, const std::string& where, const std::string& stem,
-                           Flight& flight) {
-  config::LoadedScenario loaded = config::load_scenario_json(json, where, stem);
+                           const plant::QuadrotorParams& airframe, Flight& flight) {
+  config::LoadedScenario loaded = config::load_scenario_json(json, where, stem, airframe);
   flight.scenario = std::move(loaded.scenario);
   flight.plant = loaded.plant;
 }
@@ -64,15 +70,27 @@ simulation::PreparedScenario prepare_flight(const Flight& flight, const std::str
 
 void ScenarioSource::check_all() const {
   if (directory_.empty()) return;
-  for (const char* stem : {"paper_attitude_steps", "paper_hover_noise", "paper_disturbance", "paper_mass_plus30",
-                           "paper_inertia_minus30", "paper_rotor_fault", "paper_ellipse", "paper_ellipse_fault"}) {
+  for (const char* stem : kPaperScenarios) {
     // paper_ellipse is not flown (Fig. 12 flies the faulty ellipse and its healthy twin), but
     // a broken copy in the directory given is still refused rather than silently ignored.
     if (std::string(stem) == "paper_ellipse" && !std::filesystem::exists(describe(stem))) continue;
     Flight flight;
-    parse_flight_scenario(json(stem), describe(stem), stem, flight);
+    parse_flight_scenario(json(stem), describe(stem), stem, airframe_, flight);
     (void)prepare_flight(flight, describe(stem));
   }
+}
+
+std::vector<std::string> ScenarioSource::airframe_warnings(const std::string& gains) const {
+  std::vector<std::string> out;
+  for (const char* stem : kPaperScenarios) {
+    // paper_ellipse is not flown (see check_all).
+    if (std::string(stem) == "paper_ellipse") continue;
+    Flight flight;
+    parse_flight_scenario(json(stem), describe(stem), stem, airframe_, flight);
+    for (std::string& w : config::airframe_mismatch_warnings(airframe_, flight.plant, flight.scenario.name, gains))
+      out.push_back(std::move(w));
+  }
+  return out;
 }
 
 Flight fly_report_flight(const FlightSpec& spec, const ScenarioSource& source) {
@@ -87,7 +105,7 @@ Flight fly_report_flight(const FlightSpec& spec, const ScenarioSource& source) {
   const std::string where = source.describe(spec.scenario);
   Flight flight;
   flight.spec = spec;
-  parse_flight_scenario(json, where, spec.scenario, flight);
+  parse_flight_scenario(json, where, spec.scenario, source.airframe(), flight);
   flight.scenario.fault_processor.enabled = spec.fault_processor;
   const simulation::PreparedScenario prepared = prepare_flight(flight, where);
   const bool ladrc = spec.controller == ReportController::kLadrc;

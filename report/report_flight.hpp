@@ -42,10 +42,12 @@ struct Flight {
 };
 
 // Where the paper scenarios come from: a directory of configs/scenarios/*.json, or the copies
-// compiled into the binary when `directory` is empty.
+// compiled into the binary when `directory` is empty; and the airframe they fly, the
+// scenarios' own plant keys over it (the one the gains under test were tuned for).
 class ScenarioSource {
  public:
-  explicit ScenarioSource(std::string directory) : directory_(std::move(directory)) {}
+  explicit ScenarioSource(std::string directory, plant::QuadrotorParams airframe = {})
+      : directory_(std::move(directory)), airframe_(airframe) {}
   // The scenario's JSON; throws InputError naming the file when missing or malformed.
   config::Json json(const std::string& stem) const;
   std::string describe(const std::string& stem) const;  // path or "built-in configs/..."
@@ -55,9 +57,14 @@ class ScenarioSource {
   // met half-way through the flights does not leave a half-made --out behind. The built-in
   // copies are not checked (they are the shipped files, checked by the tests).
   void check_all() const;
+  // Each section-4 scenario the report flies whose plant differs from the airframe: the
+  // "ladrc-tune: warning:" lines of config/airframe_mismatch.hpp, `gains` naming the set.
+  std::vector<std::string> airframe_warnings(const std::string& gains) const;
+  const plant::QuadrotorParams& airframe() const { return airframe_; }
 
  private:
   std::string directory_;
+  plant::QuadrotorParams airframe_;
 };
 
 // Flies one spec; throws InputError (naming the scenario or gains) on bad input.

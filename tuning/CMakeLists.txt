@@ -6,6 +6,7 @@ ladrc_library(tuning
   evaluation_log.cpp
   checkpoint.cpp
   stage_setup.cpp
+  stage_cost.cpp
   stage_guard.cpp
   stage_batches.cpp
   stage_validation.cpp

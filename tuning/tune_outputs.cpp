@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "config/input_error.hpp"
+#include "config/plant_keys.hpp"
 #include "objectives/cost.hpp"
 #include "objectives/loop_margins.hpp"
 #include "optimizer/enums.hpp"
@@ -71,6 +72,9 @@ config::Json gains_json(const config::Job& job, const TuneOutcome& outcome) {
           {"version", 1},
           {"controllers", controllers},
           {"fixed", fixed},
+          // The job's airframe of record, pasteable as a job's "plant" block: what the gains
+          // were tuned for, and what simulate and report fly them on (docs/jobs.md).
+          {"airframe", config::plant_json(job.plant)},
           {"cost",
            {{"criterion", objectives::criterion_name(first.cost.criterion)},
             {"ensemble", objectives::aggregate_name(first.ensemble.aggregate)},
@@ -252,7 +256,8 @@ std::string gains_header(const config::Job& job, const TuneOutcome& outcome) {
       << "  double w0;  // observer bandwidth [rad/s]\n"
       << "  double wc;  // controller bandwidth [rad/s]\n"
       << "};\n\n"
-      << "// The nominal model the job tuned against: limits, hover thrust and mixer come from it.\n"
+      << "// The airframe the job tuned for (gains.json \"airframe\"): the controller's nominal model (limits,\n"
+      << "// hover thrust and mixer come from its first nine fields), then what the motors and sensors add.\n"
       << "struct Airframe {\n"
       << "  double mass;             // m [kg]\n"
       << "  double gravity;          // g [m/s^2]\n"
@@ -263,6 +268,11 @@ std::string gains_header(const config::Job& job, const TuneOutcome& outcome) {
       << "  double inertia_y;        // Jy [kg m^2]\n"
       << "  double inertia_z;        // Jz [kg m^2]\n"
       << "  double rotor_speed_max;  // w_max [rad/s]\n"
+      << "  double rotor_speed_min;  // w_min [rad/s], idle (0: none)\n"
+      << "  double rotor_inertia;    // Jrz [kg m^2]\n"
+      << "  double motor_time_constant;  // tau_m [s], first-order rotor lag (0: none)\n"
+      << "  double rotor_accel_max;  // |dw/dt| limit [rad/s^2] of a lagging rotor (0: none)\n"
+      << "  int measurement_delay;   // whole control periods between measurement and command\n"
       << "};\n\n"
       << "inline constexpr double kSampleTime = " << number(p.sample_time) << ";  // [s]\n"
       << "inline constexpr bool kEulerObserver = " << (euler ? "true" : "false")
@@ -270,7 +280,8 @@ std::string gains_header(const config::Job& job, const TuneOutcome& outcome) {
       << "inline constexpr Airframe kAirframe{" << number(p.mass) << ", " << number(p.gravity) << ", "
       << number(p.arm_length) << ", " << number(p.thrust_coeff) << ", " << number(p.torque_coeff) << ", "
       << number(p.inertia_x) << ", " << number(p.inertia_y) << ", " << number(p.inertia_z) << ", "
-      << number(p.max_rotor_speed()) << "};\n\n";
+      << number(p.max_rotor_speed()) << ", " << number(p.rotor_speed_min) << ", " << number(p.rotor_inertia) << ", "
+      << number(p.motor_time_constant) << ", " << number(p.rotor_accel_max) << ", " << p.measurement_delay << "};\n\n";
   for (control::Loop l : control::kAllLoops) {
     const int i = control::loop_index(l);
     const auto& g = outcome.gains[i];

@@ -10,6 +10,7 @@
 #include "output/progress.hpp"
 #include "parallel/parallel_for.hpp"
 #include "tuning/stage_batches.hpp"
+#include "tuning/stage_cost.hpp"
 #include "tuning/stage_evaluator.hpp"
 #include "tuning/stage_guard.hpp"
 #include "tuning/stage_setup.hpp"
@@ -242,10 +243,10 @@ void score_initial_and_final_gains(const config::Job& job,
     const objectives::StageObjective& objective = *objectives[i];
     stage.metrics_job_initial = objective.metrics(job.initial_gains);
     stage.scenario_costs_job_initial = objective.scenario_costs(job.initial_gains);
-    stage.cost_job_initial = objective.cost(job.initial_gains);
+    stage.cost_job_initial = stage_cost(objective, job.initial_gains);
     stage.metrics_final = objective.metrics(outcome.gains);
     stage.scenario_costs_final = objective.scenario_costs(outcome.gains);
-    stage.cost_final = objective.cost(outcome.gains);
+    stage.cost_final = stage_cost(objective, outcome.gains);
   }
 }
 
