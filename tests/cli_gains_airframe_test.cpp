@@ -108,6 +108,19 @@ TEST(CliGainsAirframe, SimulateJobRefusesArgumentsItCannotUseNamingThem) {
   expect_refused("simulate --job /no/such/job.json", "/no/such/job.json");
 }
 
+TEST(CliGainsAirframe, SimulateJobWarnsWhenTheGainsWereTunedForAnotherAirframe) {
+  TempDir dir;
+  const std::string gains = gains_with_airframe(dir, "g.json", {{"mass", 1.5}});
+  const auto r = run_cli("simulate --job " + source_path("configs/quick.json") + " --stage yaw --gains " + gains);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ladrc-tune: warning: the gains (" + gains +
+                          ") were tuned for another airframe than the job's (mass 1.5 -> 1.731"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("stage yaw: cost "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("stage altitude"), std::string::npos) << r.output;
+}
+
 TEST(CliGainsAirframe, SimulateJobDefaultsToTheJobsInitialGainsOnEveryStage) {
   const auto r = run_cli("simulate --job " + source_path("configs/quick.json"));
   ASSERT_EQ(r.exit_code, 0) << r.output;

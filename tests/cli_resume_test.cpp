@@ -26,15 +26,18 @@ using nlohmann::json;
 using namespace ladrc::testing;
 
 // configs/ copied into `dir` with configs/tiny.json: quick.json on a few dozen evaluations
-// per stage, validation off, starting from a gains file so that it is an input too.
+// per stage, validation off, starting from a gains file and on an airframe file (Table 1's
+// mass, so the flights are the paper's) so that they are inputs too.
 std::string write_tiny_job(const TempDir& dir) {
   std::filesystem::copy(source_path("configs"), dir.file("configs"), std::filesystem::copy_options::recursive);
+  dir.write("configs/tiny_airframe.json", R"({"name": "table 1", "mass": 1.731})");
   json job = json::parse(read_text(dir.file("configs/quick.json")));
   job["optimizer"]["swarm_size"] = 6;
   job["optimizer"]["iterations"] = 2;
   job["optimizer"]["budget"] = 40;
   job["validation"] = {{"noise_seeds", 0}};
   job["initial_gains"] = "gains/hand_picked.json";
+  job["plant"] = "tiny_airframe.json";
   return dir.write("configs/tiny.json", job.dump(2));
 }
 
@@ -64,7 +67,8 @@ TEST_F(CliResume, ResumeAfterAnyInputChangedExitsTwoNamingTheFile) {
   const json stages = json::parse(read_text(job))["stages"];
   const std::string first = dir.file("configs/" + stages[0]["scenarios"][0].get<std::string>());
   const std::string later = dir.file("configs/" + stages[3]["scenarios"].back().get<std::string>());
-  for (const std::string& input : {job, first, later, dir.file("configs/gains/hand_picked.json")}) {
+  for (const std::string& input :
+       {job, first, later, dir.file("configs/gains/hand_picked.json"), dir.file("configs/tiny_airframe.json")}) {
     const std::string before = read_text(input);
     append(input, " ");  // one byte: the run would not fly what it flew
     const CommandResult r = resume();
