@@ -24,6 +24,8 @@ ladrc_library(config
 target_include_directories(ladrc_config PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 include(${PROJECT_SOURCE_DIR}/cmake/LadrcEmbed.cmake)
 ladrc_embed_text(ladrc_config hand_picked_gains ${PROJECT_SOURCE_DIR}/configs/gains/hand_picked.json)
-# The default job and the scenarios it names, so `ladrc-tune tune` runs from anywhere.
+# The default job and the scenarios and airframes it may name, so `ladrc-tune tune` runs from
+# anywhere.
 ladrc_embed_files(ladrc_config config_files ${PROJECT_SOURCE_DIR}/configs
-                  ${PROJECT_SOURCE_DIR}/configs/paper.json ${PROJECT_SOURCE_DIR}/configs/scenarios/*.json)
+                  ${PROJECT_SOURCE_DIR}/configs/paper.json ${PROJECT_SOURCE_DIR}/configs/scenarios/*.json
+                  ${PROJECT_SOURCE_DIR}/configs/airframes/*.json)
