@@ -1,6 +1,7 @@
 // The gains.hpp `tune` writes plugs straight into the runtime: a program that includes only
 // that header and control/tuned_cascade.hpp, built as C++17 without exceptions, configures
-// exactly the cascade the simulator flies for the same job and gains.
+// exactly the cascade the simulator flies for the same job and gains, and reads the airframe's
+// fields beyond the controller's nine (idle speed, rotor inertia, motor lag, delay) as the job set them.
 
 #include <gtest/gtest.h>
 
@@ -34,6 +35,9 @@ int main() {
   const auto& l = c.limits;
   std::printf("%a %a %a %a %a %a %a\n", l.horizontal_speed_max, l.vertical_speed_max, l.tilt_max, l.thrust_max,
               l.roll_torque_max, l.pitch_torque_max, l.yaw_torque_max);
+  const auto& a = my_gains::kTuned.airframe;  // what a simulator of the target flies besides
+  std::printf("%a %a %a %a %d\n", a.rotor_speed_min, a.rotor_inertia, a.motor_time_constant, a.rotor_accel_max,
+              a.measurement_delay);
   return 0;
 }
 )";
@@ -56,6 +60,11 @@ TEST(RuntimeGeneratedHeader, HeaderConfiguresTheSimulatorsCascadeInACxx17NoExcep
   job.plant.mass = 2.1;
   job.plant.sample_time = 0.005;
   job.plant.rotor_speed_max = 1000.0;
+  job.plant.rotor_speed_min = 150.0;
+  job.plant.rotor_inertia = 4.5e-5;
+  job.plant.motor_time_constant = 0.025;
+  job.plant.rotor_accel_max = 3.0e4;
+  job.plant.measurement_delay = 3;
   tuning::TuneOutcome outcome;
   outcome.gains = config::hand_picked_gains().ladrc;
   outcome.gains[control::loop_index(control::Loop::kTheta)] = {123.456789012345, 98.7654321, 31.4159265358979};
@@ -79,7 +88,9 @@ TEST(RuntimeGeneratedHeader, HeaderConfiguresTheSimulatorsCascadeInACxx17NoExcep
   std::istringstream in(printed);
   for (std::string token; in >> token;) got.push_back(std::strtod(token.c_str(), nullptr));
   const auto simulator = objectives::make_ladrc_cascade(job.plant, outcome.gains, job.eso);
-  const std::vector<double> want = expected_values(simulator.config());
+  std::vector<double> want = expected_values(simulator.config());
+  want.insert(want.end(), {job.plant.rotor_speed_min, job.plant.rotor_inertia, job.plant.motor_time_constant,
+                           job.plant.rotor_accel_max, double(job.plant.measurement_delay)});
   ASSERT_EQ(got.size(), want.size()) << printed;
   for (std::size_t i = 0; i < want.size(); ++i) EXPECT_EQ(got[i], want[i]) << "value " << i << "\n" << printed;
 }
