@@ -468,7 +468,8 @@ int run_simulate(const SimulateOptions& o) {
 
 void add_simulate_command(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<SimulateOptions>();
-  CLI::App* sub = root.add_subcommand("simulate", "Fly one scenario with a gain set and report its metrics");
+  CLI::App* sub = root.add_subcommand(
+      "simulate", "Fly one scenario with a gain set and report its metrics, or (--job) print a job's stage costs");
   sub->add_option("scenario", options->scenario, "Scenario file (configs/scenarios/*.json); not with --job");
   sub->add_option("--gains", options->gains,
                   "Gains file (format ladrc-gains); loops it lacks keep the built-in hand-picked gains (with --job: "
