@@ -150,6 +150,18 @@ TEST(CliGainsAirframe, ValidateNamesTheScenarioTheKeysAndBothValuesOfAnOverride)
   EXPECT_EQ(r.output.find("/stages/0/"), std::string::npos) << r.output;
 }
 
+TEST(CliGainsAirframe, JobWithABadAirframeFileExitsTwoNamingTheFileAndTheKey) {
+  TempDir dir;
+  json job = shipped("configs/quick.json");
+  job["plant"] = {{"airframe", "quad.json"}, {"mass", 1.0}};
+  const std::string path = write_job_beside_shipped_scenarios(dir, job.dump(2));
+  expect_refused("validate " + path, "/plant/airframe: airframe file \"quad.json\" not found");
+  dir.write("configs/quad.json", R"({"name": "quad", "inertia": 0.01})");
+  expect_refused("validate " + path, "/plant/airframe: in quad.json: /inertia: unknown key \"inertia\"");
+  expect_refused("tune " + path + " --out " + dir.file("out") + " --quiet", "in quad.json: /inertia");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+}
+
 TEST(CliGainsAirframe, ValidateAcceptsAnAirframeFileAndNamesTheKeyOfABadOne) {
   TempDir dir;
   const std::string good = dir.write("quad.json", R"({"name": "quad", "mass": 0.9, "sample_time": 0.004})");
