@@ -341,7 +341,7 @@ int run_simulate(const SimulateOptions& o) {
   }();
 
   const bool want_trace = !o.trace.empty();
-  simulation::TraceRecorder trace(want_trace ? prepared.steps : 0, o.controller == "ladrc");
+  simulation::TraceRecorder trace(prepared, want_trace ? prepared.steps : 0, o.controller == "ladrc");
   simulation::PositionErrorRecorder errors(prepared.steps, loaded.scenario.attitude_mode);
   simulation::RecorderPair<simulation::TraceRecorder, simulation::PositionErrorRecorder> both{trace, errors};
   simulation::RolloutMetrics metrics;

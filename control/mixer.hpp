@@ -30,6 +30,9 @@ struct MixerGeometry {
   T torque_coeff;     // d = C_M [N m s^2/rad^2]
   T arm_length;       // l [m]
   T rotor_speed_max;  // w_max [rad/s]
+  // w_min [rad/s], idle: a spinning motor's lowest speed (ESCs keep armed rotors turning).
+  // 0 = none, the paper's model.
+  T rotor_speed_min{};
 };
 
 namespace mixer_detail {
@@ -72,12 +75,14 @@ inline std::array<V, 4> inverse_mix(const MixerGeometry<T>& g, const std::array<
   return {quarter * (s + r - p - y), quarter * (s - r - p + y), quarter * (s - r + p - y), quarter * (s + r + p + y)};
 }
 
-// w_i^2 clamped to [0, w_max^2]: the motors neither reverse nor exceed their limit.
+// w_i^2 clamped to [w_min^2, w_max^2]: the motors neither reverse, nor fall below idle, nor
+// exceed their limit. With w_min = 0 the lower bound is +0, the paper's [0, w_max^2].
 template <class T, class V = T>
 inline std::array<V, 4> clamp_rotor_squares(const MixerGeometry<T>& g, std::array<V, 4> squares) {
   static_assert(mixer_detail::kSameScalar<T, V>, "geometry and values in one scalar type");
+  const T lower = g.rotor_speed_min * g.rotor_speed_min;
   const T upper = g.rotor_speed_max * g.rotor_speed_max;
-  for (V& s : squares) s = clamp(s, V(T(0)), V(upper));
+  for (V& s : squares) s = clamp(s, V(lower), V(upper));
   return squares;
 }
 

@@ -9,6 +9,14 @@ std::string format_trace_csv(const simulation::TraceRecorder& trace) {
   const auto& values = trace.values();
   std::string out;
   out.reserve(values.size() * 20 + 1024);
+  // What an independent integrator needs beyond the columns (docs/scenarios.md): readers
+  // skip lines that start with '#'.
+  out += "# ladrc-tune trace: the true plant as flown (scenario variation applied)\n";
+  for (const auto& [name, value] : trace.plant_parameters()) {
+    out += "# " + name + " = ";
+    append_number(out, value);
+    out += '\n';
+  }
   for (std::size_t c = 0; c < columns.size(); ++c) {
     if (c) out += ',';
     out += columns[c];

@@ -1,5 +1,6 @@
 #pragma once
-// The trace CSV of DESIGN.md section 4: a header row, then one row per control period.
+// The trace CSV of DESIGN.md section 4: `#` lines with the true plant's parameters
+// (name = value), a header row, then one row per control period.
 
 #include <string>
 

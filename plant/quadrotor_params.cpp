@@ -23,7 +23,8 @@ double QuadrotorParams::max_rotor_speed() const {
 }
 
 control::Airframe<double> QuadrotorParams::airframe() const {
-  return {mass, gravity, arm_length, thrust_coeff, torque_coeff, inertia_x, inertia_y, inertia_z, max_rotor_speed()};
+  return {mass,      gravity,   arm_length, thrust_coeff,      torque_coeff,
+          inertia_x, inertia_y, inertia_z,  max_rotor_speed(), rotor_speed_min};
 }
 
 std::vector<std::string> QuadrotorParams::validate() const {

@@ -12,6 +12,12 @@
 // with a1 = (Jy-Jz)/Jx, a3 = (Jz-Jx)/Jy, a5 = (Jx-Jy)/Jz, a2 = Jrz/Jx, a4 = Jrz/Jy,
 // b_i = 1/J, Omega_r = w1 - w2 + w3 - w4 and U = P_A diag(alpha) w^2 (2.4), (3.6).
 //
+// Motors (docs/model.md, "Motors and delay"): with motor_time_constant tau = 0 the rotors
+// turn at the commanded speeds w held over the period (step()). With tau > 0 the actual
+// speeds wa are four more integrated states (step_lagged()),
+//   dwa_i/dt = clamp((w_i - wa_i) / tau, -a, a)      (a = rotor_accel_max; no clamp when 0)
+// and U and Omega_r above are computed from wa at every RK4 stage.
+//
 // The derivative, the hold and RK4 are templates over the value type: double for one
 // rollout (StateVector), and the simulator's lanes (simulation/lanes.hpp, one value per
 // rollout of a group) for many, so that a lane's state equals the scalar step's bit for bit
@@ -36,6 +42,17 @@ struct HeldInputsOf {
   T residual_rotor_speed{};     // Omega_r [rad/s]
 };
 using HeldInputs = HeldInputsOf<double>;
+
+// The instants at which substep i of a period from t (dt in `steps` RK4 steps) evaluates the
+// disturbance W: RK4's stage times t0 (k1), t0 + h/2 (k2, k3) and t0 + h (k4), h = dt/steps.
+struct StageTimes {
+  double start, mid, end;
+};
+inline StageTimes stage_times(double t, double dt, int steps, int i) {
+  const double h = dt / steps;
+  const double t0 = t + i * h;
+  return {t0, t0 + 0.5 * h, t0 + h};
+}
 
 class QuadrotorPlant {
  public:
@@ -71,12 +88,36 @@ class QuadrotorPlant {
   void integrate(X& x, double t, double dt, int steps, const HeldInputsOf<T>& u,
                  const Disturbances& disturbances) const;
 
+  // True when the rotors lag their commands (motor_time_constant > 0): a flight then
+  // advances with step_lagged(), never step().
+  bool motors_lag() const { return true_params_.motor_time_constant > 0.0; }
+  // The actual rotor speed of every rotor at t = 0 [rad/s]: the true plant's hover speed
+  // clamped to [w_min, w_max], so that a flight from rest starts in equilibrium as without lag.
+  double initial_rotor_speed() const { return initial_rotor_speed_; }
+
+  // dwa/dt [rad/s^2] of rotors at actual speeds wa under commands w (the motor law above).
+  template <class T>
+  std::array<T, 4> rotor_acceleration(const std::array<T, 4>& w, const std::array<T, 4>& wa) const;
+
+  // Advances the rigid body x and the actual rotor speeds wa from t over one control period
+  // (params.substeps RK4 steps of the 16 states), with commanded speeds w and effectiveness
+  // alpha held. W is evaluated at each RK4 stage time, as in step().
+  template <class X, class T>
+  void step_lagged(X& x, std::array<T, 4>& wa, double t, const std::array<T, 4>& w, const RotorVector& alpha,
+                   const Disturbances& disturbances) const {
+    integrate_lagged(x, wa, t, true_params_.sample_time, true_params_.substeps, w, alpha, disturbances);
+  }
+  template <class X, class T>
+  void integrate_lagged(X& x, std::array<T, 4>& wa, double t, double dt, int steps, const std::array<T, 4>& w,
+                        const RotorVector& alpha, const Disturbances& disturbances) const;
+
   const QuadrotorParams& params() const { return true_params_; }
 
  private:
   QuadrotorParams true_params_;           // nominal parameters with the variation applied
   control::MixerGeometry<double> mixer_;  // of the true airframe
   double a1_, a2_, a3_, a4_, a5_, b1_, b2_, b3_, inverse_mass_;
+  double initial_rotor_speed_;
 };
 
 template <class T>
@@ -115,6 +156,61 @@ X QuadrotorPlant::derivative(const X& x, const HeldInputsOf<T>& u, const ForceVe
   return dx;
 }
 
+template <class T>
+std::array<T, 4> QuadrotorPlant::rotor_acceleration(const std::array<T, 4>& w, const std::array<T, 4>& wa) const {
+  using control::clamp;
+  const double tau = true_params_.motor_time_constant;
+  const double a = true_params_.rotor_accel_max;
+  std::array<T, 4> dwa;
+  for (int i = 0; i < 4; ++i) {
+    dwa[i] = (w[i] - wa[i]) / tau;
+    if (a > 0.0) dwa[i] = clamp(dwa[i], T(-a), T(a));
+  }
+  return dwa;
+}
+
+template <class X, class T>
+void QuadrotorPlant::integrate_lagged(X& x, std::array<T, 4>& wa, double t, double dt, int steps,
+                                      const std::array<T, 4>& w, const RotorVector& alpha,
+                                      const Disturbances& disturbances) const {
+  const double h = dt / steps;
+  const bool disturbed = !disturbances.empty();
+  const ForceVector none = ForceVector::Zero();
+  const auto advance = [&x](double step, const X& slope) {
+    X to;
+#pragma GCC unroll 1
+    for (int s = 0; s < kStateSize; ++s) to[s] = x[s] + step * slope[s];
+    return to;
+  };
+  const auto advance_rotors = [&wa](double step, const std::array<T, 4>& slope) {
+    std::array<T, 4> to;
+    for (int r = 0; r < 4; ++r) to[r] = wa[r] + step * slope[r];
+    return to;
+  };
+  for (int i = 0; i < steps; ++i) {
+    const StageTimes at = stage_times(t, dt, steps, i);
+    const ForceVector w0 = disturbed ? disturbances.evaluate(at.start) : none;
+    const ForceVector w_mid = disturbed ? disturbances.evaluate(at.mid) : none;
+    const ForceVector w1 = disturbed ? disturbances.evaluate(at.end) : none;
+    // Each stage: the rigid body under the thrusts of the stage's actual rotor speeds.
+    const X k1 = derivative(x, hold(wa, alpha), w0);
+    const std::array<T, 4> r1 = rotor_acceleration(w, wa);
+    const std::array<T, 4> wa2 = advance_rotors(0.5 * h, r1);
+    const X k2 = derivative(advance(0.5 * h, k1), hold(wa2, alpha), w_mid);
+    const std::array<T, 4> r2 = rotor_acceleration(w, wa2);
+    const std::array<T, 4> wa3 = advance_rotors(0.5 * h, r2);
+    const X k3 = derivative(advance(0.5 * h, k2), hold(wa3, alpha), w_mid);
+    const std::array<T, 4> r3 = rotor_acceleration(w, wa3);
+    const std::array<T, 4> wa4 = advance_rotors(h, r3);
+    const X k4 = derivative(advance(h, k3), hold(wa4, alpha), w1);
+    const std::array<T, 4> r4 = rotor_acceleration(w, wa4);
+    const double sixth = h / 6.0;
+#pragma GCC unroll 1
+    for (int s = 0; s < kStateSize; ++s) x[s] += sixth * (k1[s] + 2.0 * k2[s] + 2.0 * k3[s] + k4[s]);
+    for (int r = 0; r < 4; ++r) wa[r] += sixth * (r1[r] + 2.0 * r2[r] + 2.0 * r3[r] + r4[r]);
+  }
+}
+
 template <class X, class T>
 void QuadrotorPlant::integrate(X& x, double t, double dt, int steps, const HeldInputsOf<T>& u,
                                const Disturbances& disturbances) const {
@@ -132,10 +228,10 @@ void QuadrotorPlant::integrate(X& x, double t, double dt, int steps, const HeldI
     return to;
   };
   for (int i = 0; i < steps; ++i) {
-    const double t0 = t + i * h;
-    const ForceVector w0 = disturbed ? disturbances.evaluate(t0) : none;
-    const ForceVector w_mid = disturbed ? disturbances.evaluate(t0 + 0.5 * h) : none;
-    const ForceVector w1 = disturbed ? disturbances.evaluate(t0 + h) : none;
+    const StageTimes at = stage_times(t, dt, steps, i);
+    const ForceVector w0 = disturbed ? disturbances.evaluate(at.start) : none;
+    const ForceVector w_mid = disturbed ? disturbances.evaluate(at.mid) : none;
+    const ForceVector w1 = disturbed ? disturbances.evaluate(at.end) : none;
     const X k1 = derivative(x, u, w0);
     const X k2 = derivative(advance(0.5 * h, k1), u, w_mid);
     const X k3 = derivative(advance(0.5 * h, k2), u, w_mid);

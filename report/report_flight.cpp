@@ -91,7 +91,7 @@ Flight fly_report_flight(const FlightSpec& spec, const ScenarioSource& source) {
   flight.scenario.fault_processor.enabled = spec.fault_processor;
   const simulation::PreparedScenario prepared = prepare_flight(flight, where);
   const bool ladrc = spec.controller == ReportController::kLadrc;
-  simulation::TraceRecorder trace(prepared.steps, ladrc);
+  simulation::TraceRecorder trace(prepared, prepared.steps, ladrc);
   try {
     if (ladrc) {
       const auto cascade = objectives::make_ladrc_cascade(flight.plant, spec.gains->ladrc);

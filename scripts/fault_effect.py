@@ -14,7 +14,8 @@ import csv, json, math, os, subprocess, sys, tempfile
 def trace(cli, scenario, options, path):
     subprocess.run([cli, "simulate", scenario, "--quiet", "--trace", path] + options, check=True)
     with open(path) as f:
-        return list(csv.DictReader(f))
+        # The trace's leading '#' lines carry the plant's parameters, not rows.
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
 def main():

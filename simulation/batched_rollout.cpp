@@ -1,5 +1,6 @@
 #include "simulation/batched_rollout.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -50,7 +51,10 @@ struct Workspace {
   explicit Workspace(const PreparedScenario& p) : metrics(p.scenario, p.events, metric_scales(p)) {}
 
   LaneState x;
+  std::array<Lanes, 4> wa;        // actual rotor speeds, integrated when the motors lag
   control::Measurement<Lanes> y;  // measure() writes it in place: the cascade reads it as it is
+  // The last d + 1 measurements under a measurement delay d, y_k in slot k mod (d + 1).
+  std::array<control::Measurement<Lanes>, plant::kMaxMeasurementDelay + 1> past;
   lanes::CascadeLanes cascade;
   control::FaultProcessorState<Lanes> processor;
   MetricsAccumulatorOf<Lanes> metrics;
@@ -63,7 +67,7 @@ struct Workspace {
 class LaneFlight {
  public:
   LaneFlight(const PreparedScenario& p, std::span<const control::LadrcCascade<double>> cascades, Workspace& ws)
-      : p_(p), s_(p.scenario), cascades_(cascades), ws_(ws) {}
+      : p_(p), s_(p.scenario), cascades_(cascades), ws_(ws), delay_(p.plant.params().measurement_delay) {}
 
   void fly(std::span<RolloutMetrics> out) {
     const double ts = p_.nominal.sample_time;
@@ -73,6 +77,8 @@ class LaneFlight {
     const control::FaultProcessorLaw<double> processor =
         processed ? control::fault_processor_law(p_.fault_processor.config()) : control::FaultProcessorLaw<double>{};
     Workspace& w = ws_;
+    const bool lagged = p_.plant.motors_lag();
+    w.wa.fill(Lanes(p_.plant.initial_rotor_speed()));
     // Lanes past n fly lane 0's gains and are never reported.
     for (int l = 0; l < N; ++l) {
       for (int i = 0; i < plant::kStateSize; ++i) w.x[i].set(l, s_.initial_state[i]);
@@ -97,7 +103,9 @@ class LaneFlight {
     for (int k = 0; k < p_.steps && live > 0; ++k) {
       const double t = k * ts;
       if (k > 0) measure(k);
-      const control::Measurement<Lanes>& y = w.y;
+      // y_{k-d}, y_0 until k = d (closed_loop.hpp).
+      const control::Measurement<Lanes>& y =
+          delay_ > 0 ? w.past[static_cast<std::size_t>(std::max(k - delay_, 0) % (delay_ + 1))] : w.y;
       const ChannelValues& r = p_.references[static_cast<std::size_t>(k)];
       const control::CascadeCommand<Lanes> command = w.cascade.step(y, setpoint_from<Lanes>(s_, r));
       const std::array<Lanes, 4> mixer_command =
@@ -106,10 +114,13 @@ class LaneFlight {
         live -= end_non_finite_lanes(t, bad, out);
       w.rotors = allocate_rotors(p_.mixer, mixer_command);
       const std::array<double, 4> a = s_.faults.effectiveness(t);
-      const plant::HeldInputsOf<Lanes> held =
-          p_.plant.hold(w.rotors.speeds, plant::RotorVector(a[0], a[1], a[2], a[3]));
+      const plant::RotorVector alpha(a[0], a[1], a[2], a[3]);
       add_metrics(t, r);
-      p_.plant.step(w.x, t, held, s_.disturbances);
+      if (lagged) {
+        p_.plant.step_lagged(w.x, w.wa, t, w.rotors.speeds, alpha, s_.disturbances);
+      } else {
+        p_.plant.step(w.x, t, p_.plant.hold(w.rotors.speeds, alpha), s_.disturbances);
+      }
       live -= check_divergence_lanes(t + ts, r, out);
     }
     for (int l = 0; l < n; ++l) {
@@ -124,6 +135,7 @@ class LaneFlight {
     for (int i = 0; i < plant::kStateSize; ++i) {
       w.y.*control::kMeasurementSignals<Lanes>[i] = noise ? w.x[i] + noise[i] : w.x[i];
     }
+    if (delay_ > 0) w.past[static_cast<std::size_t>(k % (delay_ + 1))] = w.y;
   }
 
   // MetricsAccumulator::add for every lane on x_k (before the plant step); a step that ends
@@ -194,6 +206,8 @@ class LaneFlight {
     for (int l = 0; l < N; ++l) {
       if (!w.dead_now[l]) continue;
       for (Lanes& v : w.x) v.set(l, v[source]);
+      for (Lanes& v : w.wa) v.set(l, v[source]);
+      for (int slot = 0; slot <= delay_; ++slot) lanes::copy_lane(w.past[static_cast<std::size_t>(slot)], source, l);
       w.cascade.set_params(l, cascades_[static_cast<std::size_t>(source)]);
       lanes::copy_lane(w.cascade.state, source, l);
       lanes::copy_lane(w.processor, source, l);
@@ -221,6 +235,7 @@ class LaneFlight {
   const Scenario& s_;
   std::span<const control::LadrcCascade<double>> cascades_;
   Workspace& ws_;
+  int delay_;  // measurement delay d [periods]
 };
 
 }  // namespace
@@ -236,7 +251,7 @@ void fly_lanes(const PreparedScenario& p, std::span<const control::LadrcCascade<
   for (const auto& c : cascades) {
     if (!lanes_support(p, c)) throw std::invalid_argument("fly_lanes: cascade or scenario not supported in lanes");
   }
-  // About 20 kB: on the stack, so that flying allocates nothing.
+  // About 34 kB (13 of them the delay ring): on the stack, so that flying allocates nothing.
   Workspace ws(p);
   LaneFlight(p, cascades, ws).fly(out);
 }

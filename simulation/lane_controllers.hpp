@@ -17,6 +17,10 @@ namespace ladrc::simulation::lanes {
 // f(a_value, b_value) for every value of a lane struct a and its counterpart in b, a struct
 // of the same template over another value type (or a itself). With f = set lane l from b
 // this loads a rollout into a lane; with b = a and f = copy lane i to lane j it shadows.
+template <class F, class B>
+void each_value(const F& f, control::Measurement<Lanes>& a, const control::Measurement<B>& b) {
+  for (int i = 0; i < 12; ++i) f(a.*control::kMeasurementSignals<Lanes>[i], b.*control::kMeasurementSignals<B>[i]);
+}
 template <class F, class B, int Order>
 void each_value(const F& f, control::EsoState<Lanes, Order>& a, const control::EsoState<B, Order>& b) {
   for (int i = 0; i <= Order; ++i) f(a.z[i], b.z[i]);

@@ -37,9 +37,9 @@ TEST(CliFaultProcessor, TraceHasTheMixerCommandsAsUAndTheCascadeOnesAsUc) {
     const auto r = run_cli("simulate " + scenario + " --fault-processor " + mode + " --quiet --trace " + trace);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::string text = read_text(trace);
-    const std::string header = text.substr(0, text.find('\n'));
-    for (const char* c : {",U1,", ",U4,", ",Uc1,", ",Uc2,", ",Uc3,"}) EXPECT_NE(header.find(c), std::string::npos) << c;
-    EXPECT_EQ(header.substr(header.size() - 4), ",Uc4");
+    const std::string header = trace_header(text);
+    for (const char* c : {",U1,", ",U4,", ",Uc1,", ",Uc2,", ",Uc3,", ",Uc4,"})
+      EXPECT_NE(header.find(c), std::string::npos) << c;
   }
 }
 

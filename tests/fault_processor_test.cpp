@@ -253,7 +253,7 @@ TEST(FaultProcessor, NoiseEffectIsBoundedByTheFilteredDifferentiator) {
   loaded.scenario.fault_processor = {true, 0.1};
   const simulation::PreparedScenario on = simulation::prepare_scenario(loaded.scenario, loaded.plant);
 
-  simulation::TraceRecorder trace_on(on.steps, false);
+  simulation::TraceRecorder trace_on(on, on.steps, false);
   const simulation::RolloutMetrics m_on = simulation::fly(on, cascade, trace_on);
   const simulation::RolloutMetrics m_off = simulation::fly(off, cascade);
   ASSERT_FALSE(m_on.diverged);

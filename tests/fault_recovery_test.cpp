@@ -19,7 +19,7 @@ void add(simulation::PositionErrorRecorder& rec, int k, double ts, double z_erro
   plant::RotorVector w, a;
   const int state = 0;
   const std::array<double, 4> u{};
-  rec.record(simulation::PeriodRecord<int>{k, k * ts, x, y, r, cmd, w, a, state, u});
+  rec.record(simulation::PeriodRecord<int>{k, k * ts, x, y, r, cmd, w, a, state, u, w});
 }
 
 TEST(FaultRecovery, BandPeakRecoveryAndSteadyErrorOfAHandMadeRecord) {

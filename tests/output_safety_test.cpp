@@ -176,7 +176,8 @@ TEST(OutputSafety, DashWritesEachSingleFileOutputToStdoutAloneAndCreatesNoFileNa
   EXPECT_EQ(json::parse(metrics.output)["scenario"], "paper_attitude_steps");  // the file, no summary around it
   const auto trace = run_in(dir.path().string(), "simulate " + kScenario + " --trace -", false);
   ASSERT_EQ(trace.exit_code, 0);
-  EXPECT_EQ(trace.output.rfind("t,", 0), 0u) << trace.output.substr(0, 80);
+  EXPECT_EQ(trace.output.rfind("# ", 0), 0u) << trace.output.substr(0, 80);
+  EXPECT_EQ(trace_header(trace.output).rfind("t,", 0), 0u) << trace.output.substr(0, 80);
   const auto sweep = run_in(
       dir.path().string(),
       "simulate " + kScenario + " --fault-sweep --fault-time 5 --sweep-step 30 --sweep-max 30 --sweep-json -", false);

@@ -58,6 +58,13 @@ inline void expect_messages_name(const std::vector<std::string>& messages, const
     EXPECT_NE(messages[i].find(names[i]), std::string::npos) << messages[i];
 }
 
+// The column header of a trace CSV: its first line that is not a `#` line.
+inline std::string trace_header(const std::string& text) {
+  std::size_t begin = 0;
+  while (begin < text.size() && text[begin] == '#') begin = text.find('\n', begin) + 1;
+  return text.substr(begin, text.find('\n', begin) - begin);
+}
+
 class TempDir {
  public:
   TempDir() {
