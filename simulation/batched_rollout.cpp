@@ -70,7 +70,6 @@ class LaneFlight {
       : p_(p), s_(p.scenario), cascades_(cascades), ws_(ws), delay_(p.plant.params().measurement_delay) {}
 
   void fly(std::span<RolloutMetrics> out) {
-    const double ts = p_.nominal.sample_time;
     const int n = static_cast<int>(cascades_.size());
     const bool processed = p_.fault_processor.configured();
     // The processor's constants are the scenario's (its nominal model), the same in every lane.
@@ -86,7 +85,7 @@ class LaneFlight {
       w.dead_now[l] = false;
       w.cascade.set_params(l, cascades_[static_cast<std::size_t>(l < n ? l : 0)]);
     }
-    measure(0);
+    measure<true>(0);
     for (int l = 0; l < N; ++l) {
       control::Measurement<double> y0;
       for (int i = 0; i < plant::kStateSize; ++i) {
@@ -99,13 +98,33 @@ class LaneFlight {
       }
       w.lane_metrics[l] = initial_metrics(s_, p_.events);
     }
+    // The paper's model (no lag, no delay) flies a period loop without their branches: the
+    // lane period's code must stay as small as it was (docs/benchmarks.md, issue 15).
+    if (lagged || delay_ > 0) {
+      fly_periods<true>(n, processor, out);
+    } else {
+      fly_periods<false>(n, processor, out);
+    }
+    for (int l = 0; l < n; ++l) {
+      if (w.live[l]) finish_lane(l, out);
+    }
+  }
+
+ private:
+  // The periods of the flight; kRealism: the motors may lag or the measurements be delayed.
+  template <bool kRealism>
+  void fly_periods(int n, const control::FaultProcessorLaw<double>& processor, std::span<RolloutMetrics> out) {
+    Workspace& w = ws_;
+    const double ts = p_.nominal.sample_time;
+    const bool processed = p_.fault_processor.configured();
+    const bool lagged = kRealism && p_.plant.motors_lag();
     int live = n;
     for (int k = 0; k < p_.steps && live > 0; ++k) {
       const double t = k * ts;
-      if (k > 0) measure(k);
+      if (k > 0) measure<kRealism>(k);
       // y_{k-d}, y_0 until k = d (closed_loop.hpp).
       const control::Measurement<Lanes>& y =
-          delay_ > 0 ? w.past[static_cast<std::size_t>(std::max(k - delay_, 0) % (delay_ + 1))] : w.y;
+          kRealism && delay_ > 0 ? w.past[static_cast<std::size_t>(std::max(k - delay_, 0) % (delay_ + 1))] : w.y;
       const ChannelValues& r = p_.references[static_cast<std::size_t>(k)];
       const control::CascadeCommand<Lanes> command = w.cascade.step(y, setpoint_from<Lanes>(s_, r));
       const std::array<Lanes, 4> mixer_command =
@@ -123,19 +142,17 @@ class LaneFlight {
       }
       live -= check_divergence_lanes(t + ts, r, out);
     }
-    for (int l = 0; l < n; ++l) {
-      if (w.live[l]) finish_lane(l, out);
-    }
   }
 
  private:
+  template <bool kRealism>
   void measure(int k) {
     Workspace& w = ws_;
     const double* noise = p_.noise.empty() ? nullptr : p_.noise.at(k);
     for (int i = 0; i < plant::kStateSize; ++i) {
       w.y.*control::kMeasurementSignals<Lanes>[i] = noise ? w.x[i] + noise[i] : w.x[i];
     }
-    if (delay_ > 0) w.past[static_cast<std::size_t>(k % (delay_ + 1))] = w.y;
+    if (kRealism && delay_ > 0) w.past[static_cast<std::size_t>(k % (delay_ + 1))] = w.y;
   }
 
   // MetricsAccumulator::add for every lane on x_k (before the plant step); a step that ends

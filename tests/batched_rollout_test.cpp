@@ -166,6 +166,45 @@ TEST(BatchedRollout, LanesEqualScalarRolloutsOnEveryShippedScenario) {
   EXPECT_GT(std::unique(divergence_times.begin(), divergence_times.end()) - divergence_times.begin(), 5);
 }
 
+// The plant keys of docs/model.md's "Motors and delay", one feature at a time and together.
+struct Realism {
+  const char* name;
+  double motor_time_constant, rotor_accel_max;
+  int measurement_delay;
+  double rotor_speed_min;
+};
+constexpr Realism kRealism[] = {{"motor lag", 0.03, 0.0, 0, 0.0},
+                                {"lag with acceleration limit", 0.03, 3000.0, 0, 0.0},
+                                {"measurement delay", 0.0, 0.0, 2, 0.0},
+                                {"idle", 0.0, 0.0, 0, 300.0},
+                                {"all together", 0.02, 4000.0, 1, 300.0}};
+
+simulation::PreparedScenario prepared_with(const std::string& name, bool fault_processor, const Realism& r) {
+  config::LoadedScenario loaded = config::load_scenario(testing::source_path("configs/scenarios/" + name + ".json"));
+  loaded.scenario.fault_processor.enabled = fault_processor;
+  loaded.plant.motor_time_constant = r.motor_time_constant;
+  loaded.plant.rotor_accel_max = r.rotor_accel_max;
+  loaded.plant.measurement_delay = r.measurement_delay;
+  loaded.plant.rotor_speed_min = r.rotor_speed_min;
+  return simulation::prepare_scenario(loaded.scenario, loaded.plant);
+}
+
+TEST(BatchedRollout, LanesEqualScalarRolloutsWithMotorLagDelayAndIdleEachAndTogether) {
+  const std::vector<LadrcGainSet> sets = gain_sets();
+  for (const Realism& r : kRealism) {
+    Coverage coverage;
+    for (const char* name : {"paper_disturbance", "paper_rotor_fault", "paper_ellipse_fault", "paper_mass_plus30"}) {
+      for (bool processor : {false, true}) {
+        expect_lanes_equal_scalar(prepared_with(name, processor, r), sets, coverage,
+                                  std::string(r.name) + ", " + name + (processor ? " +TDC" : ""));
+      }
+    }
+    // Both outcomes, so that dying lanes (and their shadows' rotor and delay state) are covered.
+    EXPECT_GT(coverage.held, 0) << r.name;
+    EXPECT_GT(coverage.diverged, 0) << r.name;
+  }
+}
+
 TEST(BatchedRollout, PartlyFilledGroupEqualsScalarRollouts) {
   std::vector<LadrcGainSet> sets = gain_sets();
   sets.resize(3);  // lanes 3..7 pad

@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "config/gains_file.hpp"
 #include "config/scenario_loader.hpp"
@@ -129,6 +132,79 @@ TEST(ClosedLoop, EulerObserverDivergesWhereZohFlies) {
       simulation::fly(p, make_ladrc_cascade(loaded.plant, gains, control::EsoDiscretisation::kEuler));
   EXPECT_FALSE(zoh.diverged);
   EXPECT_TRUE(euler.diverged);
+}
+
+// Per period: the true state and what the controller acted on, for the delay test.
+struct SeenRecorder {
+  std::vector<plant::StateVector> states;
+  std::vector<std::array<double, plant::kStateSize>> seen;
+  std::vector<plant::RotorVector> commanded, actual;
+  template <class Record>
+  void record(const Record& r) {
+    states.push_back(r.state);
+    std::array<double, plant::kStateSize> y;
+    for (int i = 0; i < plant::kStateSize; ++i) y[i] = r.measurement.*control::kMeasurementSignals<double>[i];
+    seen.push_back(y);
+    commanded.push_back(r.rotor_speeds);
+    actual.push_back(r.actual_rotor_speeds);
+  }
+};
+
+TEST(ClosedLoop, ControllerAtPeriodKSeesTheStateOfPeriodKMinusTheDelay) {
+  config::LoadedScenario loaded =
+      config::load_scenario(testing::source_path("configs/scenarios/paper_attitude_steps.json"));  // noise-free
+  for (const int delay : {1, 3, plant::kMaxMeasurementDelay}) {
+    loaded.plant.measurement_delay = delay;
+    const simulation::PreparedScenario p = simulation::prepare_scenario(loaded.scenario, loaded.plant);
+    SeenRecorder rec;
+    simulation::fly(p, make_ladrc_cascade(loaded.plant, config::hand_picked_gains().ladrc), rec);
+    ASSERT_GT(rec.states.size(), 400u);
+    for (std::size_t k = 0; k < rec.states.size(); ++k) {
+      const std::size_t from = k >= static_cast<std::size_t>(delay) ? k - delay : 0;  // y[0] until k = d
+      for (int i = 0; i < plant::kStateSize; ++i)
+        ASSERT_EQ(rec.seen[k][i], rec.states[from][i])
+            << "delay " << delay << ", period " << k << " " << plant::kStateNames[i];
+    }
+  }
+}
+
+TEST(ClosedLoop, ZeroThrustCommandHoldsEveryRotorAtIdleAndCountsAsSaturated) {
+  plant::QuadrotorParams idle = kNominal;
+  idle.rotor_speed_min = 250.0;
+  const simulation::RotorAllocation<double> a =
+      simulation::allocate_rotors<double>(idle.airframe().mixer(), {0.0, 0.0, 0.0, 0.0});
+  for (const double w : a.speeds) EXPECT_EQ(w, 250.0);
+  EXPECT_TRUE(a.saturated);
+  const simulation::RotorAllocation<double> hover =
+      simulation::allocate_rotors<double>(idle.airframe().mixer(), {idle.mass * idle.gravity, 0.0, 0.0, 0.0});
+  EXPECT_FALSE(hover.saturated);
+  // A descent commanded hard enough to cut thrust: every rotor stays at idle, never below.
+  simulation::Scenario s = hover_at(5.0, 3.0);
+  s.references[static_cast<int>(simulation::Channel::kZ)].initial = 0.5;
+  const simulation::PreparedScenario p = simulation::prepare_scenario(s, idle);
+  SeenRecorder rec;
+  const simulation::RolloutMetrics m =
+      simulation::fly(p, make_ladrc_cascade(idle, config::hand_picked_gains().ladrc), rec);
+  double lowest = INFINITY;
+  for (const plant::RotorVector& w : rec.commanded) lowest = std::min(lowest, w.minCoeff());
+  EXPECT_EQ(lowest, 250.0);
+  EXPECT_GT(m.saturation_fraction, 0.0);
+}
+
+TEST(ClosedLoop, LaggedRotorsStartAtHoverAndTrailTheirCommands) {
+  plant::QuadrotorParams lagged = kNominal;
+  lagged.motor_time_constant = 0.05;
+  simulation::Scenario s = hover_at(1.0, 3.0);
+  s.references[static_cast<int>(simulation::Channel::kZ)].initial = 2.0;  // a climb from hover at 1 m
+  const simulation::PreparedScenario p = simulation::prepare_scenario(s, lagged);
+  SeenRecorder rec;
+  simulation::fly(p, make_ladrc_cascade(lagged, config::hand_picked_gains().ladrc), rec);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(rec.actual[0][i], lagged.hover_rotor_speed());
+  // The first period's command is above hover; a period later the rotors have moved a
+  // fraction 1 - e^(-Ts/tau) of the way (to RK4's accuracy, the command held).
+  const double w0 = rec.commanded[0][0], wa0 = rec.actual[0][0];
+  ASSERT_GT(w0, wa0 + 1.0);
+  EXPECT_NEAR(rec.actual[1][0], w0 + (wa0 - w0) * std::exp(-0.01 / 0.05), 1e-5 * (w0 - wa0));
 }
 
 }  // namespace

@@ -86,5 +86,19 @@ TEST(Mixer, ClampLimitsSquaresToZeroAndWMaxSquared) {
   }
 }
 
+TEST(Mixer, ZeroThrustCommandHoldsEveryRotorAtIdle) {
+  MixerGeometry<double> idle = kGeometry;
+  idle.rotor_speed_min = 300.0;
+  const std::array<double, 4> zero = clamp_rotor_squares(idle, inverse_mix(idle, {0.0, 0.0, 0.0, 0.0}));
+  for (const double s : zero) EXPECT_EQ(s, 300.0 * 300.0);
+  // Idle is a lower clamp only: squares between the bounds pass, w_max still caps.
+  const double top = idle.rotor_speed_max * idle.rotor_speed_max;
+  const std::array<double, 4> clamped = clamp_rotor_squares(idle, {-5.0, 0.5 * top, 3.0 * top, 1000.0});
+  EXPECT_EQ(clamped[0], 9.0e4);
+  EXPECT_EQ(clamped[1], 0.5 * top);
+  EXPECT_EQ(clamped[2], top);
+  EXPECT_EQ(clamped[3], 9.0e4);
+}
+
 }  // namespace
 }  // namespace ladrc::control

@@ -21,5 +21,48 @@ TEST(QuadrotorParams, DefaultRotorLimitIsTwiceHoverThrust) {
   testing::expect_messages_name(bad.validate(), {"mass", "substeps"});
 }
 
+TEST(QuadrotorParams, RealismKeysAreOffByDefaultAndEachBadValueIsNamedWithItsRule) {
+  const QuadrotorParams p;
+  EXPECT_EQ(p.motor_time_constant, 0.0);
+  EXPECT_EQ(p.rotor_accel_max, 0.0);
+  EXPECT_EQ(p.measurement_delay, 0);
+  EXPECT_EQ(p.rotor_speed_min, 0.0);
+  QuadrotorParams bad;
+  bad.motor_time_constant = -0.01;
+  bad.rotor_speed_min = std::nan("");
+  bad.measurement_delay = kMaxMeasurementDelay + 1;
+  const std::vector<std::string> errors = bad.validate();
+  testing::expect_messages_name(errors, {"motor_time_constant", "rotor_speed_min", "measurement_delay"});
+  EXPECT_NE(errors[0].find("must be 0 (rotors follow their command at once) or a positive finite number, got -0.01"),
+            std::string::npos)
+      << errors[0];
+  EXPECT_NE(errors[2].find("must be an integer in [0, 16] control periods, got 17"), std::string::npos) << errors[2];
+}
+
+TEST(QuadrotorParams, AccelerationLimitNeedsAMotorTimeConstant) {
+  QuadrotorParams p;
+  p.rotor_accel_max = 5000.0;
+  const std::vector<std::string> errors = p.validate();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(
+      errors[0].find("rotor_accel_max: limits a lagging rotor's acceleration, so it needs motor_time_constant > 0"),
+      std::string::npos)
+      << errors[0];
+  p.motor_time_constant = 0.03;
+  EXPECT_TRUE(p.validate().empty());
+}
+
+TEST(QuadrotorParams, IdleAtOrAboveHoverIsRefusedBecauseTheAircraftCouldNotDescend) {
+  QuadrotorParams p;
+  p.rotor_speed_min = p.hover_rotor_speed();
+  const std::vector<std::string> errors = p.validate();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("rotor_speed_min: must be below the hover speed"), std::string::npos) << errors[0];
+  p.rotor_speed_min = 0.9 * p.hover_rotor_speed();
+  EXPECT_TRUE(p.validate().empty());
+  EXPECT_EQ(p.airframe().rotor_speed_min, p.rotor_speed_min);
+  EXPECT_EQ(p.airframe().mixer().rotor_speed_min, p.rotor_speed_min);
+}
+
 }  // namespace
 }  // namespace ladrc::plant

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace ladrc::plant {
@@ -188,6 +189,98 @@ TEST(QuadrotorPlant, DisturbanceAddsToTheSecondOrderRows) {
   EXPECT_NEAR(dx[kDx], 4.0, 1e-12);
   EXPECT_NEAR(dx[kDy], 5.0, 1e-12);
   EXPECT_NEAR(dx[kDz], 6.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace ladrc::plant
+
+namespace ladrc::plant {
+namespace {
+
+// RK4's amplification of dwa/dt = -wa/tau over one step h, z = h/tau: the Taylor polynomial
+// of e^-z to fourth order. |R(z) - e^-z| <= z^5/120 (alternating series, 0 < z < 1), and with
+// both in (0, 1), |R^k - e^-kz| <= k |R - e^-z|: the bound the step response is held to.
+double rk4_decay(double z) { return 1.0 - z + z * z / 2.0 - z * z * z / 6.0 + z * z * z * z / 24.0; }
+
+std::array<double, 4> all(double v) { return {v, v, v, v}; }
+
+TEST(QuadrotorPlant, LaggedRotorSpeedStepResponseIsTheFirstOrderExponentialWithinRk4sBound) {
+  for (int substeps : {1, 4}) {
+    QuadrotorParams p;
+    p.motor_time_constant = 0.05;
+    p.substeps = substeps;
+    const QuadrotorPlant plant(p);
+    const double wa0 = plant.initial_rotor_speed();
+    const double w = wa0 + 150.0;
+    StateVector x = StateVector::Zero();
+    std::array<double, 4> wa = all(wa0);
+    const double z = p.sample_time / substeps / p.motor_time_constant;
+    const Disturbances none;
+    for (int k = 1; k <= 60; ++k) {
+      plant.step_lagged(x, wa, (k - 1) * p.sample_time, all(w), kHealthy, none);
+      const int n = k * substeps;  // RK4 steps so far
+      const double exact = w + (wa0 - w) * std::exp(-k * p.sample_time / p.motor_time_constant);
+      const double bound = std::abs(wa0 - w) * n * std::pow(z, 5) / 120.0;
+      for (int i = 0; i < 4; ++i) {
+        EXPECT_LE(std::abs(wa[i] - exact), bound) << "period " << k << ", substeps " << substeps;
+        // RK4 on a linear law is its amplification exactly, to rounding.
+        EXPECT_NEAR(wa[i], w + (wa0 - w) * std::pow(rk4_decay(z), n), 1e-9) << "period " << k;
+      }
+    }
+  }
+}
+
+TEST(QuadrotorPlant, AccelerationLimitRampsAtExactlyTheLimitUntilTheFirstOrderLawTakesOver) {
+  QuadrotorParams p;
+  p.motor_time_constant = 0.05;
+  p.rotor_accel_max = 2000.0;
+  const QuadrotorPlant plant(p);
+  const double wa0 = plant.initial_rotor_speed();
+  // (w - wa)/tau = 6000 > a: the rotor ramps at a = 20 rad/s per period until w - wa = a tau
+  // = 100 rad/s, 10 periods later (t_s = 0.1 s), then decays as w - a tau e^-(t - t_s)/tau.
+  const double w = wa0 + 300.0;
+  StateVector x = StateVector::Zero();
+  std::array<double, 4> wa = all(wa0);
+  const Disturbances none;
+  for (int k = 1; k <= 10; ++k) {
+    plant.step_lagged(x, wa, (k - 1) * p.sample_time, all(w), kHealthy, none);
+    EXPECT_NEAR(wa[0], wa0 + 2000.0 * k * p.sample_time, 1e-10) << "period " << k;
+  }
+  const double z = p.sample_time / p.motor_time_constant;
+  for (int k = 11; k <= 40; ++k) {
+    plant.step_lagged(x, wa, (k - 1) * p.sample_time, all(w), kHealthy, none);
+    const double exact = w - 100.0 * std::exp(-(k - 10) * z);
+    EXPECT_LE(std::abs(wa[0] - exact), 100.0 * (k - 10) * std::pow(z, 5) / 120.0 + 1e-9) << "period " << k;
+  }
+}
+
+TEST(QuadrotorPlant, RotorsStartAtTheTruePlantsHoverSpeedClampedToWmax) {
+  QuadrotorParams p;
+  p.motor_time_constant = 0.03;
+  EXPECT_EQ(QuadrotorPlant(p).initial_rotor_speed(), p.hover_rotor_speed());
+  const QuadrotorPlant heavy(p, {1.3, 1.0});
+  EXPECT_NEAR(heavy.initial_rotor_speed(), std::sqrt(1.3) * p.hover_rotor_speed(), 1e-9);
+  p.rotor_speed_max = 1.1 * p.hover_rotor_speed();  // below the heavy plant's hover speed
+  EXPECT_EQ(QuadrotorPlant(p, {1.3, 1.0}).initial_rotor_speed(), p.rotor_speed_max);
+}
+
+TEST(QuadrotorPlant, LaggedRotorsAtTheirCommandFlyBitForBitLikeTheHeldModel) {
+  QuadrotorParams p;
+  const QuadrotorPlant held_plant(p);
+  p.motor_time_constant = 0.03;
+  const QuadrotorPlant lagged_plant(p);
+  const double w = p.hover_rotor_speed();
+  const std::array<double, 4> speeds = {w * 1.01, w * 0.99, w * 1.02, w};
+  std::array<double, 4> wa = speeds;  // already at the command: dwa/dt = 0 at every stage
+  StateVector a = StateVector::Zero(), b = StateVector::Zero();
+  const Disturbances none;
+  const HeldInputs held = held_plant.hold(speeds, kHealthy);
+  for (int k = 0; k < 100; ++k) {
+    held_plant.step(a, k * p.sample_time, held, none);
+    lagged_plant.step_lagged(b, wa, k * p.sample_time, speeds, kHealthy, none);
+  }
+  for (int i = 0; i < kStateSize; ++i) EXPECT_EQ(a[i], b[i]) << kStateNames[i];
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(wa[i], speeds[i]);
 }
 
 }  // namespace

@@ -54,5 +54,26 @@ TEST(ScenarioLoader, ListsTheAcceptedDisturbanceChannelsAndKindsOfAWrongOne) {
     EXPECT_NE(message.find(expected), std::string::npos) << expected << "\n" << message;
 }
 
+TEST(ScenarioLoader, NamesEachBadRealismKeyOfThePlantBlockAtItsPointer) {
+  Json scenario = config::read_json_file(testing::source_path("configs/scenarios/paper_hover_noise.json"));
+  scenario["plant"] = {{"motor_time_constant", -1.0}, {"measurement_delay", 17}, {"rotor_speed_min", "fast"}};
+  const std::string message = problems_of(scenario);
+  for (const char* pointer : {"weird.json:/plant/motor_time_constant:", "weird.json:/plant/measurement_delay:",
+                              "weird.json:/plant/rotor_speed_min:"})
+    EXPECT_NE(message.find(pointer), std::string::npos) << pointer << "\n" << message;
+  scenario["plant"] = {{"rotor_accel_max", 3000.0}};
+  const std::string needs = problems_of(scenario);
+  EXPECT_NE(needs.find("weird.json:/plant/rotor_accel_max: limits a lagging rotor's acceleration"), std::string::npos)
+      << needs;
+  scenario["plant"] = {
+      {"motor_time_constant", 0.03}, {"rotor_accel_max", 3000.0}, {"measurement_delay", 2}, {"rotor_speed_min", 300.0}};
+  EXPECT_EQ(problems_of(scenario), "");
+  const config::LoadedScenario loaded = config::load_scenario_json(scenario, "weird.json", "weird");
+  EXPECT_EQ(loaded.plant.motor_time_constant, 0.03);
+  EXPECT_EQ(loaded.plant.rotor_accel_max, 3000.0);
+  EXPECT_EQ(loaded.plant.measurement_delay, 2);
+  EXPECT_EQ(loaded.plant.rotor_speed_min, 300.0);
+}
+
 }  // namespace
 }  // namespace ladrc
