@@ -25,6 +25,7 @@
 #include "output/output_error.hpp"
 #include "output/output_path.hpp"
 #include "output/staged_directory.hpp"
+#include "output/trace_csv.hpp"
 #include "output/version.hpp"
 #include "report/report_experiments.hpp"
 #include "report/report_history.hpp"
@@ -199,18 +200,8 @@ void write_tables_and_data(const fs::path& stage, const report::ReportContent& c
   for (const report::Flight& f : content.flights) {
     std::string name = f.spec.id;
     for (char& c : name) c = c == '/' ? '_' : c;
-    std::ostringstream csv;
-    for (std::size_t i = 0; i < f.columns.size(); ++i) csv << (i ? "," : "") << f.columns[i];
-    csv << "\n";
-    char buffer[32];
-    for (int r = 0; r < f.rows; ++r) {
-      for (std::size_t i = 0; i < f.columns.size(); ++i) {
-        std::snprintf(buffer, sizeof buffer, "%.17g", f.values[static_cast<std::size_t>(r) * f.columns.size() + i]);
-        csv << (i ? "," : "") << buffer;
-      }
-      csv << "\n";
-    }
-    output::write_file_atomically((stage / "traces" / (name + ".csv")).string(), csv.str());
+    output::write_file_atomically((stage / "traces" / (name + ".csv")).string(),
+                                  output::format_trace_csv(f.plant_parameters, f.columns, f.values));
   }
 }
 

@@ -4,15 +4,14 @@
 
 namespace ladrc::output {
 
-std::string format_trace_csv(const simulation::TraceRecorder& trace) {
-  const auto& columns = trace.columns();
-  const auto& values = trace.values();
+std::string format_trace_csv(const std::vector<std::pair<std::string, double>>& plant_parameters,
+                             const std::vector<std::string>& columns, const std::vector<double>& values) {
   std::string out;
   out.reserve(values.size() * 20 + 1024);
   // What an independent integrator needs beyond the columns (docs/scenarios.md): readers
   // skip lines that start with '#'.
   out += "# ladrc-tune trace: the true plant as flown (scenario variation applied)\n";
-  for (const auto& [name, value] : trace.plant_parameters()) {
+  for (const auto& [name, value] : plant_parameters) {
     out += "# " + name + " = ";
     append_number(out, value);
     out += '\n';

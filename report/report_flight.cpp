@@ -123,6 +123,7 @@ Flight fly_report_flight(const FlightSpec& spec, const ScenarioSource& source) {
   }
   flight.columns = trace.columns();
   flight.values = trace.values();
+  flight.plant_parameters = trace.plant_parameters();
   flight.rows = trace.rows();
   return flight;
 }

@@ -5,6 +5,7 @@
 // kept in memory so that figures and claims read the same numbers `simulate --trace` writes.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/gains_file.hpp"
@@ -32,7 +33,8 @@ struct Flight {
   plant::QuadrotorParams plant;
   simulation::RolloutMetrics metrics;
   std::vector<std::string> columns;
-  std::vector<double> values;  // row-major, as simulation::TraceRecorder
+  std::vector<double> values;                                    // row-major, as simulation::TraceRecorder
+  std::vector<std::pair<std::string, double>> plant_parameters;  // the trace's `#` lines
   int rows = 0;
 
   // The column by trace name (t, psi, psi_ref, f_psi, Uc4, ...); throws std::out_of_range

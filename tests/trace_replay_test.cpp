@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 #include <string>
@@ -300,3 +301,20 @@ TEST(TraceReplay, RotorFaultTraceRecordsTheEffectivenessInForce) {
 }
 
 }  // namespace
+
+// `report --traces` writes its flights' traces itself (from the flights it keeps in memory):
+// they carry the same `#` lines, so each replays from the file alone too.
+TEST(TraceReplay, EveryTraceOfReportReplaysFromItself) {
+  ladrc::testing::TempDir dir;
+  const std::string out = (dir.path() / "report").string();
+  ASSERT_EQ(ladrc::testing::run_cli("report --gnuplot /nonexistent/gnuplot --quiet --traces --out " + out).exit_code,
+            0);
+  int replayed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(out + "/traces")) {
+    const Csv csv = parse_csv(ladrc::testing::read_text(entry.path().string()));
+    ASSERT_FALSE(csv.parameters.empty()) << entry.path() << " has no # lines";
+    EXPECT_LT(worst_relative_replay_error(csv, entry.path().filename().string()), kReplayTolerance) << entry.path();
+    ++replayed;
+  }
+  EXPECT_GE(replayed, 8);
+}
