@@ -69,6 +69,20 @@ std::vector<std::string> QuadrotorParams::validate() const {
             << rotor_accel_max << " with motor_time_constant " << motor_time_constant;
     errors.push_back(message.str());
   }
+  // The rotor lag is integrated by the plant's explicit RK4 steps, which multiply the gap to
+  // the command by R(h/tau) = 1 - z + z^2/2 - z^3/6 + z^4/24 per step: beyond z = 2.785 the
+  // rotors run away from their commands, and well before it they lag far more than tau says.
+  // Up to z = 1 it is within z^5/120 < 1 % of the gap of e^-z (the bound
+  // tests/quadrotor_plant_test.cpp holds the step response to).
+  if (errors.empty() && substeps >= 1 && motor_time_constant > 0.0 && sample_time / substeps > motor_time_constant) {
+    std::ostringstream message;
+    message << "motor_time_constant: must be at least the RK4 step sample_time/substeps = " << sample_time / substeps
+            << " s, which cannot integrate a faster motor (the rotors would run away from their commands): set "
+               "substeps "
+            << static_cast<long long>(std::ceil(sample_time / motor_time_constant)) << " or more, got "
+            << motor_time_constant;
+    errors.push_back(message.str());
+  }
   if (errors.empty() && rotor_speed_min >= hover_rotor_speed()) {
     std::ostringstream message;
     message << "rotor_speed_min: must be below the hover speed " << hover_rotor_speed()

@@ -52,6 +52,27 @@ TEST(QuadrotorParams, AccelerationLimitNeedsAMotorTimeConstant) {
   EXPECT_TRUE(p.validate().empty());
 }
 
+// Explicit RK4 on the rotor lag multiplies the gap to the command by R(z) = 1 - z + z^2/2 -
+// z^3/6 + z^4/24 per step, z = h/tau: above z = 2.785 R > 1 and the rotors run away from
+// their commands (tau = 3 ms at the paper's 10 ms: R = 2.2, negative rotor speeds in two
+// periods, "DIVERGED: spin"), and already at z = 2 R is 0.33 where e^-z is 0.14. A time
+// constant below the RK4 step must be refused, naming the substeps that integrate it.
+TEST(QuadrotorParams, MotorTimeConstantBelowTheRk4StepIsRefusedNamingTheSubstepsThatIntegrateIt) {
+  QuadrotorParams p;  // Ts = 0.01 s, one RK4 step a period
+  p.motor_time_constant = 0.003;
+  const std::vector<std::string> errors = p.validate();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("motor_time_constant: must be at least the RK4 step sample_time/substeps = 0.01 s"),
+            std::string::npos)
+      << errors[0];
+  EXPECT_NE(errors[0].find("substeps 4 or more"), std::string::npos) << errors[0];  // ceil(0.01 / 0.003)
+  p.substeps = 4;
+  EXPECT_TRUE(p.validate().empty());
+  p.substeps = 1;
+  p.motor_time_constant = p.sample_time;  // z = 1: within RK4's bound, as the plant tests fly it
+  EXPECT_TRUE(p.validate().empty());
+}
+
 TEST(QuadrotorParams, IdleAtOrAboveHoverIsRefusedBecauseTheAircraftCouldNotDescend) {
   QuadrotorParams p;
   p.rotor_speed_min = p.hover_rotor_speed();
