@@ -75,12 +75,15 @@ std::vector<std::string> QuadrotorParams::validate() const {
   // Up to z = 1 it is within z^5/120 < 1 % of the gap of e^-z (the bound
   // tests/quadrotor_plant_test.cpp holds the step response to).
   if (errors.empty() && substeps >= 1 && motor_time_constant > 0.0 && sample_time / substeps > motor_time_constant) {
+    const double needed = std::ceil(sample_time / motor_time_constant);
     std::ostringstream message;
     message << "motor_time_constant: must be at least the RK4 step sample_time/substeps = " << sample_time / substeps
-            << " s, which cannot integrate a faster motor (the rotors would run away from their commands): set "
-               "substeps "
-            << static_cast<long long>(std::ceil(sample_time / motor_time_constant)) << " or more, got "
-            << motor_time_constant;
+            << " s, which cannot integrate a faster motor (the rotors would run away from their commands): ";
+    if (needed <= 1000.0)
+      message << "set substeps " << static_cast<int>(needed) << " or more";
+    else
+      message << "substeps (at most 1000) cannot, so at least sample_time/1000 = " << sample_time / 1000.0 << " s";
+    message << ", got " << motor_time_constant;
     errors.push_back(message.str());
   }
   if (errors.empty() && rotor_speed_min >= hover_rotor_speed()) {

@@ -71,6 +71,12 @@ TEST(QuadrotorParams, MotorTimeConstantBelowTheRk4StepIsRefusedNamingTheSubsteps
   p.substeps = 1;
   p.motor_time_constant = p.sample_time;  // z = 1: within RK4's bound, as the plant tests fly it
   EXPECT_TRUE(p.validate().empty());
+  p.motor_time_constant = 1e-6;  // more substeps than the 1000 allowed would be needed
+  const std::vector<std::string> fast = p.validate();
+  ASSERT_EQ(fast.size(), 1u);
+  EXPECT_NE(fast[0].find("substeps (at most 1000) cannot, so at least sample_time/1000 = 1e-05 s, got 1e-06"),
+            std::string::npos)
+      << fast[0];
 }
 
 TEST(QuadrotorParams, IdleAtOrAboveHoverIsRefusedBecauseTheAircraftCouldNotDescend) {
