@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/plant_keys.hpp"
 #include "report/report_figure_kit.hpp"
 #include "report/report_flight_book.hpp"
 
@@ -110,7 +111,8 @@ ClaimRow overall_claim(const FlightBook& book) {
               "one."};
 }
 
-std::string definitions() {
+// `sample_time`: the airframe's the flights flew (the gains' airframe, Table 1 without one).
+std::string definitions(double sample_time) {
   const Thresholds& th = kThresholds;
   std::ostringstream md;
   md << "- **LADRC + TDC** is the paper's \"LADRC fault tolerant controller\": the tuned LADRC cascade with the "
@@ -119,8 +121,10 @@ std::string definitions() {
         "way: the paper job leaves the processor off). **PID** is the paper's baseline, the hand-picked PID set of "
         "`configs/gains/hand_picked.json` (the gains file's `pid` section when it has one), without the processor, as "
         "in the paper's Fig. 13(b).\n"
-     << "- Every number is computed from the true states of the flights, one sample per control period (Ts = 0.01 s), "
-        "the same numbers `ladrc-tune simulate --trace` writes; overshoot, rise and settling are the rollout metrics "
+     << "- Every number is computed from the true states of the flights, one sample per control period (Ts = "
+     << config::shortest(sample_time)
+     << " s), the same numbers `ladrc-tune simulate --trace` writes; overshoot, rise and settling are the rollout "
+        "metrics "
         "(docs/model.md), i.e. what `simulate` prints.\n"
      << "- **Verdicts**: *reproduced* when our number meets the rule in the row; *partly* when the qualitative claim "
         "holds but the number misses, or one of two conditions holds; *not reproduced* otherwise. The thresholds: "
@@ -182,7 +186,7 @@ ReportContent build_report(const ReportInputs& in) {
     out.figures.push_back(figure_section(entry, std::move(content)));
   }
   out.claims.push_back(overall_claim(book));
-  out.definitions_markdown = definitions();
+  out.definitions_markdown = definitions(in.scenarios.airframe().sample_time);
   out.warnings_markdown = saturation_warning(book.all());
   out.flights_markdown = flights_table(book.all());
   out.flights = std::move(book).release();

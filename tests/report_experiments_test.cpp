@@ -69,4 +69,22 @@ TEST(ReportExperiments, DefinitionsAndRulesStateTheTablesThresholds) {
   }
 }
 
+// The report flies the airframe the gains were tuned for (gains.json "airframe"): its
+// definitions must state the sample time the flights were sampled at, not the paper's.
+TEST(ReportExperiments, DefinitionsStateTheSampleTimeOfTheAirframeFlown) {
+  EXPECT_NE(shipped_report().definitions_markdown.find("(Ts = 0.01 s)"), std::string::npos);
+  ladrc::plant::QuadrotorParams airframe;
+  airframe.sample_time = 0.005;
+  ladrc::config::GainsFile tuned = ladrc::config::hand_picked_gains();
+  tuned.airframe = airframe;
+  ReportInputs in;
+  in.tuned = &tuned;
+  in.initial = &ladrc::config::hand_picked_gains();
+  in.gains_argument = "gains.json";
+  in.scenarios = ScenarioSource("", airframe);
+  const ReportContent report = build_report(in);
+  EXPECT_NE(report.definitions_markdown.find("(Ts = 0.005 s)"), std::string::npos) << report.definitions_markdown;
+  EXPECT_EQ(report.definitions_markdown.find("0.01 s"), std::string::npos) << report.definitions_markdown;
+}
+
 }  // namespace
