@@ -221,8 +221,11 @@ std::array<LoopMargins, control::kLoopCount> cascade_margins(const plant::Quadro
 LoopMargins tuned_loop_margins(const plant::QuadrotorParams& nominal, const LadrcGainSet& gains,
                                control::EsoDiscretisation discretisation, control::Loop loop) {
   const int i = control::loop_index(loop);
-  const std::optional<SampledLoop> sampled = sampled_ladrc_loop(
-      {control::loop_order(loop), nominal_b0(nominal)[i], gains[i], nominal.sample_time, discretisation, 0});
+  // The loop acts on measurements measurement_delay periods old (docs/model.md, "Motors and
+  // delay"): in a SISO loop that delay multiplies L as one at the plant input does.
+  const std::optional<SampledLoop> sampled =
+      sampled_ladrc_loop({control::loop_order(loop), nominal_b0(nominal)[i], gains[i], nominal.sample_time,
+                          discretisation, nominal.measurement_delay});
   return sampled ? margins_of(*sampled) : LoopMargins{};
 }
 

@@ -71,7 +71,8 @@ struct LadrcLoopUnderTest {
 std::optional<SampledLoop> sampled_ladrc_loop(const LadrcLoopUnderTest& loop);
 
 // Loop `loop` of a gain set on the nominal airframe (the plant gain of objectives::nominal_b0,
-// the airframe's sample time, no delay); a loop the runtime refuses is reported unstable.
+// the airframe's sample time, its measurement_delay as the delay; motor lag is not modelled);
+// a loop the runtime refuses is reported unstable.
 LoopMargins tuned_loop_margins(const plant::QuadrotorParams& nominal, const LadrcGainSet& gains,
                                control::EsoDiscretisation discretisation, control::Loop loop);
 

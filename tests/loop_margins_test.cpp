@@ -110,6 +110,26 @@ TEST(LoopMargins, ADelayOfOnePeriodTakesCrossoverTimesTsOffThePhaseMargin) {
   EXPECT_LT(*late.gain_margin_upper_db, *prompt.gain_margin_upper_db);
 }
 
+// Every loop that flies acts on measurements the airframe's measurement_delay periods old, so
+// the margins tune reports for a job (table.md, metrics.json) must be those of the delayed loop.
+TEST(LoopMargins, TunedMarginsAreThoseOfTheLoopDelayedByTheAirframesMeasurementDelay) {
+  plant::QuadrotorParams prompt, delayed;
+  delayed.measurement_delay = 2;
+  const int i = control::loop_index(control::Loop::kPsi);
+  LadrcGainSet gains{};
+  for (control::Loop l : control::kAllLoops) gains[control::loop_index(l)] = {nominal_b0(prompt)[i], 20.0, 5.0};
+  const auto zoh = control::EsoDiscretisation::kZeroOrderHold;
+  const LoopMargins reported = tuned_loop_margins(delayed, gains, zoh, control::Loop::kPsi);
+  const LoopMargins expected =
+      margins_of(*sampled_ladrc_loop({2, nominal_b0(delayed)[i], gains[i], delayed.sample_time, zoh, 2}));
+  ASSERT_TRUE(reported.stable && reported.phase_margin_deg && expected.phase_margin_deg);
+  EXPECT_EQ(*reported.phase_margin_deg, *expected.phase_margin_deg);
+  const LoopMargins undelayed = tuned_loop_margins(prompt, gains, zoh, control::Loop::kPsi);
+  ASSERT_TRUE(undelayed.phase_margin_deg && undelayed.crossover_rad_s);
+  EXPECT_NEAR(*undelayed.phase_margin_deg - *reported.phase_margin_deg,
+              *undelayed.crossover_rad_s * 2 * prompt.sample_time * 180.0 / kPi, 1e-6);
+}
+
 TEST(LoopMargins, AttitudeLoopIsConditionallyStableWithMarginsOnBothSides) {
   // The observer's integral action on a double integrator: L ~ 1/s^3 at low frequency, so the
   // loop also has a lower gain margin.
