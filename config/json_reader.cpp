@@ -156,7 +156,7 @@ Json parse_json_text(const std::string& content, const std::string& source) {
   } catch (const Json::exception& e) {
     // e.g. 1e400: a number no double can hold. nlohmann reports no byte for it; the locator
     // stops at the same value, so it still names the field.
-    throw InputError(source + ": cannot read a value at " + where(content, 0) + ": " + e.what());
+    throw InputError(source + ": cannot read a value " + where(content, 0) + ": " + e.what());
   }
 }
 

@@ -115,6 +115,7 @@ TEST(CliSimulate, NonFiniteNumberIsRefused) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("big.json"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("1e400"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cannot read a value at /duration"), std::string::npos) << r.output;
 }
 
 TEST(CliSimulate, BadArgumentsExitTwo) {
