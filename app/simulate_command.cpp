@@ -487,8 +487,11 @@ void add_simulate_command(CLI::App& root, int& exit_code) {
   sub->add_option("--fault-processor", options->fault_processor,
                   "Time-delay-control fault processor: on, off, or scenario (default: the scenario's "
                   "\"fault_processor\" key; off without it)");
-  sub->add_option("--filter-tau", options->filter_tau,
-                  "Fault processor low-pass time constant [s] (default: the scenario's, else 0.05; 0: unfiltered)");
+  // The fallback named from the processor's own default, so that the help cannot drift from it.
+  std::ostringstream filter_tau_help;
+  filter_tau_help << "Fault processor low-pass time constant [s] (default: the scenario's, else "
+                  << simulation::FaultProcessorSpec{}.filter_tau << "; 0: unfiltered)";
+  sub->add_option("--filter-tau", options->filter_tau, filter_tau_help.str());
   sub->add_flag("--fault-sweep", options->fault_sweep,
                 "Fly the scenario with one rotor at a time losing 0..--sweep-max % of thrust, with and without "
                 "the fault processor, and report the largest loss flown without divergence");

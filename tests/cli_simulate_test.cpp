@@ -6,7 +6,9 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
+#include "simulation/scenario.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -176,6 +178,14 @@ TEST(CliSimulate, GainsFileOverridesOnlyTheLoopsItLists) {
   EXPECT_EQ(a["channels"], b["channels"]);
   // A yaw loop four times slower rises later.
   EXPECT_GT(c["channels"]["psi"]["rise_time"].get<double>(), 2.0 * a["channels"]["psi"]["rise_time"].get<double>());
+}
+
+TEST(CliSimulate, HelpGivesTheFaultProcessorsFilterDefaultItFliesWith) {
+  const auto r = run_cli("simulate --help");
+  EXPECT_EQ(r.exit_code, 0);
+  std::ostringstream expected;
+  expected << "else " << ladrc::simulation::FaultProcessorSpec{}.filter_tau << ";";
+  EXPECT_NE(r.output.find(expected.str()), std::string::npos) << r.output;
 }
 
 }  // namespace
