@@ -38,6 +38,14 @@ std::vector<std::string> QuadrotorParams::validate() const {
   require_positive(errors, "inertia_y", inertia_y);
   require_positive(errors, "inertia_z", inertia_z);
   require_positive(errors, "sample_time", sample_time);
+  if (sample_time > kMaxSampleTime) {
+    // A control period longer than a second controls no quadrotor; refusing it here names the
+    // key wherever it was set (a job's plant, an airframe file, a gains file's airframe)
+    // instead of the flight whose duration it no longer divides into periods.
+    std::ostringstream message;
+    message << "sample_time: must be at most " << kMaxSampleTime << " s (one control period), got " << sample_time;
+    errors.push_back(message.str());
+  }
   if (!std::isfinite(rotor_inertia) || rotor_inertia < 0.0) {
     std::ostringstream message;
     message << "rotor_inertia: must be a non-negative finite number, got " << rotor_inertia;

@@ -11,6 +11,8 @@ namespace ladrc::plant {
 
 // Periods of measurement the closed loop keeps to delay them (a fixed ring, no allocation).
 inline constexpr int kMaxMeasurementDelay = 16;
+// Longest control period accepted [s].
+inline constexpr double kMaxSampleTime = 1.0;
 
 struct QuadrotorParams {
   double mass = 1.731;              // m [kg]

@@ -22,11 +22,16 @@ each of these ways, one at a time:
 and each broken file goes where the tool reads such a file:
 
     job         validate JOB; tune JOB --out; compare JOB --out
-    scenario    simulate SCENARIO --trace --metrics; report --scenarios DIR --out; and
+    scenario    simulate SCENARIO --trace --metrics; report --scenarios DIR --out (the paper's
+                scenarios, the ones report flies); and
                 validate / tune / compare of a job that flies it (a shipped job naming it, or
                 configs/quick.json with it as the first stage's first scenario)
     gains       simulate --gains; report --gains --out; validate / tune / compare of
                 configs/quick.json with "initial_gains" naming it
+    airframe    validate AIRFRAME; validate / tune / compare of a shipped job naming it (or
+                configs/quick.json with "plant" naming it)
+The real airframes' jobs, scenarios and gains (not the paper's) are sampled 4 times more
+sparsely: they share the paper's readers.
 
 A refusal must exit 2, name the broken file and the JSON pointer of the field (whole-file
 breakage: the file), print no "internal error", and leave the workspace exactly as it was:
@@ -224,10 +229,10 @@ def workspace():
     return ws
 
 
-def jobs_naming(scenario_name):
+def jobs_naming(scenario_name, folder="scenarios/"):
     out = []
     for j in sorted(os.listdir(os.path.join(ROOT, "configs"))):
-        if j.endswith(".json") and ("scenarios/" + scenario_name) in open(os.path.join(ROOT, "configs", j)).read():
+        if j.endswith(".json") and (folder + scenario_name) in open(os.path.join(ROOT, "configs", j)).read():
             out.append("configs/" + j)
     return out
 
@@ -256,8 +261,11 @@ def check_one(checker, kind_of_file, rel, kind, pointer, must, text):
         elif kind_of_file == "scenario":
             target = rel
             commands.append((["simulate", target, "--quiet", "--trace", "trace.csv", "--metrics", "metrics.json"], names))
-            commands.append((["report", "--scenarios", "configs/scenarios", "--gnuplot", "/bin/false", "--quiet",
-                              "--out", "out-report"], names))
+            # report flies the paper's section-4 scenarios (paper_<name>.json) only: the other
+            # airframes' scenarios in the folder are not its to read.
+            if base.startswith("paper_"):
+                commands.append((["report", "--scenarios", "configs/scenarios", "--gnuplot", "/bin/false", "--quiet",
+                                  "--out", "out-report"], names))
             jobs = jobs_naming(base)
             if not jobs:
                 quick = json.load(open(os.path.join(ws, "configs/quick.json")))
@@ -265,6 +273,18 @@ def check_one(checker, kind_of_file, rel, kind, pointer, must, text):
                 with open(os.path.join(ws, "configs/flies_it.json"), "w") as f:
                     json.dump(quick, f, indent=2)
                 jobs = ["configs/flies_it.json"]
+            for j in jobs[:1]:
+                commands += [(c, names) for c in job_commands(j)]
+        elif kind_of_file == "airframe":
+            target = rel
+            commands.append((["validate", target], names))
+            jobs = jobs_naming("airframes/" + base, "")
+            if not jobs:
+                quick = json.load(open(os.path.join(ws, "configs/quick.json")))
+                quick["plant"] = "airframes/" + base
+                with open(os.path.join(ws, "configs/flies_on_it.json"), "w") as f:
+                    json.dump(quick, f, indent=2)
+                jobs = ["configs/flies_on_it.json"]
             for j in jobs[:1]:
                 commands += [(c, names) for c in job_commands(j)]
         else:
@@ -296,9 +316,16 @@ def check_one(checker, kind_of_file, rel, kind, pointer, must, text):
         shutil.rmtree(ws, ignore_errors=True)
 
 
+def is_paper_family(rel):
+    """The paper's own configs (its job, the quick job, its scenarios and gains)."""
+    base = os.path.basename(rel)
+    return base in ("paper.json", "quick.json", "paper_tuned.json", "hand_picked.json") or base.startswith("paper_")
+
+
 def shipped():
     files = []
-    for kind, folder in (("job", "configs"), ("scenario", "configs/scenarios"), ("gains", "configs/gains")):
+    for kind, folder in (("job", "configs"), ("scenario", "configs/scenarios"), ("gains", "configs/gains"),
+                         ("airframe", "configs/airframes")):
         for n in sorted(os.listdir(os.path.join(ROOT, folder))):
             if n.endswith(".json"):
                 files.append((kind, folder + "/" + n))
@@ -321,11 +348,16 @@ def main():
     tasks = []
     for kind_of_file, rel in shipped():
         by_kind = {}
-        free = (lambda p: p.startswith(GAINS_INFORMATIONAL)) if kind_of_file == "gains" else (lambda p: False)
+        free = {"gains": lambda p: p.startswith(GAINS_INFORMATIONAL),
+                "airframe": lambda p: p.startswith("/sources/")}.get(kind_of_file, lambda p: False)
         for m in mutations(open(os.path.join(ROOT, rel)).read(), free):
             by_kind.setdefault(m[0], []).append(m)
+        # The real airframes' jobs, scenarios and gains have the shape of the paper's and go
+        # through the same readers: sampled four times more sparsely, so that the check stays
+        # within CI's time (every airframe file itself is sampled like the paper's files).
+        sample = max(1, opt.sample) * (1 if kind_of_file == "airframe" or is_paper_family(rel) else 4)
         for kind, ms in sorted(by_kind.items()):
-            for m in ms[:: max(1, opt.sample)]:
+            for m in ms[::sample]:
                 tasks.append((kind_of_file, rel) + m)
 
     failures, counts, accepted = [], {}, []

@@ -428,7 +428,7 @@ TEST_F(BadInputCli, ZeroNegativeAndOversizedScenarioValuesExitTwoNamingTheField)
       {"/plant", {{"sample_time", 0}}, "/plant/sample_time"},
       // 3600 s at 1 ns would be 3.6e12 periods: refused before any allocation.
       {"/plant", {{"sample_time", 1e-9}}, "/duration"},
-      {"/plant", {{"sample_time", 100.0}}, "/duration"},
+      {"/plant", {{"sample_time", 100.0}}, "/plant/sample_time"},  // longer than a control period may be
       {"/plant", {{"substeps", 0}}, "/plant/substeps"},
       {"/plant", {{"rotor_speed_max", 1.0}}, "/plant/rotor_speed_max"},
       {"/noise/level", -0.05, ""},

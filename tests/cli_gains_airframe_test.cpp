@@ -173,4 +173,16 @@ TEST(CliGainsAirframe, ValidateAcceptsAnAirframeFileAndNamesTheKeyOfABadOne) {
   expect_refused("validate " + bad, bad + ":/sources/mass: must be a string");
 }
 
+// A sample time no flight can be divided into is the gains file's fault, not the scenario's:
+// refused at the gains' key before any flight.
+TEST(CliGainsAirframe, GainsAirframeWithASampleTimeBeyondASecondIsRefusedAtItsKey) {
+  TempDir dir;
+  const std::string gains = gains_with_airframe(dir, "g.json", {{"sample_time", 1e300}});
+  const auto r = run_cli("simulate " + source_path("configs/scenarios/paper_hover_noise.json") + " --gains " + gains);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("g.json"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("/airframe/sample_time"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("must be at most 1 s"), std::string::npos) << r.output;
+}
+
 }  // namespace

@@ -91,5 +91,15 @@ TEST(QuadrotorParams, IdleAtOrAboveHoverIsRefusedBecauseTheAircraftCouldNotDesce
   EXPECT_EQ(p.airframe().mixer().rotor_speed_min, p.rotor_speed_min);
 }
 
+TEST(QuadrotorParams, SampleTimeLongerThanASecondIsRefused) {
+  QuadrotorParams p;
+  p.sample_time = 1.0;
+  EXPECT_TRUE(p.validate().empty());
+  p.sample_time = 1.5;
+  const std::vector<std::string> errors = p.validate();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("sample_time: must be at most 1 s"), std::string::npos) << errors[0];
+}
+
 }  // namespace
 }  // namespace ladrc::plant
