@@ -72,7 +72,10 @@ took "build" "$start"
 if [[ " $PARTS " == *" test "* ]]; then
   start=$SECONDS
   echo "== sanitize: test suite under ASan+UBSan" >&2
-  if ! (cd "$SAN_DIR" && ctest --output-on-failure -j"$JOBS" --timeout 600); then
+  # CliTuneAirframes re-tunes the Crazyflie and F450 jobs to compare with their shipped gains:
+  # 155 s of CPU here for flights whose lag, delay and idle paths the sanitized unit tests
+  # (batched_rollout, closed_loop, shipped_airframes) already fly; the release suite runs it.
+  if ! (cd "$SAN_DIR" && ctest --output-on-failure -j"$JOBS" --timeout 600 -E '^CliTuneAirframes[.]'); then
     failed="$(cut -d: -f2 "$SAN_DIR/Testing/Temporary/LastTestsFailed.log" 2>/dev/null | tr '\n' ' ')"
     fail "test(s) failed under ASan+UBSan: ${failed:-see above}
   A sanitizer finding is the block above starting with '==ERROR: AddressSanitizer', 'ERROR: LeakSanitizer'
