@@ -1,6 +1,5 @@
 #include "simulation/batched_rollout.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -9,6 +8,7 @@
 #include "simulation/divergence_check.hpp"
 #include "simulation/lane_controllers.hpp"
 #include "simulation/lanes.hpp"
+#include "simulation/measurement_delay.hpp"
 #include "simulation/metrics_accumulator.hpp"
 #include "simulation/rotor_allocation.hpp"
 
@@ -48,13 +48,13 @@ FlightTotals<double> lane_of(const FlightTotals<Lanes>& f, int l) {
 }
 
 struct Workspace {
-  explicit Workspace(const PreparedScenario& p) : metrics(p.scenario, p.events, metric_scales(p)) {}
+  explicit Workspace(const PreparedScenario& p)
+      : past(p.plant.params().measurement_delay), metrics(p.scenario, p.events, metric_scales(p)) {}
 
   LaneState x;
   std::array<Lanes, 4> wa;        // actual rotor speeds, integrated when the motors lag
   control::Measurement<Lanes> y;  // measure() writes it in place: the cascade reads it as it is
-  // The last d + 1 measurements under a measurement delay d, y_k in slot k mod (d + 1).
-  std::array<control::Measurement<Lanes>, plant::kMaxMeasurementDelay + 1> past;
+  MeasurementDelay<control::Measurement<Lanes>> past;
   lanes::CascadeLanes cascade;
   control::FaultProcessorState<Lanes> processor;
   MetricsAccumulatorOf<Lanes> metrics;
@@ -67,7 +67,7 @@ struct Workspace {
 class LaneFlight {
  public:
   LaneFlight(const PreparedScenario& p, std::span<const control::LadrcCascade<double>> cascades, Workspace& ws)
-      : p_(p), s_(p.scenario), cascades_(cascades), ws_(ws), delay_(p.plant.params().measurement_delay) {}
+      : p_(p), s_(p.scenario), cascades_(cascades), ws_(ws) {}
 
   void fly(std::span<RolloutMetrics> out) {
     const int n = static_cast<int>(cascades_.size());
@@ -100,7 +100,7 @@ class LaneFlight {
     }
     // The paper's model (no lag, no delay) flies a period loop without their branches: the
     // lane period's code must stay as small as it was (docs/benchmarks.md, issue 15).
-    if (lagged || delay_ > 0) {
+    if (lagged || w.past.delayed()) {
       fly_periods<true>(n, processor, out);
     } else {
       fly_periods<false>(n, processor, out);
@@ -122,9 +122,7 @@ class LaneFlight {
     for (int k = 0; k < p_.steps && live > 0; ++k) {
       const double t = k * ts;
       if (k > 0) measure<kRealism>(k);
-      // y_{k-d}, y_0 until k = d (closed_loop.hpp).
-      const control::Measurement<Lanes>& y =
-          kRealism && delay_ > 0 ? w.past[static_cast<std::size_t>(std::max(k - delay_, 0) % (delay_ + 1))] : w.y;
+      const control::Measurement<Lanes>& y = kRealism ? w.past.seen(k, w.y) : w.y;
       const ChannelValues& r = p_.references[static_cast<std::size_t>(k)];
       const control::CascadeCommand<Lanes> command = w.cascade.step(y, setpoint_from<Lanes>(s_, r));
       const std::array<Lanes, 4> mixer_command =
@@ -152,7 +150,7 @@ class LaneFlight {
     for (int i = 0; i < plant::kStateSize; ++i) {
       w.y.*control::kMeasurementSignals<Lanes>[i] = noise ? w.x[i] + noise[i] : w.x[i];
     }
-    if (kRealism && delay_ > 0) w.past[static_cast<std::size_t>(k % (delay_ + 1))] = w.y;
+    if (kRealism) w.past.store(k, w.y);
   }
 
   // MetricsAccumulator::add for every lane on x_k (before the plant step); a step that ends
@@ -224,7 +222,7 @@ class LaneFlight {
       if (!w.dead_now[l]) continue;
       for (Lanes& v : w.x) v.set(l, v[source]);
       for (Lanes& v : w.wa) v.set(l, v[source]);
-      for (int slot = 0; slot <= delay_; ++slot) lanes::copy_lane(w.past[static_cast<std::size_t>(slot)], source, l);
+      w.past.for_each_slot([&](control::Measurement<Lanes>& slot) { lanes::copy_lane(slot, source, l); });
       w.cascade.set_params(l, cascades_[static_cast<std::size_t>(source)]);
       lanes::copy_lane(w.cascade.state, source, l);
       lanes::copy_lane(w.processor, source, l);
@@ -252,7 +250,6 @@ class LaneFlight {
   const Scenario& s_;
   std::span<const control::LadrcCascade<double>> cascades_;
   Workspace& ws_;
-  int delay_;  // measurement delay d [periods]
 };
 
 }  // namespace

@@ -16,13 +16,13 @@
 // then the divergence guard on x_{k+1}. A period whose commands are not finite is not flown:
 // the flight ends at t_k as diverged (divergence_check.hpp).
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "control/fault_processor.hpp"
 #include "control/measurement.hpp"
 #include "simulation/divergence_check.hpp"
+#include "simulation/measurement_delay.hpp"
 #include "simulation/metrics_accumulator.hpp"
 #include "simulation/prepared_scenario.hpp"
 #include "simulation/rotor_allocation.hpp"
@@ -78,21 +78,19 @@ RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Reco
   const double ts = p.nominal.sample_time;
   MetricsAccumulator metrics(s, p.events, metric_scales(p));
   const bool lagged = p.plant.motors_lag();
-  const int delay = p.plant.params().measurement_delay;
 
   plant::StateVector x = s.initial_state;
   std::array<double, 4> wa;  // actual rotor speeds, integrated when the motors lag
   wa.fill(p.plant.initial_rotor_speed());
   control::Measurement<double> y{};
-  // The last delay + 1 measurements, y_k in slot k mod (delay + 1); unused when delay = 0.
-  std::array<control::Measurement<double>, plant::kMaxMeasurementDelay + 1> past;
+  MeasurementDelay<control::Measurement<double>> past(p.plant.params().measurement_delay);
   auto measure = [&](int k) {
     const bool noisy = !p.noise.empty();
     const double* n = noisy ? p.noise.at(k) : nullptr;
     std::array<double, plant::kStateSize> measured;
     for (int i = 0; i < plant::kStateSize; ++i) measured[i] = noisy ? x[i] + n[i] : x[i];
     y = control::measurement_from_state(measured);
-    if (delay > 0) past[static_cast<std::size_t>(k % (delay + 1))] = y;
+    past.store(k, y);
   };
   measure(0);
   auto controller_state = controller.initial_state(y);
@@ -108,9 +106,7 @@ RolloutMetrics fly(const PreparedScenario& p, const Controller& controller, Reco
   for (int k = 0; k < p.steps; ++k) {
     const double t = k * ts;
     if (k > 0) measure(k);
-    // y_{k-d}, y_0 until k = d.
-    const control::Measurement<double>& seen =
-        delay > 0 ? past[static_cast<std::size_t>(std::max(k - delay, 0) % (delay + 1))] : y;
+    const control::Measurement<double>& seen = past.seen(k, y);
     r = p.references[static_cast<std::size_t>(k)];
     const control::Setpoint<double> sp = setpoint_from(s, r);
     const control::CascadeCommand<double> command = controller.step(controller_state, seen, sp);
